@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(jist VERSION 0.1.0 DESCRIPTION "JIST: fast, anytime pick-and-place planning in clutter, on MuJoCo" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(JIST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(JIST_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(JIST_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+
+add_compile_options(-Wall -Wextra)
+if(JIST_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- dependencies: Debian 12 packages, installed by tools/install-deps.sh ---
+find_package(mujoco 2.2 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(ompl REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# Where the binaries find models/ and scenes/ when JIST_DATA_DIR is not set: the source tree
+# for a build tree, the share directory for an installed copy.
+include(GNUInstallDirs)
+set(JIST_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+set(JIST_INSTALL_DATA_DIR "${CMAKE_INSTALL_FULL_DATADIR}/jist")
+
+add_subdirectory(src)
+add_subdirectory(tools)
+
+if(JIST_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(JIST_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+install(DIRECTORY models scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/jist)

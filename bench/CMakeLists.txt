@@ -1,0 +1,1 @@
+# micro-benchmarks are added with the collision checker

@@ -1,0 +1,20 @@
+# One library per folder; the dependency arrows point down (see README "Architecture").
+function(jist_library name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc)
+  add_library(jist_${name} STATIC ${sources})
+  target_include_directories(jist_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(jist_${name} PUBLIC ${ARG_DEPS})
+  set_target_properties(jist_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+jist_library(common DEPS Eigen3::Eigen)
+target_compile_definitions(jist_common PRIVATE
+  JIST_SOURCE_DATA_DIR="${JIST_SOURCE_DATA_DIR}"
+  JIST_INSTALL_DATA_DIR="${JIST_INSTALL_DATA_DIR}")
+jist_library(model DEPS jist_common mujoco::mujoco tinyxml2::tinyxml2 PkgConfig::URDFDOM nlohmann_json::nlohmann_json)
+jist_library(kinematics DEPS jist_model)
+
+# Everything, for the command-line program, tests and benchmarks.
+add_library(jist_all INTERFACE)
+target_link_libraries(jist_all INTERFACE jist_common jist_model jist_kinematics)

@@ -1,0 +1,102 @@
+#include "kinematics/steering.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/check.h"
+#include "kinematics/forward.h"
+
+namespace jist {
+namespace {
+
+constexpr int kMaxJoints = 16;
+using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints>;
+using Step = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxJoints, 1>;
+
+// Weighted pose error [dp; s * dw] from the current TCP pose to the target.
+Eigen::Matrix<double, 6, 1> WeightedError(const Transform& X_WT, const Transform& X_target,
+                                          double rotation_scale) {
+  Eigen::Matrix<double, 6, 1> e = PoseError(X_WT, X_target);
+  e.tail<3>() *= rotation_scale;
+  return e;
+}
+
+}  // namespace
+
+SteerResult SteerToPose(const RobotModel& model, Workspace& ws, const Transform& X_WT_target,
+                        const SteeringSettings& s, VecX& q, std::vector<double>* waypoints) {
+  const int n = model.num_joints();
+  JIST_DEMAND(n <= kMaxJoints, "steering supports up to ", kMaxJoints, " joints");
+  const mjModel* m = model.mj();
+  Jacobian J(6, n);
+  Step dq(n);
+  SteerResult result;
+  double error_5_steps_ago = std::numeric_limits<double>::infinity();
+
+  for (int step = 0;; ++step) {
+    UpdateKinematicsAndJacobians(model, ws, q);
+    const Transform X_WT = TcpPose(model, ws);
+    const Eigen::Matrix<double, 6, 1> e = WeightedError(X_WT, X_WT_target, s.rotation_scale);
+    result.position_error = e.head<3>().norm();
+    result.rotation_error = e.tail<3>().norm() / s.rotation_scale;
+    result.steps = step;
+    if (result.position_error <= s.position_tolerance &&
+        result.rotation_error <= s.rotation_tolerance) {
+      result.status = SteerStatus::kReached;
+      return result;
+    }
+    if (step >= s.max_steps) {
+      result.status = SteerStatus::kStepLimit;
+      return result;
+    }
+    const double error = e.norm();
+    if (step % 5 == 0) {
+      if (error > (1.0 - s.min_progress) * error_5_steps_ago) {
+        result.status = SteerStatus::kStalled;
+        return result;
+      }
+      error_5_steps_ago = error;
+    }
+
+    // Jacobian of the TCP, rotation rows weighted like the error.
+    mj_jacSite(m, ws.data.get(), ws.jacp.data(), ws.jacr.data(), model.tcp_site());
+    for (int i = 0; i < n; ++i) {
+      const int dof = model.dof_adr()[i];
+      J.block<3, 1>(0, i) = ws.jacp.col(dof);
+      J.block<3, 1>(3, i) = s.rotation_scale * ws.jacr.col(dof);
+    }
+    // Clamp the task-space error (selectively damped steps stay in the linear regime).
+    Eigen::Matrix<double, 6, 1> de = e;
+    if (error > s.max_task_step) de *= s.max_task_step / error;
+    Eigen::Matrix<double, 6, 6> JJt = J * J.transpose();
+    JJt.diagonal().array() += s.damping * s.damping;
+    dq.noalias() = J.transpose() * JJt.ldlt().solve(de);
+    const double largest = dq.cwiseAbs().maxCoeff();
+    if (largest > s.max_joint_step) dq *= s.max_joint_step / largest;
+    for (int i = 0; i < n; ++i) {
+      q[i] = std::clamp(q[i] + dq[i], model.lower()[i], model.upper()[i]);
+    }
+    if (waypoints != nullptr) waypoints->insert(waypoints->end(), q.data(), q.data() + n);
+  }
+}
+
+VecX RandomConfiguration(const RobotModel& model, Rng& rng) {
+  VecX q(model.num_joints());
+  for (int i = 0; i < model.num_joints(); ++i) {
+    q[i] = rng.Uniform(model.lower()[i], model.upper()[i]);
+  }
+  return q;
+}
+
+std::optional<VecX> SolveIk(const RobotModel& model, Workspace& ws, const Transform& X_WT_target,
+                            const VecX& seed, Rng& rng, const IkSettings& settings) {
+  VecX q = seed;
+  for (int attempt = 0; attempt <= settings.restarts; ++attempt) {
+    if (attempt > 0) q = RandomConfiguration(model, rng);
+    const SteerResult r = SteerToPose(model, ws, X_WT_target, settings.steering, q);
+    if (r.status == SteerStatus::kReached) return q;
+  }
+  return std::nullopt;
+}
+
+}  // namespace jist

@@ -1,0 +1,92 @@
+#include "model/catalog.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "common/check.h"
+#include "common/data_dir.h"
+
+namespace jist {
+namespace {
+
+// The first non-empty line of the file's leading comment, as the entry's description.
+std::string DescriptionOf(const std::filesystem::path& file) {
+  const std::string text = ReadTextFile(file);
+  const size_t open = text.find("<!--");
+  if (open == std::string::npos) return "";
+  const size_t close = text.find("-->", open);
+  std::istringstream comment(text.substr(open + 4, close - open - 4));
+  std::string line;
+  while (std::getline(comment, line)) {
+    const size_t first = line.find_first_not_of(" \t");
+    if (first != std::string::npos) return line.substr(first);
+  }
+  return "";
+}
+
+std::vector<CatalogEntry> ScanFolder(const std::filesystem::path& folder) {
+  std::vector<CatalogEntry> entries;
+  std::error_code ec;
+  for (const auto& item : std::filesystem::directory_iterator(folder, ec)) {
+    if (item.path().extension() != ".xml") continue;
+    entries.push_back({item.path().stem().string(), item.path(), DescriptionOf(item.path())});
+  }
+  std::sort(entries.begin(), entries.end(),
+            [](const CatalogEntry& a, const CatalogEntry& b) { return a.id < b.id; });
+  return entries;
+}
+
+bool LooksLikePath(const std::string& s) {
+  return s.find('/') != std::string::npos ||
+         (s.size() > 4 && s.compare(s.size() - 4, 4, ".xml") == 0);
+}
+
+CatalogEntry Resolve(const std::string& id_or_path, const std::vector<CatalogEntry>& catalog,
+                     const char* field) {
+  if (id_or_path.empty()) {
+    std::vector<std::string> ids;
+    for (const auto& e : catalog) ids.push_back(e.id);
+    throw InputError(StrCat(field, " is empty; valid ids: ", JoinNames(ids),
+                            " (or a path to an MJCF file)"));
+  }
+  if (LooksLikePath(id_or_path)) {
+    const std::filesystem::path path(id_or_path);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+      throw InputError(StrCat(field, " '", id_or_path, "' is not a readable file"));
+    }
+    return {path.stem().string(), path, DescriptionOf(path)};
+  }
+  for (const auto& e : catalog) {
+    if (e.id == id_or_path) return e;
+  }
+  std::vector<std::string> ids;
+  for (const auto& e : catalog) ids.push_back(e.id);
+  throw InputError(StrCat("unknown ", field, " '", id_or_path, "'; valid ids: ", JoinNames(ids),
+                          " (or a path to an MJCF file)"));
+}
+
+}  // namespace
+
+std::string ReadTextFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(StrCat("cannot read file '", path.string(), "'"));
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+std::vector<CatalogEntry> RobotCatalog() { return ScanFolder(DataDir() / "models" / "robots"); }
+std::vector<CatalogEntry> GripperCatalog() {
+  return ScanFolder(DataDir() / "models" / "grippers");
+}
+
+CatalogEntry ResolveRobot(const std::string& id_or_path) {
+  return Resolve(id_or_path, RobotCatalog(), "robot");
+}
+CatalogEntry ResolveGripper(const std::string& id_or_path) {
+  return Resolve(id_or_path, GripperCatalog(), "gripper");
+}
+
+}  // namespace jist

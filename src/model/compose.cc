@@ -1,0 +1,615 @@
+#include "model/compose.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include <tinyxml2.h>
+
+#include "common/check.h"
+#include "common/rng.h"
+#include "model/catalog.h"
+#include "model/mujoco_load.h"
+
+namespace jist {
+namespace {
+
+using tinyxml2::XMLDocument;
+using tinyxml2::XMLElement;
+using tinyxml2::XMLNode;
+
+// The sections of a part merged into the composition, in output order. Sections not listed
+// (compiler, option, size, visual, statistic, keyframe) are written by the composer itself.
+constexpr const char* kMergedSections[] = {"default", "asset",    "worldbody", "contact",
+                                           "tendon",  "equality", "actuator",  "sensor",
+                                           "custom"};
+
+constexpr const char* kOrientationAttributes[] = {"quat", "euler", "axisangle", "xyaxes",
+                                                  "zaxis"};
+
+struct Part {
+  std::string origin;
+  std::unique_ptr<XMLDocument> doc;
+  XMLElement* root = nullptr;  // <mujoco>
+};
+
+Part ParsePart(const std::string& origin, const std::string& xml) {
+  Part part;
+  part.origin = origin;
+  part.doc = std::make_unique<XMLDocument>();
+  if (part.doc->Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
+    throw InputError(StrCat("cannot parse MJCF ", origin, ": ", part.doc->ErrorStr()));
+  }
+  part.root = part.doc->FirstChildElement("mujoco");
+  if (part.root == nullptr) {
+    throw InputError(StrCat("MJCF ", origin, " has no <mujoco> root element"));
+  }
+  return part;
+}
+
+// Every part must agree with the composed model's compiler settings, or its numbers would be
+// read differently once merged.
+void CheckCompiler(const Part& part) {
+  for (XMLElement* c = part.root->FirstChildElement("compiler"); c != nullptr;
+       c = c->NextSiblingElement("compiler")) {
+    const char* angle = c->Attribute("angle");
+    if (angle == nullptr || std::string(angle) != "radian") {
+      throw InputError(StrCat("MJCF ", part.origin, ": <compiler angle=\"",
+                              angle ? angle : "(unset: degree)",
+                              "\"> is not allowed; parts must use angle=\"radian\""));
+    }
+    if (const char* seq = c->Attribute("eulerseq"); seq != nullptr && std::string(seq) != "XYZ") {
+      throw InputError(StrCat("MJCF ", part.origin, ": <compiler eulerseq=\"", seq,
+                              "\"> is not allowed; parts must use eulerseq=\"XYZ\""));
+    }
+    for (const char* attr : {"meshdir", "texturedir", "assetdir"}) {
+      if (c->Attribute(attr) != nullptr) {
+        throw InputError(StrCat("MJCF ", part.origin, ": <compiler ", attr,
+                                "> is not supported in composition; use paths relative to the "
+                                "composed file or absolute paths"));
+      }
+    }
+  }
+  for (XMLElement* d = part.root->FirstChildElement("default"); d != nullptr;
+       d = d->NextSiblingElement("default")) {
+    for (XMLElement* child = d->FirstChildElement(); child != nullptr;
+         child = child->NextSiblingElement()) {
+      if (std::string(child->Name()) != "default") {
+        throw InputError(StrCat("MJCF ", part.origin, ": top-level default <", child->Name(),
+                                "> would apply to every part; put it in a named default class"));
+      }
+    }
+  }
+}
+
+void ForEachElement(XMLElement* element, const std::function<void(XMLElement*)>& visit) {
+  visit(element);
+  for (XMLElement* child = element->FirstChildElement(); child != nullptr;
+       child = child->NextSiblingElement()) {
+    ForEachElement(child, visit);
+  }
+}
+
+XMLElement* FindByName(XMLElement* root, const char* tag, const std::string& name) {
+  XMLElement* found = nullptr;
+  ForEachElement(root, [&](XMLElement* e) {
+    if (found == nullptr && std::string(e->Name()) == tag && e->Attribute("name") != nullptr &&
+        name == e->Attribute("name")) {
+      found = e;
+    }
+  });
+  return found;
+}
+
+std::vector<std::string> ArmsOf(const Part& robot) {
+  std::vector<std::string> arms;
+  XMLElement* worldbody = robot.root->FirstChildElement("worldbody");
+  if (worldbody == nullptr) return arms;
+  const std::string suffix = "_flange";
+  ForEachElement(worldbody, [&](XMLElement* e) {
+    const char* name = e->Attribute("name");
+    if (std::string(e->Name()) != "site" || name == nullptr) return;
+    const std::string n = name;
+    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      arms.push_back(n.substr(0, n.size() - suffix.size()));
+    }
+  });
+  std::sort(arms.begin(), arms.end());
+  return arms;
+}
+
+std::string ChooseArm(const std::vector<std::string>& arms, const std::string& requested,
+                      const std::string& robot_id) {
+  if (arms.empty()) {
+    throw InputError(StrCat("robot '", robot_id,
+                            "' has no site named <arm>_flange; every arm needs one"));
+  }
+  if (requested.empty()) {
+    return std::find(arms.begin(), arms.end(), "right") != arms.end() ? "right" : arms.front();
+  }
+  if (std::find(arms.begin(), arms.end(), requested) == arms.end()) {
+    throw InputError(StrCat("robot '", robot_id, "' has no arm '", requested,
+                            "'; valid arms: ", JoinNames(arms)));
+  }
+  return requested;
+}
+
+std::string FormatNumbers(const double* values, int n) {
+  std::ostringstream out;
+  out.precision(12);
+  for (int i = 0; i < n; ++i) out << (i ? " " : "") << values[i];
+  return out.str();
+}
+
+// Values of a sub-model keyframe by joint and actuator name, read by compiling the part alone.
+struct NamedKeyframe {
+  std::map<std::string, std::vector<double>> qpos;
+  std::map<std::string, double> ctrl;
+};
+
+NamedKeyframe ReadKeyframe(const mjModel* m, const std::string& key, const std::string& origin) {
+  const int k = mj_name2id(m, mjOBJ_KEY, key.c_str());
+  if (k < 0) throw InputError(StrCat("MJCF ", origin, " has no keyframe named '", key, "'"));
+  NamedKeyframe out;
+  for (int j = 0; j < m->njnt; ++j) {
+    const int adr = m->jnt_qposadr[j];
+    const int n = m->jnt_type[j] == mjJNT_FREE ? 7 : m->jnt_type[j] == mjJNT_BALL ? 4 : 1;
+    out.qpos[mj_id2name(m, mjOBJ_JOINT, j)] =
+        std::vector<double>(m->key_qpos + k * m->nq + adr, m->key_qpos + k * m->nq + adr + n);
+  }
+  for (int a = 0; a < m->nu; ++a) {
+    out.ctrl[mj_id2name(m, mjOBJ_ACTUATOR, a)] = m->key_ctrl[k * m->nu + a];
+  }
+  return out;
+}
+
+// The control that holds the given configuration: position servos get their joint's (or
+// tendon's) current value, every other actuator zero. Requires mj_fwdPosition on d.
+void HoldCtrl(const mjModel* m, const mjData* d, double* ctrl) {
+  for (int a = 0; a < m->nu; ++a) {
+    ctrl[a] = 0;
+    const bool servo = m->actuator_gaintype[a] == mjGAIN_FIXED &&
+                       m->actuator_biastype[a] == mjBIAS_AFFINE &&
+                       m->actuator_biasprm[a * mjNBIAS + 1] != 0 &&
+                       std::abs(m->actuator_biasprm[a * mjNBIAS + 1] +
+                                m->actuator_gainprm[a * mjNGAIN]) < 1e-9;
+    if (!servo) continue;
+    const int target = m->actuator_trnid[2 * a];
+    if (m->actuator_trntype[a] == mjTRN_JOINT) {
+      ctrl[a] = d->qpos[m->jnt_qposadr[target]];
+    } else if (m->actuator_trntype[a] == mjTRN_TENDON) {
+      ctrl[a] = d->ten_length[target];
+    }
+    if (m->actuator_ctrllimited[a]) {
+      ctrl[a] = std::clamp(ctrl[a], m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+    }
+  }
+}
+
+// Body pairs in contact in at least `fraction` of random configurations: pairs that touch by
+// construction (a link and the housing it turns in), which neither MuJoCo nor the planner's
+// collision checker should report.
+std::vector<std::pair<std::string, std::string>> FindAlwaysTouching(const mjModel* m,
+                                                                    int samples,
+                                                                    double fraction) {
+  MjDataPtr d(mj_makeData(m));
+  Rng rng(20180521);
+  std::map<std::pair<int, int>, int> counts;
+  for (int s = 0; s < samples; ++s) {
+    for (int j = 0; j < m->njnt; ++j) {
+      if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) continue;
+      double lo = -M_PI, hi = M_PI;
+      if (m->jnt_limited[j]) {
+        lo = m->jnt_range[2 * j];
+        hi = m->jnt_range[2 * j + 1];
+      }
+      d->qpos[m->jnt_qposadr[j]] = rng.Uniform(lo, hi);
+    }
+    mj_kinematics(m, d.get());
+    mj_collision(m, d.get());
+    std::set<std::pair<int, int>> seen;
+    for (int c = 0; c < d->ncon; ++c) {
+      int b1 = m->geom_bodyid[d->contact[c].geom1];
+      int b2 = m->geom_bodyid[d->contact[c].geom2];
+      if (b1 > b2) std::swap(b1, b2);
+      if (d->contact[c].dist < 0 && seen.insert({b1, b2}).second) ++counts[{b1, b2}];
+    }
+  }
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [pair, count] : counts) {
+    if (count >= fraction * samples) {
+      out.emplace_back(mj_id2name(m, mjOBJ_BODY, pair.first),
+                       mj_id2name(m, mjOBJ_BODY, pair.second));
+    }
+  }
+  return out;
+}
+
+std::string PrintDocument(const XMLDocument& doc) {
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return printer.CStr();
+}
+
+// Builds the composed document; keyframes and exclusions are added by the caller.
+class Composer {
+ public:
+  Composer(const std::string& model_name) {
+    root_ = doc_.NewElement("mujoco");
+    root_->SetAttribute("model", model_name.c_str());
+    doc_.InsertEndChild(doc_.NewComment(
+        StrCat(" ", model_name, ": composed by jist (robot + end effector + world); a standalone "
+               "MJCF file that plain MuJoCo loads. ").c_str()));
+    doc_.InsertEndChild(root_);
+    XMLElement* compiler = Add(root_, "compiler");
+    compiler->SetAttribute("angle", "radian");
+    compiler->SetAttribute("eulerseq", "XYZ");
+    compiler->SetAttribute("autolimits", "true");
+    XMLElement* option = Add(root_, "option");
+    option->SetAttribute("timestep", "0.002");
+    option->SetAttribute("integrator", "implicit");
+    option->SetAttribute("cone", "elliptic");
+    option->SetAttribute("impratio", "10");
+    size_ = Add(root_, "size");
+    size_->SetAttribute("njmax", "1500");  // mjData holds njmax^2 numbers in 2.2.2
+    size_->SetAttribute("nconmax", "500");
+    XMLElement* visual = Add(root_, "visual");
+    XMLElement* global = Add(visual, "global");
+    global->SetAttribute("offwidth", "1920");
+    global->SetAttribute("offheight", "1080");
+    Add(visual, "quality")->SetAttribute("shadowsize", "4096");
+    XMLElement* headlight = Add(visual, "headlight");
+    headlight->SetAttribute("ambient", "0.35 0.35 0.35");
+    headlight->SetAttribute("diffuse", "0.5 0.5 0.5");
+    headlight->SetAttribute("specular", "0.1 0.1 0.1");
+    for (const char* section : kMergedSections) sections_[section] = Add(root_, section);
+    XMLElement* light = Add(sections_["worldbody"], "light");
+    light->SetAttribute("name", "key_light");
+    light->SetAttribute("pos", "1.5 -1.0 3.5");
+    light->SetAttribute("dir", "-0.35 0.25 -1");
+    light->SetAttribute("directional", "true");
+    light->SetAttribute("diffuse", "0.6 0.6 0.6");
+    light->SetAttribute("castshadow", "true");
+    keyframe_ = Add(root_, "keyframe");
+  }
+
+  XMLElement* section(const std::string& name) { return sections_.at(name); }
+  XMLElement* keyframe() { return keyframe_; }
+  XMLElement* size() { return size_; }
+  XMLDocument& doc() { return doc_; }
+
+  XMLElement* Add(XMLElement* parent, const char* tag) {
+    XMLElement* e = doc_.NewElement(tag);
+    parent->InsertEndChild(e);
+    return e;
+  }
+
+  // Appends the children of every merged section of `part` to ours. The worldbody children go
+  // under `worldbody_parent` when given (the robot's base body).
+  void Merge(const Part& part, XMLElement* worldbody_parent = nullptr) {
+    for (const char* name : kMergedSections) {
+      for (XMLElement* sec = part.root->FirstChildElement(name); sec != nullptr;
+           sec = sec->NextSiblingElement(name)) {
+        XMLElement* target = sections_.at(name);
+        if (std::string(name) == "worldbody" && worldbody_parent != nullptr) {
+          target = worldbody_parent;
+        }
+        for (const XMLNode* child = sec->FirstChild(); child != nullptr;
+             child = child->NextSibling()) {
+          target->InsertEndChild(child->DeepClone(&doc_));
+        }
+      }
+    }
+    if (XMLElement* s = part.root->FirstChildElement("size")) {
+      MaxIntAttribute(s, "nuser_jnt");
+      MaxIntAttribute(s, "nuser_geom");
+      MaxIntAttribute(s, "nuser_body");
+      MaxIntAttribute(s, "nuser_site");
+      MaxIntAttribute(s, "nuser_actuator");
+    }
+  }
+
+  // Drops empty sections so the output reads cleanly.
+  void Finish() {
+    for (auto& [name, element] : sections_) {
+      if (element->NoChildren()) root_->DeleteChild(element);
+    }
+    sections_.clear();
+    if (keyframe_->NoChildren()) {
+      root_->DeleteChild(keyframe_);
+      keyframe_ = nullptr;
+    }
+  }
+
+ private:
+  void MaxIntAttribute(const XMLElement* from, const char* attr) {
+    const int value = from->IntAttribute(attr, 0);
+    if (value > size_->IntAttribute(attr, 0)) size_->SetAttribute(attr, value);
+  }
+
+  XMLDocument doc_;
+  XMLElement* root_ = nullptr;
+  XMLElement* size_ = nullptr;
+  XMLElement* keyframe_ = nullptr;
+  std::map<std::string, XMLElement*> sections_;
+};
+
+void AddFloor(Composer& c, double height) {
+  XMLElement* asset = c.section("asset");
+  XMLElement* tex = c.Add(asset, "texture");
+  tex->SetAttribute("name", "floor_checker");
+  tex->SetAttribute("type", "2d");
+  tex->SetAttribute("builtin", "checker");
+  tex->SetAttribute("rgb1", "0.32 0.34 0.36");
+  tex->SetAttribute("rgb2", "0.26 0.28 0.30");
+  tex->SetAttribute("width", "512");
+  tex->SetAttribute("height", "512");
+  XMLElement* mat = c.Add(asset, "material");
+  mat->SetAttribute("name", "floor_material");
+  mat->SetAttribute("texture", "floor_checker");
+  mat->SetAttribute("texrepeat", "8 8");
+  mat->SetAttribute("reflectance", "0.1");
+  XMLElement* sky = c.Add(asset, "texture");
+  sky->SetAttribute("name", "sky");
+  sky->SetAttribute("type", "skybox");
+  sky->SetAttribute("builtin", "gradient");
+  sky->SetAttribute("rgb1", "0.55 0.65 0.75");
+  sky->SetAttribute("rgb2", "0.1 0.1 0.12");
+  sky->SetAttribute("width", "256");
+  sky->SetAttribute("height", "256");
+  XMLElement* floor = c.Add(c.section("worldbody"), "geom");
+  floor->SetAttribute("name", "floor");
+  floor->SetAttribute("type", "plane");
+  floor->SetAttribute("size", "0 0 0.05");
+  floor->SetAttribute("pos", StrCat("0 0 ", height).c_str());
+  floor->SetAttribute("material", "floor_material");
+  floor->SetAttribute("contype", "1");
+  floor->SetAttribute("conaffinity", "1");
+}
+
+double FloorHeight(const Part& robot) {
+  if (XMLElement* custom = robot.root->FirstChildElement("custom")) {
+    for (XMLElement* n = custom->FirstChildElement("numeric"); n != nullptr;
+         n = n->NextSiblingElement("numeric")) {
+      if (n->Attribute("name") && std::string(n->Attribute("name")) == "jist_floor_height") {
+        return n->DoubleAttribute("data", 0.0);
+      }
+    }
+  }
+  return 0.0;
+}
+
+XMLElement* GripperRootBody(const Part& gripper) {
+  XMLElement* worldbody = gripper.root->FirstChildElement("worldbody");
+  XMLElement* body = worldbody ? worldbody->FirstChildElement("body") : nullptr;
+  if (body == nullptr || body->NextSiblingElement("body") != nullptr) {
+    throw InputError(StrCat("end effector MJCF ", gripper.origin,
+                            " must have exactly one root <body> in <worldbody>"));
+  }
+  if (body->Attribute("childclass") == nullptr) {
+    throw InputError(StrCat("end effector MJCF ", gripper.origin, ": root body '",
+                            body->Attribute("name") ? body->Attribute("name") : "",
+                            "' needs a childclass, or the arm's defaults would apply to it"));
+  }
+  if (FindByName(body, "site", "tcp") == nullptr) {
+    throw InputError(StrCat("end effector MJCF ", gripper.origin, " has no site named 'tcp'"));
+  }
+  int hull = 0;
+  ForEachElement(body, [&](XMLElement* e) {
+    const char* name = e->Attribute("name");
+    if (std::string(e->Name()) == "site" && name && std::string(name).rfind("hull_", 0) == 0) {
+      ++hull;
+    }
+  });
+  if (hull < 4) {
+    throw InputError(StrCat("end effector MJCF ", gripper.origin, " has ", hull,
+                            " sites named hull_<i>; DISP needs at least 4 spanning its hull"));
+  }
+  return body;
+}
+
+void AddCustomText(Composer& c, const char* name, const std::string& data) {
+  XMLElement* t = c.Add(c.section("custom"), "text");
+  t->SetAttribute("name", name);
+  t->SetAttribute("data", data.c_str());
+}
+
+void AddCustomNumeric(Composer& c, const char* name, const std::vector<double>& data) {
+  XMLElement* t = c.Add(c.section("custom"), "numeric");
+  t->SetAttribute("name", name);
+  t->SetAttribute("size", static_cast<int>(data.size()));
+  t->SetAttribute("data", FormatNumbers(data.data(), static_cast<int>(data.size())).c_str());
+}
+
+// Writes one <key> from the compiled model: qpos0, then the named values, then the ctrl that
+// holds that configuration with gripper and explicit overrides applied.
+void WriteKeyframe(Composer& c, const mjModel* m, const KeyframeSpec& spec,
+                   const std::vector<const NamedKeyframe*>& layers,
+                   const std::map<std::string, double>& gripper_ctrl) {
+  MjDataPtr d(mj_makeData(m));
+  mju_copy(d->qpos, m->qpos0, m->nq);
+  auto apply = [&](const std::map<std::string, std::vector<double>>& values, bool strict) {
+    for (const auto& [joint, q] : values) {
+      const int j = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
+      if (j < 0) {
+        if (strict) {
+          throw InputError(StrCat("keyframe '", spec.name, "' names joint '", joint,
+                                  "', which the composed model does not have"));
+        }
+        continue;
+      }
+      const int n = m->jnt_type[j] == mjJNT_FREE ? 7 : m->jnt_type[j] == mjJNT_BALL ? 4 : 1;
+      if (static_cast<int>(q.size()) != n) {
+        throw InputError(StrCat("keyframe '", spec.name, "': joint '", joint, "' takes ", n,
+                                " qpos values, got ", q.size()));
+      }
+      for (int i = 0; i < n; ++i) d->qpos[m->jnt_qposadr[j] + i] = q[i];
+    }
+  };
+  for (const NamedKeyframe* layer : layers) apply(layer->qpos, false);
+  apply(spec.joint_qpos, true);
+  mj_fwdPosition(m, d.get());
+  std::vector<double> ctrl(m->nu, 0.0);
+  HoldCtrl(m, d.get(), ctrl.data());
+  auto override_ctrl = [&](const std::map<std::string, double>& values, bool strict) {
+    for (const auto& [name, value] : values) {
+      const int a = mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
+      if (a < 0) {
+        if (strict) {
+          throw InputError(StrCat("keyframe '", spec.name, "' names actuator '", name,
+                                  "', which the composed model does not have"));
+        }
+        continue;
+      }
+      ctrl[a] = value;
+    }
+  };
+  override_ctrl(gripper_ctrl, false);
+  override_ctrl(spec.actuator_ctrl, true);
+  XMLElement* key = c.Add(c.keyframe(), "key");
+  key->SetAttribute("name", spec.name.c_str());
+  key->SetAttribute("qpos", FormatNumbers(d->qpos, m->nq).c_str());
+  if (m->nu > 0) key->SetAttribute("ctrl", FormatNumbers(ctrl.data(), m->nu).c_str());
+}
+
+}  // namespace
+
+std::vector<std::string> RobotArms(const std::string& robot_id_or_path) {
+  const CatalogEntry entry = ResolveRobot(robot_id_or_path);
+  return ArmsOf(ParsePart(entry.mjcf.string(), ReadTextFile(entry.mjcf)));
+}
+
+ComposedModel Compose(const CompositionRequest& request) {
+  // 1. Read and check the robot and end-effector files, alone.
+  const CatalogEntry robot_entry = ResolveRobot(request.robot);
+  const CatalogEntry gripper_entry = ResolveGripper(request.gripper);
+  const std::string robot_xml = ReadTextFile(robot_entry.mjcf);
+  const std::string gripper_xml = ReadTextFile(gripper_entry.mjcf);
+  Part robot = ParsePart(robot_entry.mjcf.string(), robot_xml);
+  Part gripper = ParsePart(gripper_entry.mjcf.string(), gripper_xml);
+  CheckCompiler(robot);
+  CheckCompiler(gripper);
+  const MjModelPtr robot_alone = LoadModelFromXml(robot_xml, robot_entry.mjcf.string());
+  const MjModelPtr gripper_alone = LoadModelFromXml(gripper_xml, gripper_entry.mjcf.string());
+  const NamedKeyframe robot_home = ReadKeyframe(robot_alone.get(), "home", robot.origin);
+  const NamedKeyframe gripper_open = ReadKeyframe(gripper_alone.get(), "open", gripper.origin);
+  const NamedKeyframe gripper_closed =
+      ReadKeyframe(gripper_alone.get(), "closed", gripper.origin);
+
+  ComposedModel out;
+  out.robot_id = robot_entry.id;
+  out.gripper_id = gripper_entry.id;
+  out.arms = ArmsOf(robot);
+  out.arm = ChooseArm(out.arms, request.arm, robot_entry.id);
+
+  std::vector<Part> parts;
+  for (const MjcfPart& p : request.parts) {
+    parts.push_back(ParsePart(p.origin, p.xml));
+    CheckCompiler(parts.back());
+  }
+
+  // 2. Mount the end effector on the planning arm's flange and rename that site "flange".
+  XMLElement* flange = FindByName(robot.root->FirstChildElement("worldbody"), "site",
+                                  out.arm + "_flange");
+  XMLElement* flange_body = flange->Parent()->ToElement();
+  XMLElement* mount = robot.doc->NewElement("body");
+  mount->SetAttribute("name", "gripper_mount");
+  if (const char* pos = flange->Attribute("pos")) mount->SetAttribute("pos", pos);
+  for (const char* attr : kOrientationAttributes) {
+    if (const char* v = flange->Attribute(attr)) mount->SetAttribute(attr, v);
+  }
+  XMLElement* gripper_body = GripperRootBody(gripper);
+  mount->InsertEndChild(gripper_body->DeepClone(robot.doc.get()));
+  flange_body->InsertEndChild(mount);
+  flange->SetAttribute("name", "flange");
+
+  // 3. Merge robot (under a base body placed in the world), end effector sections, parts.
+  auto build = [&](const std::vector<std::pair<std::string, std::string>>& excludes,
+                   bool with_parts) {
+    auto c = std::make_unique<Composer>(request.model_name.empty()
+                                            ? out.robot_id + "_" + out.gripper_id
+                                            : request.model_name);
+    if (request.add_floor) AddFloor(*c, FloorHeight(robot));
+    XMLElement* base = c->Add(c->section("worldbody"), "body");
+    base->SetAttribute("name", "robot_base");
+    const Vec3 p = request.X_WB.translation();
+    base->SetAttribute("pos", StrCat(p.x(), " ", p.y(), " ", p.z()).c_str());
+    double q[4];
+    QuatWxyz(request.X_WB, q);
+    base->SetAttribute("quat", FormatNumbers(q, 4).c_str());
+    c->Merge(robot, base);
+    // The gripper's root body is already mounted; merge everything but its worldbody.
+    {
+      Part rest = ParsePart(gripper.origin, gripper_xml);
+      rest.root->DeleteChild(rest.root->FirstChildElement("worldbody"));
+      c->Merge(rest);
+    }
+    if (with_parts) {
+      for (const Part& part : parts) c->Merge(part);
+    }
+    for (const auto& [b1, b2] : excludes) {
+      XMLElement* e = c->Add(c->section("contact"), "exclude");
+      e->SetAttribute("body1", b1.c_str());
+      e->SetAttribute("body2", b2.c_str());
+    }
+    return c;
+  };
+
+  // 4. Body pairs touching by construction, found on robot + end effector alone.
+  if (request.exclude_always_touching) {
+    auto probe = build({}, false);
+    probe->Finish();
+    const MjModelPtr m = LoadModelFromXml(PrintDocument(probe->doc()), "the composed model");
+    out.always_touching = FindAlwaysTouching(m.get(), 400, 0.95);
+  }
+
+  // 5. Metadata, then keyframes computed on the compiled model.
+  auto composer = build(out.always_touching, true);
+  std::vector<std::string> gripper_actuators;
+  std::vector<double> open_ctrl, closed_ctrl;
+  for (int a = 0; a < gripper_alone->nu; ++a) {
+    const std::string name = mj_id2name(gripper_alone.get(), mjOBJ_ACTUATOR, a);
+    gripper_actuators.push_back(name);
+    open_ctrl.push_back(gripper_open.ctrl.at(name));
+    closed_ctrl.push_back(gripper_closed.ctrl.at(name));
+  }
+  AddCustomText(*composer, "jist_robot", out.robot_id);
+  AddCustomText(*composer, "jist_gripper", out.gripper_id);
+  AddCustomText(*composer, "jist_arm", out.arm);
+  AddCustomText(*composer, "jist_gripper_actuators", JoinNames(gripper_actuators, " "));
+  AddCustomNumeric(*composer, "jist_gripper_open", open_ctrl);
+  AddCustomNumeric(*composer, "jist_gripper_closed", closed_ctrl);
+  {
+    // Compile once without keyframes to learn the qpos layout.
+    XMLDocument copy;
+    composer->doc().DeepCopy(&copy);
+    tinyxml2::XMLElement* root = copy.FirstChildElement("mujoco");
+    if (XMLElement* k = root->FirstChildElement("keyframe")) root->DeleteChild(k);
+    for (const char* name : kMergedSections) {
+      XMLElement* s = root->FirstChildElement(name);
+      if (s != nullptr && s->NoChildren()) root->DeleteChild(s);
+    }
+    const MjModelPtr m = LoadModelFromXml(PrintDocument(copy), "the composed model");
+    std::vector<KeyframeSpec> keys = {KeyframeSpec{"home", {}, {}}};
+    for (const KeyframeSpec& k : request.keyframes) {
+      if (k.name == "home") {
+        keys.front() = k;
+      } else {
+        keys.push_back(k);
+      }
+    }
+    for (const KeyframeSpec& k : keys) {
+      WriteKeyframe(*composer, m.get(), k, {&robot_home, &gripper_open}, gripper_open.ctrl);
+    }
+  }
+  composer->Finish();
+  out.xml = PrintDocument(composer->doc());
+  LoadModelFromXml(out.xml, StrCat("the composed model of ", out.robot_id, " + ",
+                                   out.gripper_id));  // fails loudly if anything is off
+  return out;
+}
+
+}  // namespace jist

@@ -1,0 +1,104 @@
+// The planning view of a composed MuJoCo model: the joints the planner moves, the flange and
+// tool-centre-point sites, the end effector's hull points, the gripper's commands.
+//
+// Immutable after construction and safe to share between threads (MuJoCo's model/data split):
+// everything that changes while planning or simulating lives in a Workspace (mjData + scratch).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/pose.h"
+#include "model/compose.h"
+#include "model/mujoco_load.h"
+
+namespace jist {
+
+/// How to open and close the end effector: ctrl values for its actuators.
+struct GripperCommands {
+  std::vector<int> actuators;      ///< actuator ids of the end effector
+  std::vector<double> open_ctrl;   ///< per actuator, the "open" keyframe's ctrl
+  std::vector<double> closed_ctrl; ///< per actuator, the "closed" keyframe's ctrl
+  int preshape_actuator = -1;      ///< ReFlex finger rotation, -1 when there is none
+  int suction_actuator = -1;       ///< adhesion actuator of a suction cup, -1 when none
+};
+
+class RobotModel {
+ public:
+  /// Reads the jist metadata (<custom> jist_*) and the naming conventions of a composed model.
+  /// Throws InputError naming what is missing when the model is not a jist composition.
+  static std::shared_ptr<const RobotModel> FromXml(const std::string& xml,
+                                                   const std::string& origin);
+  static std::shared_ptr<const RobotModel> FromFile(const std::string& path);
+  static std::shared_ptr<const RobotModel> FromComposition(const ComposedModel& composed);
+
+  const mjModel* mj() const { return model_.get(); }
+  const std::string& xml() const { return xml_; }
+  const std::string& robot_id() const { return robot_id_; }
+  const std::string& gripper_id() const { return gripper_id_; }
+  const std::string& arm() const { return arm_; }
+
+  /// Number of planning joints n (the arm's joints; the torso and the other arm stay put).
+  int num_joints() const { return static_cast<int>(joint_ids_.size()); }
+  const std::vector<int>& joint_ids() const { return joint_ids_; }
+  const std::vector<int>& qpos_adr() const { return qpos_adr_; }
+  const std::vector<int>& dof_adr() const { return dof_adr_; }
+  const std::vector<std::string>& joint_names() const { return joint_names_; }
+  const VecX& lower() const { return lower_; }                       ///< (n) rad or m
+  const VecX& upper() const { return upper_; }                       ///< (n)
+  const VecX& max_velocity() const { return max_velocity_; }         ///< (n) per second
+  const VecX& max_acceleration() const { return max_acceleration_; } ///< (n) per second^2
+
+  int flange_site() const { return flange_site_; }
+  int tcp_site() const { return tcp_site_; }
+  /// Hull points of the end effector in the TCP frame (3 x k), open fingers: DISP uses them.
+  const Eigen::Matrix3Xd& hull_points_tcp() const { return hull_points_tcp_; }
+
+  /// True for bodies that move when a planning joint moves (arm links after the first
+  /// planning joint, the end effector, and anything attached below them).
+  bool BodyMovesWithArm(int body) const { return moves_with_arm_[body]; }
+  /// True for the end effector's bodies (the subtree of "gripper_mount").
+  bool BodyIsGripper(int body) const { return is_gripper_[body]; }
+  int gripper_mount_body() const { return gripper_mount_body_; }
+
+  const GripperCommands& gripper() const { return gripper_; }
+
+  /// Full qpos (nq) of a keyframe; throws InputError listing the keyframes if absent.
+  VecX KeyframeQpos(const std::string& key) const;
+  /// Full ctrl (nu) of a keyframe.
+  VecX KeyframeCtrl(const std::string& key) const;
+  /// Planning-joint values (n) extracted from a full qpos.
+  VecX ArmConfiguration(const VecX& qpos) const;
+  /// Writes planning-joint values into a full qpos.
+  void SetArmConfiguration(const VecX& q, double* qpos) const;
+  /// True when q is finite and inside the joint limits (with a tolerance).
+  bool WithinLimits(const VecX& q, double tolerance = 1e-9) const;
+
+ private:
+  RobotModel() = default;
+  void Initialize();
+
+  MjModelPtr model_;
+  std::string xml_;
+  std::string robot_id_, gripper_id_, arm_;
+  std::vector<int> joint_ids_, qpos_adr_, dof_adr_;
+  std::vector<std::string> joint_names_;
+  VecX lower_, upper_, max_velocity_, max_acceleration_;
+  int flange_site_ = -1, tcp_site_ = -1, gripper_mount_body_ = -1;
+  Eigen::Matrix3Xd hull_points_tcp_;
+  std::vector<bool> moves_with_arm_, is_gripper_;
+  GripperCommands gripper_;
+};
+
+using RobotModelPtr = std::shared_ptr<const RobotModel>;
+
+/// Per-thread mutable state for one RobotModel: MuJoCo data and scratch buffers.
+struct Workspace {
+  explicit Workspace(const RobotModel& model);
+  MjDataPtr data;
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp;  ///< (3 x nv) scratch
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacr;  ///< (3 x nv) scratch
+};
+
+}  // namespace jist

@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per file: ctest runs them in parallel and a failure names its topic.
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cc)
+add_library(jist_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cc)
+target_link_libraries(jist_test_support PUBLIC jist_all GTest::gtest)
+target_include_directories(jist_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+foreach(source ${test_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE jist_test_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE JIST_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endforeach()

@@ -1,0 +1,43 @@
+#include "support/test_support.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <mutex>
+
+#include <unistd.h>
+
+#include "model/compose.h"
+
+namespace jist::testing {
+
+RobotModelPtr ComposeRobot(const std::string& robot, const std::string& gripper,
+                           const std::string& arm) {
+  // Composition samples self-collisions, so cache per process.
+  static std::mutex mutex;
+  static std::map<std::string, RobotModelPtr> cache;
+  const std::string key = robot + "/" + gripper + "/" + arm;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  CompositionRequest request;
+  request.robot = robot;
+  request.gripper = gripper;
+  request.arm = arm;
+  RobotModelPtr model = RobotModel::FromComposition(Compose(request));
+  cache[key] = model;
+  return model;
+}
+
+std::string TempDir() {
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                              ("jist_test_" + std::to_string(::getpid()) + "_" +
+                               (info ? std::string(info->test_suite_name()) + "_" + info->name()
+                                     : std::string("global")));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+}  // namespace jist::testing
