@@ -129,6 +129,6 @@
 
   <keyframe>
     <!-- Untucked: shoulder forward, elbow bent, flange pointing forward and down. -->
-    <key name="home" qpos="0 0.6 0 -1.4 0 1.0 0"/>
+    <key name="home" qpos="0 0 0 -1.6 0 0.6 0"/>
   </keyframe>
 </mujoco>
