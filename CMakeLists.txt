@@ -14,6 +14,10 @@ option(JIST_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(JIST_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports -Wrestrict false positives inside std::string (GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(JIST_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

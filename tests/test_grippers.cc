@@ -125,7 +125,7 @@ TEST_F(Grippers, ReflexFingersCurlToTheirLimitsAndOpen) {
   SetGripper(rig, false);
   MoveFlangeTo(rig, 0.6, 2.0);
   for (const char* finger : {"reflex_flex_1", "reflex_flex_2", "reflex_flex_3"}) {
-    EXPECT_NEAR(JointValue(rig, finger), -0.3, 0.03) << finger;
+    EXPECT_NEAR(JointValue(rig, finger), 0.0, 0.03) << finger;
   }
   EXPECT_TRUE(DataWarnings(rig.data.get()).empty());
 }

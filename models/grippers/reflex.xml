@@ -8,12 +8,13 @@
   17.5 mm (distal) thick.
 
   This project's conventions (the published description has no joint limits and an unclear
-  zero): a finger at flexion 0 points straight up, along the approach direction (+z); positive
-  flexion curls it toward the palm centre; -0.3 splays it open. Preshape 0 puts fingers 1 and 2
+  zero): a finger at flexion 0 points straight up, along the approach direction (+z), which is
+  "open" (a 68 mm gap between fingers and thumb); positive flexion curls it toward the palm
+  centre; down to -0.35 splays it wider. Preshape 0 puts fingers 1 and 2
   side by side opposite the thumb (power grasp); preshape pi/2 turns them to face each other
   (pinch). Flexion is driven through a tendon over the proximal and distal joints, with a stiffer
   spring on the distal one, so a finger closes at the base first and its tip wraps after the
-  proximal link touches: the real hand's underactuation. Masses, springs and motor strength are
+  proximal link touches: the real hand's underactuation. The flexure is drawn as a dark block. Masses, springs and motor strength are
   estimates (none are published). The palm-to-flange adapter is not published and not modelled.
   Tool centre point: between the fingers and the thumb, 150 mm above the mounting face.
 -->
@@ -55,15 +56,15 @@
       <geom class="reflex_visual" type="box" pos="0.014 0 0.0315" size="0.069 0.053 0.0315" material="reflex_palm"/>
       <geom class="reflex_visual" type="box" pos="0.0115 0 0.0715" size="0.0235 0.04 0.0085" material="reflex_pad"/>
       <site name="tcp" pos="0.015 0 0.15" size="0.005" rgba="1 0 0 1" group="4"/>
-      <!-- Convex hull of the open hand (fingers splayed at -0.3) for the DISP metric. -->
-      <site name="hull_0" pos="0.1 0.053 0" size="0.002" group="5"/>
-      <site name="hull_1" pos="-0.07 0.053 0" size="0.002" group="5"/>
-      <site name="hull_2" pos="0.1 -0.053 0" size="0.002" group="5"/>
-      <site name="hull_3" pos="-0.07 -0.053 0" size="0.002" group="5"/>
-      <site name="hull_4" pos="0.1 0.053 0.2" size="0.002" group="5"/>
-      <site name="hull_5" pos="-0.07 0.053 0.2" size="0.002" group="5"/>
-      <site name="hull_6" pos="0.1 -0.053 0.2" size="0.002" group="5"/>
-      <site name="hull_7" pos="-0.07 -0.053 0.2" size="0.002" group="5"/>
+      <!-- Convex hull of the open hand (fingers straight up) for the DISP metric. -->
+      <site name="hull_0" pos="0.084 0.053 0" size="0.002" group="5"/>
+      <site name="hull_1" pos="-0.056 0.053 0" size="0.002" group="5"/>
+      <site name="hull_2" pos="0.084 -0.053 0" size="0.002" group="5"/>
+      <site name="hull_3" pos="-0.056 -0.053 0" size="0.002" group="5"/>
+      <site name="hull_4" pos="0.084 0.053 0.205" size="0.002" group="5"/>
+      <site name="hull_5" pos="-0.056 0.053 0.205" size="0.002" group="5"/>
+      <site name="hull_6" pos="0.084 -0.053 0.205" size="0.002" group="5"/>
+      <site name="hull_7" pos="-0.056 -0.053 0.205" size="0.002" group="5"/>
 
       <!-- Finger 1: swivel turns about +z, mirrored by finger 2 about -z. -->
       <body name="reflex_swivel_1" pos="0.0504 0.026 0.063">
@@ -76,6 +77,7 @@
           <geom name="reflex_proximal_1" class="reflex_collision" type="box" pos="0 0 0.036" size="0.011 0.007 0.024"/>
           <geom class="reflex_visual" type="box" pos="0 0 0.036" size="0.011 0.007 0.024" material="reflex_finger"/>
           <geom class="reflex_visual" type="box" pos="-0.0115 0 0.038" size="0.001 0.0065 0.02" material="reflex_pad"/>
+          <geom class="reflex_visual" type="box" pos="-0.0025 0 0.064" size="0.005 0.006 0.0045" material="reflex_palm"/>
           <body name="reflex_distal_1" pos="-0.0025 0 0.068">
             <joint name="reflex_distal_1" class="reflex_distal"/>
             <inertial pos="0 0 0.025" mass="0.015" diaginertia="4e-6 4e-6 1e-6"/>
@@ -96,6 +98,7 @@
           <geom name="reflex_proximal_2" class="reflex_collision" type="box" pos="0 0 0.036" size="0.011 0.007 0.024"/>
           <geom class="reflex_visual" type="box" pos="0 0 0.036" size="0.011 0.007 0.024" material="reflex_finger"/>
           <geom class="reflex_visual" type="box" pos="-0.0115 0 0.038" size="0.001 0.0065 0.02" material="reflex_pad"/>
+          <geom class="reflex_visual" type="box" pos="-0.0025 0 0.064" size="0.005 0.006 0.0045" material="reflex_palm"/>
           <body name="reflex_distal_2" pos="-0.0025 0 0.068">
             <joint name="reflex_distal_2" class="reflex_distal"/>
             <inertial pos="0 0 0.025" mass="0.015" diaginertia="4e-6 4e-6 1e-6"/>
@@ -113,6 +116,7 @@
         <geom name="reflex_proximal_3" class="reflex_collision" type="box" pos="0 0 0.036" size="0.011 0.007 0.024"/>
         <geom class="reflex_visual" type="box" pos="0 0 0.036" size="0.011 0.007 0.024" material="reflex_finger"/>
         <geom class="reflex_visual" type="box" pos="-0.0115 0 0.038" size="0.001 0.0065 0.02" material="reflex_pad"/>
+        <geom class="reflex_visual" type="box" pos="-0.0025 0 0.064" size="0.005 0.006 0.0045" material="reflex_palm"/>
         <body name="reflex_distal_3" pos="-0.0025 0 0.068">
           <joint name="reflex_distal_3" class="reflex_distal"/>
           <inertial pos="0 0 0.025" mass="0.015" diaginertia="4e-6 4e-6 1e-6"/>
@@ -145,7 +149,7 @@
 
   <keyframe>
     <!-- qpos: preshape_1, flex_1, distal_1, preshape_2, flex_2, distal_2, flex_3, distal_3 -->
-    <key name="open" qpos="0 -0.3 0 0 -0.3 0 -0.3 0" ctrl="-0.3 -0.3 -0.3 0"/>
+    <key name="open" qpos="0 0 0 0 0 0 0 0" ctrl="0 0 0 0"/>
     <key name="closed" qpos="0 1.0 1.3 0 1.0 1.3 1.0 1.3" ctrl="2.3 2.3 2.3 0"/>
   </keyframe>
 </mujoco>

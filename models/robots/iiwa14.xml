@@ -118,13 +118,13 @@
     <position name="iiwa_joint_5_pos" joint="iiwa_joint_5" kp="1500" ctrlrange="-2.96706 2.96706" forcerange="-110 110"/>
     <position name="iiwa_joint_6_pos" joint="iiwa_joint_6" kp="1000" ctrlrange="-2.0944 2.0944" forcerange="-40 40"/>
     <position name="iiwa_joint_7_pos" joint="iiwa_joint_7" kp="500" ctrlrange="-3.05433 3.05433" forcerange="-40 40"/>
-    <velocity name="iiwa_joint_1_vel" joint="iiwa_joint_1" kv="300" ctrlrange="-1.48353 1.48353"/>
-    <velocity name="iiwa_joint_2_vel" joint="iiwa_joint_2" kv="300" ctrlrange="-1.48353 1.48353"/>
-    <velocity name="iiwa_joint_3_vel" joint="iiwa_joint_3" kv="100" ctrlrange="-1.74533 1.74533"/>
-    <velocity name="iiwa_joint_4_vel" joint="iiwa_joint_4" kv="100" ctrlrange="-1.309 1.309"/>
-    <velocity name="iiwa_joint_5_vel" joint="iiwa_joint_5" kv="40" ctrlrange="-2.26893 2.26893"/>
-    <velocity name="iiwa_joint_6_vel" joint="iiwa_joint_6" kv="25" ctrlrange="-2.35619 2.35619"/>
-    <velocity name="iiwa_joint_7_vel" joint="iiwa_joint_7" kv="15" ctrlrange="-2.35619 2.35619"/>
+    <velocity name="iiwa_joint_1_vel" joint="iiwa_joint_1" kv="300" ctrlrange="-1.48353 1.48353" forcerange="-320 320"/>
+    <velocity name="iiwa_joint_2_vel" joint="iiwa_joint_2" kv="300" ctrlrange="-1.48353 1.48353" forcerange="-320 320"/>
+    <velocity name="iiwa_joint_3_vel" joint="iiwa_joint_3" kv="100" ctrlrange="-1.74533 1.74533" forcerange="-176 176"/>
+    <velocity name="iiwa_joint_4_vel" joint="iiwa_joint_4" kv="100" ctrlrange="-1.309 1.309" forcerange="-176 176"/>
+    <velocity name="iiwa_joint_5_vel" joint="iiwa_joint_5" kv="40" ctrlrange="-2.26893 2.26893" forcerange="-110 110"/>
+    <velocity name="iiwa_joint_6_vel" joint="iiwa_joint_6" kv="25" ctrlrange="-2.35619 2.35619" forcerange="-40 40"/>
+    <velocity name="iiwa_joint_7_vel" joint="iiwa_joint_7" kv="15" ctrlrange="-2.35619 2.35619" forcerange="-40 40"/>
   </actuator>
 
   <keyframe>

@@ -68,9 +68,25 @@ SteerResult SteerToPose(const RobotModel& model, Workspace& ws, const Transform&
     // Clamp the task-space error (selectively damped steps stay in the linear regime).
     Eigen::Matrix<double, 6, 1> de = e;
     if (error > s.max_task_step) de *= s.max_task_step / error;
-    Eigen::Matrix<double, 6, 6> JJt = J * J.transpose();
-    JJt.diagonal().array() += s.damping * s.damping;
-    dq.noalias() = J.transpose() * JJt.ldlt().solve(de);
+    // Damped least squares; a joint at its limit that the step would push further is taken
+    // out (its column zeroed) and the step solved again, so the other joints make up for it
+    // instead of the arm stalling against the limit (the clamping loop of Baerlocher and
+    // Boulic).
+    for (int pass = 0; pass <= n; ++pass) {
+      Eigen::Matrix<double, 6, 6> JJt = J * J.transpose();
+      JJt.diagonal().array() += s.damping * s.damping;
+      dq.noalias() = J.transpose() * JJt.ldlt().solve(de);
+      bool locked = false;
+      for (int i = 0; i < n; ++i) {
+        const bool at_lower = q[i] <= model.lower()[i] + 1e-9 && dq[i] < 0;
+        const bool at_upper = q[i] >= model.upper()[i] - 1e-9 && dq[i] > 0;
+        if ((at_lower || at_upper) && J.col(i).squaredNorm() > 0) {
+          J.col(i).setZero();
+          locked = true;
+        }
+      }
+      if (!locked) break;
+    }
     const double largest = dq.cwiseAbs().maxCoeff();
     if (largest > s.max_joint_step) dq *= s.max_joint_step / largest;
     for (int i = 0; i < n; ++i) {

@@ -579,9 +579,11 @@ ComposedModel Compose(const CompositionRequest& request) {
   AddCustomText(*composer, "jist_robot", out.robot_id);
   AddCustomText(*composer, "jist_gripper", out.gripper_id);
   AddCustomText(*composer, "jist_arm", out.arm);
-  AddCustomText(*composer, "jist_gripper_actuators", JoinNames(gripper_actuators, " "));
-  AddCustomNumeric(*composer, "jist_gripper_open", open_ctrl);
-  AddCustomNumeric(*composer, "jist_gripper_closed", closed_ctrl);
+  if (!gripper_actuators.empty()) {  // MuJoCo rejects empty custom fields
+    AddCustomText(*composer, "jist_gripper_actuators", JoinNames(gripper_actuators, " "));
+    AddCustomNumeric(*composer, "jist_gripper_open", open_ctrl);
+    AddCustomNumeric(*composer, "jist_gripper_closed", closed_ctrl);
+  }
   {
     // Compile once without keyframes to learn the qpos layout.
     XMLDocument copy;

@@ -56,10 +56,15 @@ std::shared_ptr<const RobotModel> RobotModel::FromXml(const std::string& xml,
   robot->arm_ = CustomText(m, "jist_arm", origin);
 
   // Gripper commands from the metadata.
+  // An end effector without actuators (a probe, a fixed tool) has no command fields.
+  const bool has_commands = mj_name2id(m, mjOBJ_TEXT, "jist_gripper_actuators") >= 0;
   const std::vector<std::string> actuators =
-      SplitWords(CustomText(m, "jist_gripper_actuators", origin));
-  robot->gripper_.open_ctrl = CustomNumeric(m, "jist_gripper_open", origin);
-  robot->gripper_.closed_ctrl = CustomNumeric(m, "jist_gripper_closed", origin);
+      has_commands ? SplitWords(CustomText(m, "jist_gripper_actuators", origin))
+                   : std::vector<std::string>{};
+  if (has_commands) {
+    robot->gripper_.open_ctrl = CustomNumeric(m, "jist_gripper_open", origin);
+    robot->gripper_.closed_ctrl = CustomNumeric(m, "jist_gripper_closed", origin);
+  }
   if (robot->gripper_.open_ctrl.size() != actuators.size() ||
       robot->gripper_.closed_ctrl.size() != actuators.size()) {
     throw InputError(StrCat(origin, ": jist_gripper_open/closed must have one value per actuator "
@@ -109,11 +114,17 @@ void RobotModel::Initialize() {
       for (int b : PathToWorld(m, m->site_bodyid[s])) shared[b] = true;
     }
   }
+  // A joint that an equality makes follow another (a URDF mimic joint) is not planned.
+  std::vector<bool> follows(m->njnt, false);
+  for (int e = 0; e < m->neq; ++e) {
+    if (m->eq_type[e] == mjEQ_JOINT && m->eq_obj2id[e] >= 0) follows[m->eq_obj1id[e]] = true;
+  }
   for (auto it = flange_path.rbegin(); it != flange_path.rend(); ++it) {
     const int b = *it;
     if (shared[b]) continue;
     for (int j = m->body_jntadr[b]; j >= 0 && j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
       if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) continue;
+      if (follows[j]) continue;
       joint_ids_.push_back(j);
     }
   }

@@ -15,8 +15,13 @@ int main(int argc, char** argv) {
       "jist"};
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print help for every subcommand");
+  jist::cli::RegisterDemo(app);
   jist::cli::RegisterModels(app);
   jist::cli::RegisterModel(app);
+  jist::cli::RegisterRender(app);
+  jist::cli::RegisterUrdf2Mjcf(app);
+  jist::cli::RegisterScene(app);
+  jist::cli::RegisterGrasps(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

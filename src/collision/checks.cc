@@ -1,0 +1,208 @@
+#include "collision/checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/check.h"
+#include "kinematics/forward.h"
+
+namespace jist {
+namespace {
+
+bool SpheresOverlap(const Vec3& a, double ra, const Vec3& b, double rb) {
+  const double r = ra + rb;
+  return !std::isfinite(r) || (a - b).squaredNorm() < r * r;
+}
+
+// A moving geom's bounding sphere against a static geom's world box (tighter than two
+// spheres for long boards and walls).
+bool SphereTouchesBox(const Vec3& c, double r, const Vec3& lower, const Vec3& upper) {
+  const Vec3 nearest = c.cwiseMax(lower).cwiseMin(upper);
+  return (c - nearest).squaredNorm() < r * r;
+}
+
+bool Collide(CollisionWorkspace& ws, const CollisionModel::Geom& a, const fcl::Transform3d& X_a,
+             const CollisionModel::Geom& b, const fcl::Transform3d& X_b) {
+  ws.result.clear();
+  ++ws.counters.narrowphase;
+  return fcl::collide(a.shape.get(), X_a, b.shape.get(), X_b, ws.request, ws.result) > 0;
+}
+
+// Moves the arm to q and poses the moving and attached geoms in the world.
+void PoseArm(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q) {
+  const RobotModel& robot = model.robot();
+  UpdateKinematics(robot, ws.kin, q);
+  const mjData* d = ws.kin.data.get();
+  const auto& moving = model.moving();
+  for (size_t i = 0; i < moving.size(); ++i) {
+    const int g = moving[i].mj_geom;
+    ws.moving_pose[i] = FclTransform(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g);
+    ws.moving_centre[i] = ws.moving_pose[i].translation();
+  }
+  if (!model.attached().empty()) {
+    const int t = robot.tcp_site();
+    const fcl::Transform3d X_WT = FclTransform(d->site_xpos + 3 * t, d->site_xmat + 9 * t);
+    for (size_t a = 0; a < model.attached().size(); ++a) {
+      ws.attached_pose[a] = X_WT * model.X_TA()[a];
+      ws.attached_centre[a] = ws.attached_pose[a].translation();
+    }
+  }
+}
+
+// Tests every pair at the current poses; stops at the first collision unless `all` collects
+// them.
+bool AnyCollision(const CollisionModel& model, CollisionWorkspace& ws,
+                  std::vector<std::pair<int, int>>* all) {
+  const auto& moving = model.moving();
+  const auto& statics = model.statics();
+  bool hit = false;
+  for (const auto& [i, j] : model.moving_static_pairs()) {
+    if (!SphereTouchesBox(ws.moving_centre[i], moving[i].rbound, model.static_box_lower()[j],
+                          model.static_box_upper()[j])) {
+      continue;
+    }
+    if (Collide(ws, moving[i], ws.moving_pose[i], statics[j], model.static_poses()[j])) {
+      if (all == nullptr) return true;
+      all->emplace_back(moving[i].mj_geom, statics[j].mj_geom);
+      hit = true;
+    }
+  }
+  for (const auto& [i, j] : model.self_pairs()) {
+    if (!SpheresOverlap(ws.moving_centre[i], moving[i].rbound, ws.moving_centre[j],
+                        moving[j].rbound)) {
+      continue;
+    }
+    if (Collide(ws, moving[i], ws.moving_pose[i], moving[j], ws.moving_pose[j])) {
+      if (all == nullptr) return true;
+      all->emplace_back(moving[i].mj_geom, moving[j].mj_geom);
+      hit = true;
+    }
+  }
+  const auto& attached = model.attached();
+  for (const auto& [a, j] : model.attached_static_pairs()) {
+    if (!SphereTouchesBox(ws.attached_centre[a], attached[a].rbound, model.static_box_lower()[j],
+                          model.static_box_upper()[j])) {
+      continue;
+    }
+    if (Collide(ws, attached[a], ws.attached_pose[a], statics[j], model.static_poses()[j])) {
+      if (all == nullptr) return true;
+      all->emplace_back(attached[a].mj_geom, statics[j].mj_geom);
+      hit = true;
+    }
+  }
+  for (const auto& [a, i] : model.attached_moving_pairs()) {
+    if (!SpheresOverlap(ws.attached_centre[a], attached[a].rbound, ws.moving_centre[i],
+                        moving[i].rbound)) {
+      continue;
+    }
+    if (Collide(ws, attached[a], ws.attached_pose[a], moving[i], ws.moving_pose[i])) {
+      if (all == nullptr) return true;
+      all->emplace_back(attached[a].mj_geom, moving[i].mj_geom);
+      hit = true;
+    }
+  }
+  return hit;
+}
+
+}  // namespace
+
+bool ConfigurationFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q) {
+  ++ws.counters.configurations;
+  PoseArm(model, ws, q);
+  return !AnyCollision(model, ws, nullptr);
+}
+
+bool MotionFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX& a, const VecX& b,
+                double resolution, bool check_start) {
+  JIST_DEMAND(resolution > 0, "motion resolution must be positive");
+  ++ws.counters.motions;
+  if (check_start && !ConfigurationFree(model, ws, a)) return false;
+  if (!ConfigurationFree(model, ws, b)) return false;
+  const double largest = (b - a).cwiseAbs().maxCoeff();
+  const int steps = std::max(1, static_cast<int>(std::ceil(largest / resolution)));
+  int stride = 1;
+  while (stride < steps) stride *= 2;
+  VecX& q = ws.q_scratch;
+  for (; stride >= 1; stride /= 2) {
+    for (int i = stride; i < steps; i += 2 * stride) {
+      q = a + (b - a) * (static_cast<double>(i) / steps);
+      if (!ConfigurationFree(model, ws, q)) return false;
+    }
+  }
+  return true;
+}
+
+bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const Transform& X_WT) {
+  ++ws.counters.gripper_poses;
+  fcl::Transform3d X = fcl::Transform3d::Identity();
+  X.linear() = X_WT.linear();
+  X.translation() = X_WT.translation();
+  const auto& moving = model.moving();
+  const auto& statics = model.statics();
+  const auto& gripper = model.gripper_geoms();
+  // Pose the end effector's geoms (reusing the moving-geom slots: this query owns them now).
+  for (size_t k = 0; k < gripper.size(); ++k) {
+    ws.moving_pose[gripper[k]] = X * model.X_TG()[k];
+    ws.moving_centre[gripper[k]] = ws.moving_pose[gripper[k]].translation();
+  }
+  for (const auto& [k, j] : model.gripper_static_pairs()) {
+    const int i = gripper[k];
+    if (!SphereTouchesBox(ws.moving_centre[i], moving[i].rbound, model.static_box_lower()[j],
+                          model.static_box_upper()[j])) {
+      continue;
+    }
+    if (Collide(ws, moving[i], ws.moving_pose[i], statics[j], model.static_poses()[j])) return false;
+  }
+  const auto& attached = model.attached();
+  for (size_t a = 0; a < attached.size(); ++a) {
+    ws.attached_pose[a] = X * model.X_TA()[a];
+    ws.attached_centre[a] = ws.attached_pose[a].translation();
+  }
+  for (const auto& [a, j] : model.attached_static_pairs()) {
+    if (!SphereTouchesBox(ws.attached_centre[a], attached[a].rbound, model.static_box_lower()[j],
+                          model.static_box_upper()[j])) {
+      continue;
+    }
+    if (Collide(ws, attached[a], ws.attached_pose[a], statics[j], model.static_poses()[j])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+double Clearance(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q) {
+  PoseArm(model, ws, q);
+  if (AnyCollision(model, ws, nullptr)) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  auto measure = [&](const CollisionModel::Geom& a, const fcl::Transform3d& X_a, const Vec3& c_a,
+                     const CollisionModel::Geom& b, const fcl::Transform3d& X_b, const Vec3& c_b) {
+    // Bounding spheres bound the distance from below: skip pairs that cannot beat the best.
+    const double lower = (c_a - c_b).norm() - a.rbound - b.rbound;
+    if (std::isfinite(lower) && lower >= best) return;
+    ws.distance_result.clear();
+    ++ws.counters.narrowphase;
+    const double d = fcl::distance(a.shape.get(), X_a, b.shape.get(), X_b, ws.distance_request,
+                                   ws.distance_result);
+    best = std::min(best, std::max(0.0, d));
+  };
+  for (const auto& [i, j] : model.moving_static_pairs()) {
+    measure(model.moving()[i], ws.moving_pose[i], ws.moving_centre[i], model.statics()[j],
+            model.static_poses()[j], model.static_centres()[j]);
+  }
+  for (const auto& [a, j] : model.attached_static_pairs()) {
+    measure(model.attached()[a], ws.attached_pose[a], ws.attached_centre[a], model.statics()[j],
+            model.static_poses()[j], model.static_centres()[j]);
+  }
+  return best;
+}
+
+std::vector<std::pair<int, int>> CollidingGeomPairs(const CollisionModel& model,
+                                                    CollisionWorkspace& ws, const VecX& q) {
+  PoseArm(model, ws, q);
+  std::vector<std::pair<int, int>> out;
+  AnyCollision(model, ws, &out);
+  return out;
+}
+
+}  // namespace jist

@@ -1,0 +1,35 @@
+// Collision queries for planning: configurations, motions, the free-flying end effector, and
+// clearance. Free functions over (CollisionModel, CollisionWorkspace, input), like MuJoCo's
+// mj_* functions; each leaves the kinematics of the last configuration it checked in ws.kin.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "collision/collision_model.h"
+
+namespace jist {
+
+/// True when the arm at q (n planning-joint values) touches nothing: not the world, not the
+/// objects, not the rest of the robot, not itself; with the attached body, if any.
+bool ConfigurationFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q);
+
+/// True when the straight joint-space motion from a to b is free: b and every intermediate
+/// configuration, spaced at most `resolution` apart in the largest joint change, are checked
+/// (in bisection order, so a collision is found early); a is checked too when `check_start`.
+bool MotionFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX& a, const VecX& b,
+                double resolution, bool check_start = false);
+
+/// True when the end effector alone, open, with the attached body, at TCP pose X_WT touches
+/// nothing in the world: the free-flying check of the end-effector roadmap search.
+bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const Transform& X_WT);
+
+/// Distance from the arm, the end effector and the attached body at q to the nearest static
+/// obstacle (the world, the objects, the rest of the robot); 0 when in collision.
+double Clearance(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q);
+
+/// Every colliding MuJoCo geom pair at q (for diagnostics and tests), in no particular order.
+std::vector<std::pair<int, int>> CollidingGeomPairs(const CollisionModel& model,
+                                                    CollisionWorkspace& ws, const VecX& q);
+
+}  // namespace jist

@@ -1,0 +1,196 @@
+#include "collision/collision_model.h"
+
+#include <cmath>
+#include <limits>
+
+#include "common/check.h"
+
+namespace jist {
+namespace {
+
+bool IsCollisionGeom(const mjModel* m, int g) {
+  return m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0;
+}
+
+double BoundingRadius(const mjModel* m, int g) {
+  if (m->geom_type[g] == mjGEOM_PLANE) return std::numeric_limits<double>::infinity();
+  return m->geom_rbound[g];
+}
+
+fcl::Transform3d ToFcl(const Transform& X) {
+  fcl::Transform3d out = fcl::Transform3d::Identity();
+  out.linear() = X.linear();
+  out.translation() = X.translation();
+  return out;
+}
+
+Transform GeomPose(const mjData* d, int g) {
+  return TransformFromPosMat(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g);
+}
+
+// Half extents of the world-aligned box around a geom turned by R (exact for primitives).
+Vec3 WorldHalfExtents(const mjModel* m, int g, const Mat3& R) {
+  const double* s = m->geom_size + 3 * g;
+  switch (m->geom_type[g]) {
+    case mjGEOM_BOX:
+      return R.cwiseAbs() * Vec3(s[0], s[1], s[2]);
+    case mjGEOM_SPHERE:
+      return Vec3::Constant(s[0]);
+    case mjGEOM_CAPSULE:
+      return R.col(2).cwiseAbs() * s[1] + Vec3::Constant(s[0]);
+    case mjGEOM_CYLINDER: {
+      const Vec3 a = R.col(2);
+      return a.cwiseAbs() * s[1] + s[0] * (Vec3::Ones() - a.cwiseProduct(a)).cwiseMax(0).cwiseSqrt();
+    }
+    case mjGEOM_ELLIPSOID:
+      return (R * Vec3(s[0], s[1], s[2]).asDiagonal()).rowwise().norm();
+    default:
+      return Vec3::Constant(m->geom_rbound[g]);
+  }
+}
+
+bool Excluded(const mjModel* m, int b1, int b2) {
+  const int s1 = ((b1 + 1) << 16) + b2 + 1;
+  const int s2 = ((b2 + 1) << 16) + b1 + 1;
+  for (int i = 0; i < m->nexclude; ++i) {
+    if (m->exclude_signature[i] == s1 || m->exclude_signature[i] == s2) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool CollisionModel::MujocoFilters(const mjModel* m, int g1, int g2) {
+  // contype / conaffinity compatibility.
+  if (!(m->geom_contype[g1] & m->geom_conaffinity[g2]) &&
+      !(m->geom_contype[g2] & m->geom_conaffinity[g1])) {
+    return true;
+  }
+  const int b1 = m->geom_bodyid[g1];
+  const int b2 = m->geom_bodyid[g2];
+  // Bodies welded together (no joint between them) never collide.
+  const int w1 = m->body_weldid[b1];
+  const int w2 = m->body_weldid[b2];
+  if (w1 == w2) return true;
+  // Parent and child, unless the parent is the world.
+  const bool filter_parent = !(m->opt.disableflags & mjDSBL_FILTERPARENT);
+  if (filter_parent && w1 != 0 && w2 != 0) {
+    const int p1 = m->body_weldid[m->body_parentid[w1]];
+    const int p2 = m->body_weldid[m->body_parentid[w2]];
+    if (w1 == p2 || w2 == p1) return true;
+  }
+  return Excluded(m, b1, b2);
+}
+
+CollisionModel::CollisionModel(RobotModelPtr robot, const CollisionSetup& setup)
+    : robot_(std::move(robot)), setup_(setup) {
+  const mjModel* m = robot_->mj();
+  if (setup_.reference_qpos.size() == 0) setup_.reference_qpos = robot_->KeyframeQpos("home");
+  if (setup_.reference_qpos.size() != m->nq) {
+    throw InputError(StrCat("collision setup: reference_qpos has ", setup_.reference_qpos.size(),
+                            " values, the model has nq = ", m->nq));
+  }
+  if (!setup_.reference_qpos.allFinite()) {
+    throw InputError("collision setup: reference_qpos has a non-finite value");
+  }
+  const int attached = setup_.attached_body;
+  if (attached >= m->nbody || attached == 0 ||
+      (attached > 0 && robot_->BodyMovesWithArm(attached))) {
+    throw InputError(StrCat("collision setup: attached_body ", attached,
+                            " must be a free object (not the world or the robot)"));
+  }
+
+  // Pose everything at the reference state.
+  MjDataPtr d(mj_makeData(m));
+  mju_copy(d->qpos, setup_.reference_qpos.data(), m->nq);
+  mj_kinematics(m, d.get());
+  const Transform X_WT = TransformFromPosMat(d->site_xpos + 3 * robot_->tcp_site(),
+                                             d->site_xmat + 9 * robot_->tcp_site());
+  const Transform X_TW = X_WT.inverse();
+
+  // Sort the collision geoms: moving with the arm, attached, or static.
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (!IsCollisionGeom(m, g)) continue;
+    const int body = m->geom_bodyid[g];
+    Geom geom{g, MakeFclShape(m, g), BoundingRadius(m, g)};
+    if (robot_->BodyMovesWithArm(body)) {
+      if (robot_->BodyIsGripper(body)) {
+        gripper_geoms_.push_back(static_cast<int>(moving_.size()));
+        X_TG_.push_back(ToFcl(X_TW * GeomPose(d.get(), g)));
+      }
+      moving_.push_back(geom);
+    } else if (attached > 0 && body == attached) {
+      const Transform X_WA_geom = GeomPose(d.get(), g);
+      const Transform X_WB = TransformFromPosMat(d->xpos + 3 * body, d->xmat + 9 * body);
+      X_TA_.push_back(ToFcl(setup_.X_TO * X_WB.inverse() * X_WA_geom));
+      attached_.push_back(geom);
+    } else {
+      statics_.push_back(geom);
+      const Transform X = GeomPose(d.get(), g);
+      static_poses_.push_back(ToFcl(X));
+      static_centres_.push_back(X.translation());
+      if (m->geom_type[g] == mjGEOM_PLANE) {
+        // A half-space below the plane; its box is unbounded (rbound is infinite anyway).
+        static_lower_.push_back(Vec3::Constant(-std::numeric_limits<double>::infinity()));
+        static_upper_.push_back(Vec3::Constant(std::numeric_limits<double>::infinity()));
+      } else {
+        const Vec3 half = WorldHalfExtents(m, g, X.linear());
+        static_lower_.push_back(X.translation() - half);
+        static_upper_.push_back(X.translation() + half);
+      }
+    }
+  }
+
+  // Pairs, filtered as MuJoCo would.
+  for (int i = 0; i < static_cast<int>(moving_.size()); ++i) {
+    for (int j = 0; j < static_cast<int>(statics_.size()); ++j) {
+      if (!MujocoFilters(m, moving_[i].mj_geom, statics_[j].mj_geom)) moving_static_.push_back({i, j});
+    }
+    for (int j = i + 1; j < static_cast<int>(moving_.size()); ++j) {
+      if (!MujocoFilters(m, moving_[i].mj_geom, moving_[j].mj_geom)) self_.push_back({i, j});
+    }
+  }
+  // The free-flying end effector meets every static geom it could touch (contype/conaffinity
+  // only: flying alone, it has no parent).
+  auto compatible = [m](int g1, int g2) {
+    return (m->geom_contype[g1] & m->geom_conaffinity[g2]) ||
+           (m->geom_contype[g2] & m->geom_conaffinity[g1]);
+  };
+  for (int k = 0; k < static_cast<int>(gripper_geoms_.size()); ++k) {
+    for (int j = 0; j < static_cast<int>(statics_.size()); ++j) {
+      if (robot_->BodyMovesWithArm(m->geom_bodyid[statics_[j].mj_geom])) continue;
+      if (compatible(moving_[gripper_geoms_[k]].mj_geom, statics_[j].mj_geom)) {
+        gripper_static_.push_back({k, j});
+      }
+    }
+  }
+  // The attached body against the world and the arm, but not the hand holding it.
+  for (int a = 0; a < static_cast<int>(attached_.size()); ++a) {
+    for (int j = 0; j < static_cast<int>(statics_.size()); ++j) {
+      if (compatible(attached_[a].mj_geom, statics_[j].mj_geom)) attached_static_.push_back({a, j});
+    }
+    for (int i = 0; i < static_cast<int>(moving_.size()); ++i) {
+      if (robot_->BodyIsGripper(m->geom_bodyid[moving_[i].mj_geom])) continue;
+      if (compatible(attached_[a].mj_geom, moving_[i].mj_geom)) attached_moving_.push_back({a, i});
+    }
+  }
+}
+
+CollisionWorkspace::CollisionWorkspace(const CollisionModel& model)
+    : kin(model.robot()),
+      moving_pose(model.moving().size(), fcl::Transform3d::Identity()),
+      moving_centre(model.moving().size(), Vec3::Zero()),
+      attached_pose(model.attached().size(), fcl::Transform3d::Identity()),
+      attached_centre(model.attached().size(), Vec3::Zero()),
+      request(1, false),
+      q_scratch(model.robot().num_joints()) {
+  // Start from the reference state: the joints the planner does not move stay there.
+  const VecX& qpos = model.setup().reference_qpos;
+  mju_copy(kin.data->qpos, qpos.data(), model.robot().mj()->nq);
+  mj_kinematics(model.robot().mj(), kin.data.get());
+  request.gjk_solver_type = fcl::GST_INDEP;
+  distance_request.gjk_solver_type = fcl::GST_INDEP;
+  distance_request.enable_nearest_points = false;
+}
+
+}  // namespace jist

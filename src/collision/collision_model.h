@@ -1,0 +1,115 @@
+// Collision checking for planning, with FCL, on the geometry of a composed MuJoCo model.
+//
+// CollisionModel is built once per problem and is immutable: FCL shapes of every collision
+// geom, which geoms the arm moves, the fixed poses of everything else (taken from a reference
+// state, the scene's start), and the geom pairs to test, filtered exactly as MuJoCo filters
+// contacts (contype/conaffinity, bodies welded together, parent and child, <exclude>), so FCL
+// and mj_collision judge the same pairs. Share it between threads; each thread owns a
+// CollisionWorkspace (MuJoCo data for kinematics, FCL poses, counters).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "collision/shapes.h"
+#include "common/pose.h"
+#include "model/robot_model.h"
+
+namespace jist {
+
+struct CollisionSetup {
+  /// Full qpos (nq) that poses everything the planner does not move (the scene's start).
+  /// Empty: the model's "home" keyframe.
+  VecX reference_qpos;
+  /// A body held by the end effector (place tasks), or -1. It moves rigidly with the tool
+  /// centre point at X_TO and is not checked against the end effector holding it.
+  int attached_body = -1;
+  Transform X_TO = Transform::Identity();  ///< attached body's pose in the TCP frame
+};
+
+class CollisionModel {
+ public:
+  CollisionModel(RobotModelPtr robot, const CollisionSetup& setup);
+
+  const RobotModel& robot() const { return *robot_; }
+  const RobotModelPtr& robot_ptr() const { return robot_; }
+  const CollisionSetup& setup() const { return setup_; }
+
+  /// A collision geom of the model, as the checker sees it.
+  struct Geom {
+    int mj_geom = -1;       ///< MuJoCo geom id
+    FclShape shape;         ///< in the geom frame
+    double rbound = 0;      ///< bounding-sphere radius (infinite for planes)
+  };
+  /// A geom pair to test, as indices into moving() and statics() (or moving() twice).
+  struct Pair {
+    int a = 0;
+    int b = 0;
+  };
+
+  const std::vector<Geom>& moving() const { return moving_; }
+  const std::vector<Geom>& statics() const { return statics_; }
+  const std::vector<fcl::Transform3d>& static_poses() const { return static_poses_; }
+  const std::vector<Vec3>& static_centres() const { return static_centres_; }
+  /// World-aligned bounding boxes of the static geoms (infinite for planes): the broad phase
+  /// tests a moving geom's bounding sphere against them.
+  const std::vector<Vec3>& static_box_lower() const { return static_lower_; }
+  const std::vector<Vec3>& static_box_upper() const { return static_upper_; }
+  const std::vector<Pair>& moving_static_pairs() const { return moving_static_; }
+  const std::vector<Pair>& self_pairs() const { return self_; }
+
+  /// The end effector flying alone: its geoms (indices into moving()) with their poses in the
+  /// TCP frame (open, as at the reference state), and the static geoms each is tested against.
+  const std::vector<int>& gripper_geoms() const { return gripper_geoms_; }
+  const std::vector<fcl::Transform3d>& X_TG() const { return X_TG_; }
+  const std::vector<Pair>& gripper_static_pairs() const { return gripper_static_; }
+
+  /// The attached body's geoms with their poses in the TCP frame; empty without one.
+  const std::vector<Geom>& attached() const { return attached_; }
+  const std::vector<fcl::Transform3d>& X_TA() const { return X_TA_; }
+  const std::vector<Pair>& attached_static_pairs() const { return attached_static_; }
+  const std::vector<Pair>& attached_moving_pairs() const { return attached_moving_; }
+
+  /// MuJoCo's contact filter for a geom pair (true = MuJoCo never reports contacts for it).
+  static bool MujocoFilters(const mjModel* m, int geom1, int geom2);
+
+ private:
+  RobotModelPtr robot_;
+  CollisionSetup setup_;
+  std::vector<Geom> moving_, statics_, attached_;
+  std::vector<fcl::Transform3d> static_poses_, X_TG_, X_TA_;
+  std::vector<Vec3> static_centres_, static_lower_, static_upper_;
+  std::vector<Pair> moving_static_, self_, gripper_static_, attached_static_, attached_moving_;
+  std::vector<int> gripper_geoms_;
+};
+
+using CollisionModelPtr = std::shared_ptr<const CollisionModel>;
+
+/// How much checking a workspace has done (the planners report these).
+struct CollisionCounters {
+  uint64_t configurations = 0;  ///< arm configurations checked
+  uint64_t gripper_poses = 0;   ///< free-flying end-effector poses checked
+  uint64_t motions = 0;         ///< motions (edges) checked
+  uint64_t narrowphase = 0;     ///< FCL shape-pair queries
+};
+
+/// Per-thread state of a CollisionModel.
+class CollisionWorkspace {
+ public:
+  explicit CollisionWorkspace(const CollisionModel& model);
+
+  Workspace kin;                             ///< MuJoCo data used for the arm's kinematics
+  std::vector<fcl::Transform3d> moving_pose; ///< per moving geom, world frame
+  std::vector<Vec3> moving_centre;
+  std::vector<fcl::Transform3d> attached_pose;
+  std::vector<Vec3> attached_centre;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::DistanceRequestd distance_request;
+  fcl::DistanceResultd distance_result;
+  VecX q_scratch;                            ///< (n) for motion checks
+  CollisionCounters counters;
+};
+
+}  // namespace jist

@@ -1,0 +1,65 @@
+#include "collision/shapes.h"
+
+#include <vector>
+
+#include "common/check.h"
+
+namespace jist {
+namespace {
+
+// MuJoCo keeps each mesh's convex hull as a graph: [numvert, numface, vert_edgeadr(numvert),
+// vert_globalid(numvert), edge_localid(numvert + 3 numface), face_globalid(3 numface)].
+FclShape ConvexHullOfMesh(const mjModel* m, int mesh) {
+  const int graph_adr = m->mesh_graphadr[mesh];
+  if (graph_adr < 0) {
+    throw InputError(StrCat("mesh '", mj_id2name(m, mjOBJ_MESH, mesh),
+                            "' has no convex hull in the compiled model"));
+  }
+  const int* graph = m->mesh_graph + graph_adr;
+  const int numvert = graph[0];
+  const int numface = graph[1];
+  const int* face_globalid = graph + 2 + 3 * numvert + 3 * numface;
+  const float* vert = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
+  auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
+  vertices->reserve(m->mesh_vertnum[mesh]);
+  for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
+    vertices->emplace_back(vert[3 * v], vert[3 * v + 1], vert[3 * v + 2]);
+  }
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->reserve(4 * numface);
+  for (int f = 0; f < numface; ++f) {
+    faces->push_back(3);
+    for (int k = 0; k < 3; ++k) faces->push_back(face_globalid[3 * f + k]);
+  }
+  return std::make_shared<fcl::Convexd>(vertices, numface, faces, true);
+}
+
+}  // namespace
+
+FclShape MakeFclShape(const mjModel* m, int geom) {
+  const double* size = m->geom_size + 3 * geom;
+  switch (m->geom_type[geom]) {
+    case mjGEOM_SPHERE:
+      return std::make_shared<fcl::Sphered>(size[0]);
+    case mjGEOM_CAPSULE:
+      return std::make_shared<fcl::Capsuled>(size[0], 2 * size[1]);
+    case mjGEOM_CYLINDER:
+      return std::make_shared<fcl::Cylinderd>(size[0], 2 * size[1]);
+    case mjGEOM_BOX:
+      return std::make_shared<fcl::Boxd>(2 * size[0], 2 * size[1], 2 * size[2]);
+    case mjGEOM_ELLIPSOID:
+      return std::make_shared<fcl::Ellipsoidd>(size[0], size[1], size[2]);
+    case mjGEOM_PLANE:
+      return std::make_shared<fcl::Halfspaced>(fcl::Vector3d::UnitZ(), 0.0);
+    case mjGEOM_MESH:
+      return ConvexHullOfMesh(m, m->geom_dataid[geom]);
+    default: {
+      const char* name = mj_id2name(m, mjOBJ_GEOM, geom);
+      throw InputError(StrCat("geom '", name ? name : StrCat("#", geom),
+                              "' has a type the collision checker does not support (hfield); "
+                              "use sphere, capsule, cylinder, box, ellipsoid, plane or mesh"));
+    }
+  }
+}
+
+}  // namespace jist

@@ -1,0 +1,28 @@
+// FCL shapes built from MuJoCo geoms, and the pose conversions between the two.
+#pragma once
+
+#include <memory>
+
+#include <fcl/fcl.h>
+#include <mujoco/mujoco.h>
+
+#include "common/pose.h"
+
+namespace jist {
+
+using FclShape = std::shared_ptr<const fcl::CollisionGeometryd>;
+
+/// The FCL shape of a MuJoCo collision geom, in the geom's own frame: sphere, capsule,
+/// cylinder, box, ellipsoid, plane (a half-space below z = 0, as MuJoCo's one-sided plane) and
+/// mesh (its convex hull, as MuJoCo collides meshes). Throws InputError for other types.
+FclShape MakeFclShape(const mjModel* m, int geom);
+
+/// FCL transform from a MuJoCo position and row-major rotation matrix.
+inline fcl::Transform3d FclTransform(const double pos[3], const double mat9[9]) {
+  fcl::Transform3d X = fcl::Transform3d::Identity();
+  X.linear() << mat9[0], mat9[1], mat9[2], mat9[3], mat9[4], mat9[5], mat9[6], mat9[7], mat9[8];
+  X.translation() << pos[0], pos[1], pos[2];
+  return X;
+}
+
+}  // namespace jist

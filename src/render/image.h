@@ -1,0 +1,36 @@
+// An 8-bit RGB image in memory, and PNG files (libpng).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace jist {
+
+/// Row-major RGB pixels, top row first: rgb[3 * (y * width + x) + c], c = 0 red, 1 green, 2 blue.
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> rgb;  ///< (3 * width * height)
+
+  Image() = default;
+  /// A width x height image filled with one colour.
+  Image(int width, int height, uint8_t r = 0, uint8_t g = 0, uint8_t b = 0);
+
+  const uint8_t* pixel(int x, int y) const { return &rgb[3 * (static_cast<size_t>(y) * width + x)]; }
+  uint8_t* pixel(int x, int y) { return &rgb[3 * (static_cast<size_t>(y) * width + x)]; }
+  bool empty() const { return width == 0 || height == 0; }
+};
+
+/// Writes an 8-bit RGB PNG (maximum zlib compression). Throws InputError naming the path when
+/// the file cannot be written. Requires a non-empty image with rgb.size() == 3 * width * height.
+void WritePng(const Image& image, const std::string& path);
+
+/// Reads a PNG file of any colour type, converted to 8-bit RGB (alpha dropped, composed over
+/// black). Throws InputError naming the path when it is missing or not a valid PNG.
+Image ReadPng(const std::string& path);
+
+/// Reverses the row order in place (OpenGL reads pixels bottom row first).
+void FlipRows(Image& image);
+
+}  // namespace jist

@@ -1,0 +1,94 @@
+// A scene as data: an MJCF file with the static geometry and a JSON description of where the
+// robot stands, where objects may stand, where the target goes and how dense the clutter is.
+// Users add a scene by writing these two files (scenes/README.md documents the format).
+#pragma once
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/pose.h"
+#include "scene/objects.h"
+
+namespace jist {
+
+/// An axis-aligned rectangle on a horizontal surface (world frame).
+struct SurfaceRegion {
+  std::string surface;  ///< name of the surface (a key of SceneSpec::surfaces)
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  Eigen::Vector2d half_size = Eigen::Vector2d::Zero();
+  bool Contains(const Eigen::Vector2d& p) const {
+    return ((p - centre).cwiseAbs().array() <= half_size.array() + 1e-9).all();
+  }
+};
+
+/// A horizontal surface objects stand on: a table top, a bin floor.
+struct Surface {
+  std::string name;
+  double z = 0;                ///< height of the surface
+  SurfaceRegion extent;        ///< where an object's footprint may lie
+  double max_height = 1.0;     ///< tallest object that fits (a bin's inner height)
+};
+
+/// Where a robot stands in this scene and how it starts.
+struct RobotPlacement {
+  Vec3 base = Vec3::Zero();    ///< robot base frame position in the world
+  double yaw = 0;              ///< rotation of the base about z (rad)
+  /// Height of a pedestal box under the base (0: none), standing on the floor.
+  double pedestal_height = 0;
+  Eigen::Vector2d pedestal_half_size = Eigen::Vector2d(0.15, 0.15);
+  /// Joint values of the start state, overriding the robot's home (by joint name).
+  std::map<std::string, double> start_joints;
+};
+
+struct SceneCamera {
+  Vec3 lookat = Vec3::Zero();
+  double distance = 2.0;
+  double azimuth = 150;    ///< degrees
+  double elevation = -25;  ///< degrees
+};
+
+struct SceneSpec {
+  std::string id;                       ///< "table", or the file stem
+  std::filesystem::path file;           ///< the JSON file
+  std::filesystem::path mjcf;           ///< the static geometry
+  std::string title;
+  std::map<std::string, Surface> surfaces;
+  SurfaceRegion target;                 ///< the target's centre is drawn from here
+  double target_yaw = M_PI / 4;         ///< the target's yaw is drawn from [-this, this]
+  SurfaceRegion clutter;                ///< clutter objects stand here
+  int clutter_count = 10;               ///< default number of clutter objects
+  double clearance = 0.05;              ///< default gap left around the target (m)
+  /// Unit vector (xy) from the target toward the robot: "in front of the target".
+  Eigen::Vector2d front = Eigen::Vector2d(-1, 0);
+  /// Half-width of the approach corridor from the target toward the robot that clutter keeps
+  /// `clearance` away from (0: none), so the end effector always has a way in.
+  double corridor_half_width = 0;
+  /// How far the corridor reaches past the target's centre (room for fingers that wrap it).
+  double corridor_beyond = 0.08;
+  /// Gap clutter keeps from the corridor (the clearance applies around the target).
+  double corridor_clearance = 0.01;
+  /// Clutter yaw: uniform in [-pi, pi] when negative, else axis-aligned (0 or pi/2) plus a
+  /// uniform jitter of this half-range (objects on a shelf stand square to it).
+  double clutter_yaw = -1;
+  SurfaceRegion place;                  ///< where a place task puts the held object
+  std::map<std::string, RobotPlacement> robots;  ///< by robot id; "default" for any other
+  std::vector<SceneObject> fixed_objects;        ///< objects given explicitly in the file
+  SceneCamera camera;  ///< the view renders of this scene use by default
+
+  /// The placement for a robot id: its own entry, else "default"; throws InputError listing
+  /// the robots the scene has placements for.
+  const RobotPlacement& PlacementFor(const std::string& robot_id) const;
+};
+
+/// Scenes shipped in <data>/scenes (by JSON file stem), sorted.
+std::vector<std::string> SceneIds();
+
+/// Reads a scene by id ("table", "shelf") or by path to its JSON file. Every field is checked:
+/// a missing or malformed field is an InputError naming the file, the field and what is
+/// expected; an unknown id lists the valid ones.
+SceneSpec LoadSceneSpec(const std::string& id_or_path);
+
+}  // namespace jist

@@ -1,0 +1,320 @@
+// The FCL collision checker: it agrees with MuJoCo's own contacts, measures exact distances,
+// carries an attached object, checks motions at a resolution and is safe from many threads.
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "collision/checks.h"
+#include "kinematics/forward.h"
+#include "kinematics/steering.h"
+#include "scene/scene_builder.h"
+#include "support/test_support.h"
+
+namespace jist {
+namespace {
+
+using GeomPair = std::pair<int, int>;
+
+GeomPair Ordered(int a, int b) { return a < b ? GeomPair{a, b} : GeomPair{b, a}; }
+
+// MuJoCo's penetrating contacts at the arm configuration q that involve a geom the arm moves.
+std::map<GeomPair, double> MujocoPenetrations(const RobotModel& robot, mjData* d,
+                                              const VecX& start_qpos, const VecX& q) {
+  const mjModel* m = robot.mj();
+  mju_copy(d->qpos, start_qpos.data(), m->nq);
+  robot.SetArmConfiguration(q, d->qpos);
+  mj_kinematics(m, d);
+  mj_collision(m, d);
+  std::map<GeomPair, double> out;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.dist >= 0) continue;
+    if (!robot.BodyMovesWithArm(m->geom_bodyid[con.geom1]) &&
+        !robot.BodyMovesWithArm(m->geom_bodyid[con.geom2])) {
+      continue;
+    }
+    const GeomPair p = Ordered(con.geom1, con.geom2);
+    out[p] = std::max(out.count(p) ? out[p] : 0.0, -con.dist);
+  }
+  return out;
+}
+
+double FclPenetration(const mjModel* m, const mjData* d, int g1, int g2) {
+  const FclShape a = MakeFclShape(m, g1), b = MakeFclShape(m, g2);
+  fcl::CollisionRequestd request(1, true);
+  fcl::CollisionResultd result;
+  fcl::collide(a.get(), FclTransform(d->geom_xpos + 3 * g1, d->geom_xmat + 9 * g1), b.get(),
+               FclTransform(d->geom_xpos + 3 * g2, d->geom_xmat + 9 * g2), request, result);
+  return result.numContacts() > 0 ? result.getContact(0).penetration_depth : 0.0;
+}
+
+struct SceneCase {
+  std::string robot, scene;
+};
+void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.robot << "@" << c.scene; }
+
+class FclAgreesWithMujoco : public testing::MujocoTest,
+                            public ::testing::WithParamInterface<SceneCase> {};
+
+// The two engines judge every geom pair alike, except pairs that touch within a band of
+// kBand: there MuJoCo's and FCL's convex solvers may round to different sides.
+constexpr double kBand = 0.002;
+
+TEST_P(FclAgreesWithMujoco, OnTenThousandRandomConfigurations) {
+  SceneRequest request;
+  request.robot = GetParam().robot;
+  request.gripper = "reflex";
+  request.scene = GetParam().scene;
+  request.seed = 3;
+  const Scene scene = BuildScene(request);
+  const RobotModelPtr robot = RobotModel::FromComposition(scene.composed);
+  const VecX start = robot->KeyframeQpos("start");
+  CollisionSetup setup;
+  setup.reference_qpos = start;
+  const CollisionModel model(robot, setup);
+  CollisionWorkspace ws(model);
+  MjDataPtr d(mj_makeData(robot->mj()));
+  Rng rng(5);
+  int colliding = 0, verdicts_differ = 0, pairs_in_band = 0;
+  for (int trial = 0; trial < 10000; ++trial) {
+    const VecX q = RandomConfiguration(*robot, rng);
+    const auto mujoco = MujocoPenetrations(*robot, d.get(), start, q);
+    std::set<GeomPair> fcl;
+    for (const auto& [a, b] : CollidingGeomPairs(model, ws, q)) fcl.insert(Ordered(a, b));
+    const bool fcl_free = ConfigurationFree(model, ws, q);
+    EXPECT_EQ(fcl_free, fcl.empty());
+    colliding += !fcl_free;
+    if (fcl_free != mujoco.empty()) ++verdicts_differ;
+    for (const auto& [pair, depth] : mujoco) {
+      if (fcl.count(pair)) continue;
+      ++pairs_in_band;
+      EXPECT_LT(depth, kBand) << "MuJoCo sees " << depth * 1000 << " mm between geoms "
+                              << pair.first << " and " << pair.second << "; FCL sees nothing";
+    }
+    for (const GeomPair& pair : fcl) {
+      if (mujoco.count(pair)) continue;
+      ++pairs_in_band;
+      const double depth = FclPenetration(robot->mj(), d.get(), pair.first, pair.second);
+      EXPECT_LT(depth, kBand) << "FCL sees " << depth * 1000 << " mm between geoms "
+                              << pair.first << " and " << pair.second << "; MuJoCo nothing";
+    }
+  }
+  // Random configurations in clutter collide often; both verdicts must be exercised.
+  EXPECT_GT(colliding, 1000);
+  EXPECT_LT(colliding, 9900);
+  EXPECT_LT(verdicts_differ, 100) << "verdicts differ on more than 1% of configurations";
+  std::printf("[ info ] %s@%s: %d of 10000 colliding, verdicts differ on %d, %d pairs in the "
+              "%.0f mm band\n", GetParam().robot.c_str(), GetParam().scene.c_str(), colliding,
+              verdicts_differ, pairs_in_band, kBand * 1000);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, FclAgreesWithMujoco,
+                         ::testing::Values(SceneCase{"iiwa14", "table"}, SceneCase{"iiwa14", "shelf"},
+                                           SceneCase{"baxter", "table"}, SceneCase{"baxter", "shelf"},
+                                           SceneCase{"sda10f", "table"}, SceneCase{"sda10f", "shelf"}),
+                         [](const auto& info) { return info.param.robot + "_" + info.param.scene; });
+
+// A probe: a one-axis gantry carrying a "gripper" that is a single sphere or capsule, above
+// obstacles whose distance is known in closed form.
+constexpr const char* kGantry = R"(
+<mujoco model="gantry">
+  <compiler angle="radian" eulerseq="XYZ" autolimits="true"/>
+  <size nuser_jnt="2"/>
+  <default><default class="gantry"><joint damping="50"/></default></default>
+  <worldbody>
+    <body name="gantry_carriage" pos="0 0 1" childclass="gantry">
+      <joint name="gantry_x" type="slide" axis="1 0 0" range="-1 1" user="0.5 2"/>
+      <inertial pos="0 0 0" mass="1" diaginertia="0.01 0.01 0.01"/>
+      <site name="arm_flange"/>
+    </body>
+  </worldbody>
+  <keyframe><key name="home" qpos="0"/></keyframe>
+</mujoco>)";
+
+std::string ProbeGripper(const std::string& geom) {
+  return R"(<mujoco model="probe"><compiler angle="radian" eulerseq="XYZ" autolimits="true"/>
+  <default><default class="probe"><geom contype="1" conaffinity="1"/></default></default>
+  <worldbody><body name="probe" childclass="probe">
+    <inertial pos="0 0 0" mass="0.1" diaginertia="1e-4 1e-4 1e-4"/>)" +
+         geom + R"(
+    <site name="tcp"/>
+    <site name="hull_0" pos="0.01 0 0"/><site name="hull_1" pos="0 0.01 0"/>
+    <site name="hull_2" pos="0 0 0.01"/><site name="hull_3" pos="0 0 0"/>
+  </body></worldbody>
+  <keyframe><key name="open"/><key name="closed"/></keyframe></mujoco>)";
+}
+
+struct Probe {
+  RobotModelPtr robot;
+  std::unique_ptr<CollisionModel> model;
+};
+
+Probe MakeProbe(const std::string& geom, const std::string& obstacles) {
+  const std::string dir = testing::TempDir();
+  std::ofstream(dir + "/gantry.xml") << kGantry;
+  std::ofstream(dir + "/probe.xml") << ProbeGripper(geom);
+  CompositionRequest request;
+  request.robot = dir + "/gantry.xml";
+  request.gripper = dir + "/probe.xml";
+  request.add_floor = false;
+  request.parts.push_back({"obstacles", "<mujoco><worldbody>" + obstacles + "</worldbody></mujoco>"});
+  Probe p;
+  p.robot = RobotModel::FromComposition(Compose(request));
+  p.model = std::make_unique<CollisionModel>(p.robot, CollisionSetup{});
+  return p;
+}
+
+class Distances : public testing::MujocoTest {};
+
+TEST_F(Distances, SphereToBoxIsExact) {
+  // Sphere r 0.05 at (x, 0, 1); box centred (0.5, 0, 0.8), half (0.1, 0.2, 0.1).
+  Probe p = MakeProbe(R"(<geom type="sphere" size="0.05"/>)",
+                      R"(<geom type="box" pos="0.5 0 0.8" size="0.1 0.2 0.1"/>)");
+  CollisionWorkspace ws(*p.model);
+  for (double x = -0.5; x <= 0.3; x += 0.05) {
+    const Vec3 c(x, 0, 1);
+    const Vec3 nearest(std::clamp(x, 0.4, 0.6), 0.0, 0.9);
+    const double expected = (c - nearest).norm() - 0.05;
+    VecX q(1);
+    q << x;
+    EXPECT_NEAR(Clearance(*p.model, ws, q), expected, 1e-6) << "x = " << x;
+    EXPECT_TRUE(ConfigurationFree(*p.model, ws, q));
+  }
+  VecX inside(1);
+  inside << 0.5;  // sphere centre 0.1 above the box top, radius 0.05: 5 cm gap
+  EXPECT_NEAR(Clearance(*p.model, ws, inside), 0.05, 1e-6);
+}
+
+double SegmentSegmentDistance(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2) {
+  // Dense sampling of one segment with the exact point-segment distance to the other.
+  auto point_segment = [](const Vec3& p, const Vec3& a, const Vec3& b) {
+    const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    return (p - (a + t * (b - a))).norm();
+  };
+  double best = 1e9;
+  for (int i = 0; i <= 20000; ++i) {
+    const double s = i / 20000.0;
+    best = std::min(best, point_segment(p1 + s * (q1 - p1), p2, q2));
+  }
+  return best;
+}
+
+TEST_F(Distances, CapsuleToCapsuleIsExact) {
+  // Probe capsule along the world x axis (fromto), obstacle capsule tilted in y-z.
+  Probe p = MakeProbe(R"(<geom type="capsule" fromto="-0.1 0 0 0.1 0 0" size="0.03"/>)",
+                      R"(<geom type="capsule" fromto="0.4 -0.2 0.8 0.5 0.2 0.9" size="0.04"/>)");
+  CollisionWorkspace ws(*p.model);
+  for (double x = -0.6; x <= 0.2; x += 0.1) {
+    VecX q(1);
+    q << x;
+    const double expected = SegmentSegmentDistance(Vec3(x - 0.1, 0, 1), Vec3(x + 0.1, 0, 1),
+                                                   Vec3(0.4, -0.2, 0.8), Vec3(0.5, 0.2, 0.9)) -
+                            0.07;
+    EXPECT_NEAR(Clearance(*p.model, ws, q), expected, 1e-5) << "x = " << x;
+  }
+}
+
+TEST_F(Distances, CollisionIsDetectedWhenShapesOverlap) {
+  Probe p = MakeProbe(R"(<geom type="sphere" size="0.05"/>)",
+                      R"(<geom type="box" pos="0.5 0 1" size="0.1 0.2 0.1"/>)");
+  CollisionWorkspace ws(*p.model);
+  VecX q(1);
+  q << 0.36;  // sphere reaches x = 0.41 > 0.4
+  EXPECT_FALSE(ConfigurationFree(*p.model, ws, q));
+  EXPECT_EQ(Clearance(*p.model, ws, q), 0.0);
+  q << 0.34;
+  EXPECT_TRUE(ConfigurationFree(*p.model, ws, q));
+}
+
+TEST_F(Distances, MotionChecksFindAThinWallAtFineResolutionOnly) {
+  // A 1 cm wall at x = 0.2; the probe sphere (r 1 cm) flies from x = -0.5 to 0.9.
+  Probe p = MakeProbe(R"(<geom type="sphere" size="0.01"/>)",
+                      R"(<geom type="box" pos="0.2 0 1" size="0.005 0.3 0.3"/>)");
+  CollisionWorkspace ws(*p.model);
+  VecX a(1), b(1);
+  a << -0.5;
+  b << 0.9;
+  EXPECT_TRUE(ConfigurationFree(*p.model, ws, a));
+  EXPECT_TRUE(ConfigurationFree(*p.model, ws, b));
+  EXPECT_FALSE(MotionFree(*p.model, ws, a, b, 0.01));
+  // A resolution coarser than the motion checks only its ends and misses the wall: the
+  // resolution is what makes the check sound.
+  EXPECT_TRUE(MotionFree(*p.model, ws, a, b, 2.0));
+}
+
+class Attached : public testing::MujocoTest {};
+
+TEST_F(Attached, HeldObjectMovesWithTheGripperAndIsChecked) {
+  // The probe holds a free box 10 cm below its TCP; an obstacle wall stands at x = 0.5 whose
+  // top (z 0.95) is below the probe (z 1) but above the box's bottom.
+  Probe p = MakeProbe(R"(<geom type="sphere" size="0.02"/>)",
+                      R"(<geom type="box" pos="0.5 0 0.5" size="0.02 0.5 0.45"/>
+                         <body name="held" pos="0 0 0.3"><freejoint/>
+                           <geom type="box" size="0.02 0.02 0.04" mass="0.1"/></body>)");
+  CollisionSetup setup;
+  setup.attached_body = mj_name2id(p.robot->mj(), mjOBJ_BODY, "held");
+  setup.X_TO = MakeTransform(Vec3(0, 0, -0.1), Quat::Identity());
+  const CollisionModel held(p.robot, setup);
+  CollisionWorkspace ws(held), bare_ws(*p.model);
+  VecX q(1);
+  q << 0.5;  // over the wall: the probe clears it, the held box does not
+  EXPECT_TRUE(ConfigurationFree(*p.model, bare_ws, q)) << "without the object the probe clears";
+  EXPECT_FALSE(ConfigurationFree(held, ws, q)) << "the held box hits the wall";
+  ASSERT_EQ(ws.attached_pose.size(), 1u);
+  EXPECT_NEAR(ws.attached_pose[0].translation().x(), 0.5, 1e-9);
+  EXPECT_NEAR(ws.attached_pose[0].translation().z(), 0.9, 1e-9);
+  q << -0.3;
+  EXPECT_TRUE(ConfigurationFree(held, ws, q));
+  EXPECT_NEAR(ws.attached_pose[0].translation().x(), -0.3, 1e-9);
+  // The free-flying end effector carries it too.
+  EXPECT_FALSE(GripperPoseFree(held, ws, MakeTransform(Vec3(0.5, 0, 1), Quat::Identity())));
+  EXPECT_TRUE(GripperPoseFree(*p.model, bare_ws, MakeTransform(Vec3(0.5, 0, 1), Quat::Identity())));
+}
+
+class Threads : public testing::MujocoTest {};
+
+TEST_F(Threads, ParallelChecksGiveTheSameVerdicts) {
+  SceneRequest request;
+  request.robot = "iiwa14";
+  request.gripper = "parallel";
+  request.scene = "shelf";
+  const Scene scene = BuildScene(request);
+  const RobotModelPtr robot = RobotModel::FromComposition(scene.composed);
+  CollisionSetup setup;
+  setup.reference_qpos = robot->KeyframeQpos("start");
+  const CollisionModel model(robot, setup);
+  Rng rng(9);
+  std::vector<VecX> configurations;
+  for (int i = 0; i < 3000; ++i) configurations.push_back(RandomConfiguration(*robot, rng));
+  std::vector<char> serial(configurations.size());
+  {
+    CollisionWorkspace ws(model);
+    for (size_t i = 0; i < configurations.size(); ++i) {
+      serial[i] = ConfigurationFree(model, ws, configurations[i]);
+    }
+  }
+  constexpr int kThreads = 4;
+  std::vector<std::vector<char>> parallel(kThreads, std::vector<char>(configurations.size()));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&, t] {
+      CollisionWorkspace ws(model);
+      // Each thread walks the list in its own order (a stride coprime with its length).
+      constexpr size_t kStride[kThreads] = {1, 7, 11, 13};
+      for (size_t k = 0; k < configurations.size(); ++k) {
+        const size_t i = (k * kStride[t]) % configurations.size();
+        parallel[t][i] = ConfigurationFree(model, ws, configurations[i]);
+      }
+    });
+  }
+  for (auto& thread : threads) thread.join();
+  for (int t = 0; t < kThreads; ++t) EXPECT_EQ(parallel[t], serial) << "thread " << t;
+  EXPECT_GT(std::count(serial.begin(), serial.end(), 0), 100);
+  EXPECT_GT(std::count(serial.begin(), serial.end(), 1), 100);
+}
+
+}  // namespace
+}  // namespace jist

@@ -1,0 +1,219 @@
+// Scenes: deterministic, standalone, collision-free at the start, physically stable clutter at
+// the requested density, and clear errors for broken scene files.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "common/check.h"
+#include "common/data_dir.h"
+#include "scene/scene_builder.h"
+#include "support/test_support.h"
+
+namespace jist {
+namespace {
+
+class Scenes : public testing::MujocoTest {};
+
+SceneRequest Request(const std::string& robot, const std::string& scene, uint64_t seed) {
+  SceneRequest r;
+  r.robot = robot;
+  r.gripper = "parallel";
+  r.scene = scene;
+  r.seed = seed;
+  return r;
+}
+
+TEST_F(Scenes, TheSameSeedWritesTheSameFile) {
+  const Scene a = BuildScene(Request("iiwa14", "table", 42));
+  const Scene b = BuildScene(Request("iiwa14", "table", 42));
+  const Scene c = BuildScene(Request("iiwa14", "table", 43));
+  EXPECT_EQ(a.composed.xml, b.composed.xml);
+  EXPECT_NE(a.composed.xml, c.composed.xml);
+}
+
+TEST_F(Scenes, EveryRobotStandsInEverySceneAndPlainMujocoLoadsIt) {
+  for (const std::string robot : {"iiwa14", "baxter", "sda10f"}) {
+    for (const std::string& scene_id : SceneIds()) {
+      const Scene scene = BuildScene(Request(robot, scene_id, 7));
+      const std::string path = testing::TempDir() + "/" + robot + "_" + scene_id + ".xml";
+      std::ofstream(path) << scene.composed.xml;
+      const MjModelPtr m = LoadModelFromFile(path);
+      ASSERT_GE(mj_name2id(m.get(), mjOBJ_KEY, "start"), 0);
+      ASSERT_GE(mj_name2id(m.get(), mjOBJ_BODY, "target"), 0);
+      MjDataPtr d(mj_makeData(m.get()));
+      mj_resetDataKeyframe(m.get(), d.get(), mj_name2id(m.get(), mjOBJ_KEY, "start"));
+      mj_forward(m.get(), d.get());
+      for (int c = 0; c < d->ncon; ++c) {
+        EXPECT_GT(d->contact[c].dist, -1e-4) << robot << " at the " << scene_id;
+      }
+      // Objects are free bodies, so the executor can push and lift them.
+      const int target = mj_name2id(m.get(), mjOBJ_BODY, "target");
+      EXPECT_EQ(m->jnt_type[m->body_jntadr[target]], mjJNT_FREE);
+    }
+  }
+}
+
+TEST_F(Scenes, ClutterRespectsTheClearanceAndStaysOnItsSurface) {
+  for (const double clearance : {0.02, 0.057, 0.1}) {
+    SceneRequest r = Request("iiwa14", "table", 11);
+    r.clearance = clearance;
+    r.objects = 12;
+    const Scene scene = BuildScene(r);
+    ASSERT_GE(scene.objects.size(), 2u);
+    const Surface& surface = scene.spec.surfaces.at(scene.spec.clutter.surface);
+    for (size_t i = 1; i < scene.objects.size(); ++i) {
+      const SceneObject& o = scene.objects[i];
+      EXPECT_GE(FootprintGap(scene.target(), o), clearance - 1e-9) << o.name;
+      EXPECT_NEAR(o.X_WO.translation().z() - o.shape.half_size.z(), surface.z, 1e-3) << o.name;
+      EXPECT_LE(o.shape.height(), surface.max_height);
+      for (size_t j = 1; j < i; ++j) EXPECT_GT(FootprintGap(o, scene.objects[j]), 0.0);
+    }
+  }
+}
+
+TEST_F(Scenes, DensityControlsHowCloseClutterComes) {
+  auto nearest = [](const Scene& s) {
+    double best = 1e9;
+    for (size_t i = 1; i < s.objects.size(); ++i) best = std::min(best, FootprintGap(s.target(), s.objects[i]));
+    return best;
+  };
+  double dense = 0, sparse = 0;
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    SceneRequest r = Request("iiwa14", "table", seed);
+    r.clearance = 0.02;
+    dense += nearest(BuildScene(r));
+    r.clearance = 0.12;
+    sparse += nearest(BuildScene(r));
+  }
+  EXPECT_LT(dense, sparse);
+}
+
+TEST_F(Scenes, TheShelfTargetSitsDeepInItsBinBehindClutter) {
+  const Scene scene = BuildScene(Request("iiwa14", "shelf", 3));
+  const Vec3 t = scene.target().X_WO.translation();
+  EXPECT_GT(t.x(), 0.25) << "deep in the 0.40 m bin";
+  int in_front = 0;
+  for (size_t i = 1; i < scene.objects.size(); ++i) {
+    in_front += scene.objects[i].X_WO.translation().x() < t.x();
+  }
+  EXPECT_GE(in_front, 1);
+}
+
+TEST_F(Scenes, ClutterStaysPutUnderPhysics) {
+  // The start state is physically at rest: a second of simulation with the robot holding its
+  // pose moves no object by more than 5 mm.
+  for (const std::string scene_id : {"table", "shelf"}) {
+    const Scene scene = BuildScene(Request("sda10f", scene_id, 5));
+    const MjModelPtr m = LoadModelFromXml(scene.composed.xml, "scene");
+    MjDataPtr d(mj_makeData(m.get()));
+    mj_resetDataKeyframe(m.get(), d.get(), mj_name2id(m.get(), mjOBJ_KEY, "start"));
+    mj_forward(m.get(), d.get());
+    std::vector<Vec3> before;
+    for (const SceneObject& o : scene.objects) {
+      const int b = mj_name2id(m.get(), mjOBJ_BODY, o.name.c_str());
+      before.emplace_back(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+    }
+    for (int i = 0; i < 500; ++i) mj_step(m.get(), d.get());
+    for (size_t k = 0; k < scene.objects.size(); ++k) {
+      const int b = mj_name2id(m.get(), mjOBJ_BODY, scene.objects[k].name.c_str());
+      const Vec3 after(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+      EXPECT_LT((after - before[k]).norm(), 0.005) << scene.objects[k].name << " at the " << scene_id;
+    }
+  }
+}
+
+// --- bad input ---
+
+class SceneFiles : public testing::MujocoTest {
+ protected:
+  // A copy of the table scene with `edit` applied to its JSON text, written next to a copy of
+  // its MJCF.
+  std::string EditedTable(const std::function<void(std::string&)>& edit) {
+    const std::string dir = testing::TempDir();
+    const std::filesystem::path scenes = DataDir() / "scenes";
+    std::filesystem::copy_file(scenes / "table.xml", dir + "/table.xml",
+                               std::filesystem::copy_options::overwrite_existing);
+    std::ifstream in(scenes / "table.json");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    edit(text);
+    const std::string path = dir + "/edited.json";
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  std::string ErrorOf(const std::string& scene_path, const std::string& robot = "iiwa14") {
+    SceneRequest r = Request(robot, scene_path, 1);
+    try {
+      BuildScene(r);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+};
+
+void Replace(std::string& text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
+TEST_F(SceneFiles, AnUnknownSceneListsTheValidOnes) {
+  const std::string error = ErrorOf("kitchen");
+  EXPECT_NE(error.find("unknown scene 'kitchen'"), std::string::npos) << error;
+  EXPECT_NE(error.find("shelf"), std::string::npos) << error;
+  EXPECT_NE(error.find("table"), std::string::npos) << error;
+}
+
+TEST_F(SceneFiles, AMissingFieldIsNamed) {
+  const std::string path = EditedTable([](std::string& t) { Replace(t, "\"place\":", "\"plaice\":"); });
+  const std::string error = ErrorOf(path);
+  EXPECT_NE(error.find("place is missing"), std::string::npos) << error;
+}
+
+TEST_F(SceneFiles, AMalformedFieldNamesFieldAndValue) {
+  const std::string path = EditedTable([](std::string& t) {
+    Replace(t, "\"centre\": [0.05, 0.0]", "\"centre\": [0.05]");
+  });
+  const std::string error = ErrorOf(path);
+  EXPECT_NE(error.find("target.centre must be an array of 2 numbers"), std::string::npos) << error;
+}
+
+TEST_F(SceneFiles, AnUnknownObjectTypeListsTheValidTypes) {
+  const std::string path = EditedTable([](std::string& t) {
+    Replace(t, "\"camera\":", "\"objects\": [{\"type\": \"sphere\", \"size\": [0.05, 0.05, 0.05], "
+                              "\"surface\": \"table_top\", \"position\": [0.3, 0.4]}],\n  \"camera\":");
+  });
+  const std::string error = ErrorOf(path);
+  EXPECT_NE(error.find("unknown object type 'sphere'"), std::string::npos) << error;
+  EXPECT_NE(error.find("box, cylinder"), std::string::npos) << error;
+}
+
+TEST_F(SceneFiles, AnObjectInsideAnotherIsNamed) {
+  const std::string path = EditedTable([](std::string& t) {
+    Replace(t, "\"camera\":",
+            "\"objects\": [{\"name\": \"jar\", \"type\": \"cylinder\", \"size\": [0.08, 0.08, 0.1], "
+            "\"surface\": \"table_top\", \"position\": [0.3, 0.4]}, {\"name\": \"tin\", "
+            "\"type\": \"box\", \"size\": [0.06, 0.06, 0.06], \"surface\": \"table_top\", "
+            "\"position\": [0.32, 0.41]}],\n  \"camera\":");
+  });
+  const std::string error = ErrorOf(path);
+  EXPECT_NE(error.find("('tin') is placed inside object 'jar'"), std::string::npos) << error;
+}
+
+TEST_F(SceneFiles, ARobotBaseInsideTheTableIsAnError) {
+  const std::string path = EditedTable([](std::string& t) {
+    Replace(t, "\"sda10f\": {\"base\": [-0.62, 0.0, 0.0]}", "\"sda10f\": {\"base\": [0.0, 0.0, 0.0]}");
+  });
+  const std::string error = ErrorOf(path, "sda10f");
+  EXPECT_NE(error.find("the robot is placed inside the environment"), std::string::npos) << error;
+}
+
+TEST_F(SceneFiles, NotJsonIsAnError) {
+  const std::string path = EditedTable([](std::string& t) { t = "{ this is not json"; });
+  EXPECT_NE(ErrorOf(path).find("is not valid JSON"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace jist

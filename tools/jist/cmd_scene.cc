@@ -1,0 +1,65 @@
+#include <cstdio>
+#include <fstream>
+
+#include "commands.h"
+#include "common/check.h"
+#include "manipulation/problem.h"
+#include "scene/scene_builder.h"
+
+namespace jist::cli {
+
+void AddSceneOptions(CLI::App* cmd, SceneRequest& request) {
+  cmd->add_option("--robot", request.robot, "Robot id (see `jist models`) or MJCF path")
+      ->capture_default_str();
+  cmd->add_option("--gripper", request.gripper, "End-effector id or MJCF path")
+      ->capture_default_str();
+  cmd->add_option("--arm", request.arm,
+                  "Planning arm of a dual-arm robot: left|right (default right)");
+  cmd->add_option("--scene", request.scene, "Scene id (table, shelf) or path to a scene .json")
+      ->capture_default_str();
+  cmd->add_option("--seed", request.seed, "Seed of the clutter generator")->capture_default_str();
+  cmd->add_option("--objects", request.objects,
+                  "Number of clutter objects (default: the scene's own, table 12, shelf 4)");
+  cmd->add_option("--clearance", request.clearance,
+                  "Gap left around the target in m, the clutter density (default: the scene's "
+                  "own, table 0.057, shelf 0.022)");
+}
+
+void RegisterScene(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "scene", "Write a composed world (robot + end effector + scene + seeded clutter) as one MJCF");
+  cmd->footer(
+      "The file loads in plain MuJoCo; its keyframe 'start' holds the full initial state and the\n"
+      "target object's body is named 'target'. The same seed writes the same file. Clutter is\n"
+      "drawn again (deterministically) while it leaves no grasp of the target reachable without\n"
+      "collision, so every scene has a collision-free goal configuration.");
+  auto request = std::make_shared<SceneRequest>();
+  auto out = std::make_shared<std::string>();
+  AddSceneOptions(cmd, *request);
+  cmd->add_option("--out", *out, "Output MJCF file")->required();
+  cmd->callback([request, out] {
+    // The scene a pick of this request plans in: the clutter is redrawn while no goal is
+    // reachable without collision (the same world `jist plan` and `jist run` use).
+    const ManipulationProblem problem = MakeProblem(*request, Task::kPick);
+    const Scene& scene = problem.scene;
+    std::ofstream file(*out);
+    if (!file) throw InputError(StrCat("--out: cannot write '", *out, "'"));
+    file << scene.composed.xml;
+    const SceneObject& t = scene.target();
+    std::printf("wrote %s: %s + %s (arm %s) at the %s, seed %llu\n", out->c_str(),
+                scene.composed.robot_id.c_str(), scene.composed.gripper_id.c_str(),
+                scene.composed.arm.c_str(), scene.spec.id.c_str(),
+                static_cast<unsigned long long>(request->seed));
+    std::printf("  target: %s %.0f x %.0f x %.0f mm at (%.3f, %.3f, %.3f)\n", t.label.c_str(),
+                2000 * t.shape.half_size.x(), 2000 * t.shape.half_size.y(),
+                2000 * t.shape.half_size.z(), t.X_WO.translation().x(), t.X_WO.translation().y(),
+                t.X_WO.translation().z());
+    std::printf("  clutter: %d objects\n", scene.clutter_placed);
+    for (const std::string& note : scene.notes) std::printf("  note: %s\n", note.c_str());
+    for (const std::string& note : problem.notes) std::printf("  note: %s\n", note.c_str());
+    std::printf("  goals: %zu pre-grasps (%d grasps generated)\n", problem.goals.size(),
+                problem.report.generated);
+  });
+}
+
+}  // namespace jist::cli
