@@ -17,8 +17,10 @@ jist_library(kinematics DEPS jist_model)
 jist_library(collision DEPS jist_kinematics fcl)
 jist_library(scene DEPS jist_collision nlohmann_json::nlohmann_json)
 jist_library(manipulation DEPS jist_scene)
+jist_library(planning DEPS jist_common)
+jist_library(jist DEPS jist_planning jist_manipulation Threads::Threads)
 jist_library(render DEPS jist_model PkgConfig::OSMESA PNG::PNG Threads::Threads)
 
 # Everything, for the command-line program, tests and benchmarks.
 add_library(jist_all INTERFACE)
-target_link_libraries(jist_all INTERFACE jist_common jist_model jist_kinematics jist_collision jist_scene jist_manipulation jist_render)
+target_link_libraries(jist_all INTERFACE jist_common jist_model jist_kinematics jist_collision jist_scene jist_manipulation jist_planning jist_jist jist_render)

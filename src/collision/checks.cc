@@ -30,7 +30,7 @@ bool Collide(CollisionWorkspace& ws, const CollisionModel::Geom& a, const fcl::T
 }
 
 // Moves the arm to q and poses the moving and attached geoms in the world.
-void PoseArm(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q) {
+void PoseArm(const CollisionModel& model, CollisionWorkspace& ws, const Eigen::Ref<const VecX>& q) {
   const RobotModel& robot = model.robot();
   UpdateKinematics(robot, ws.kin, q);
   const mjData* d = ws.kin.data.get();
@@ -107,14 +107,16 @@ bool AnyCollision(const CollisionModel& model, CollisionWorkspace& ws,
 
 }  // namespace
 
-bool ConfigurationFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q) {
+bool ConfigurationFree(const CollisionModel& model, CollisionWorkspace& ws,
+                       const Eigen::Ref<const VecX>& q) {
   ++ws.counters.configurations;
   PoseArm(model, ws, q);
   return !AnyCollision(model, ws, nullptr);
 }
 
-bool MotionFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX& a, const VecX& b,
-                double resolution, bool check_start) {
+bool MotionFree(const CollisionModel& model, CollisionWorkspace& ws,
+                const Eigen::Ref<const VecX>& a, const Eigen::Ref<const VecX>& b, double resolution,
+                bool check_start) {
   JIST_DEMAND(resolution > 0, "motion resolution must be positive");
   ++ws.counters.motions;
   if (check_start && !ConfigurationFree(model, ws, a)) return false;
@@ -126,7 +128,7 @@ bool MotionFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX&
   VecX& q = ws.q_scratch;
   for (; stride >= 1; stride /= 2) {
     for (int i = stride; i < steps; i += 2 * stride) {
-      q = a + (b - a) * (static_cast<double>(i) / steps);
+      q = a + (b - a) * (static_cast<double>(i) / steps);  // no allocation: q is sized
       if (!ConfigurationFree(model, ws, q)) return false;
     }
   }

@@ -12,13 +12,15 @@ namespace jist {
 
 /// True when the arm at q (n planning-joint values) touches nothing: not the world, not the
 /// objects, not the rest of the robot, not itself; with the attached body, if any.
-bool ConfigurationFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q);
+bool ConfigurationFree(const CollisionModel& model, CollisionWorkspace& ws,
+                       const Eigen::Ref<const VecX>& q);
 
 /// True when the straight joint-space motion from a to b is free: b and every intermediate
 /// configuration, spaced at most `resolution` apart in the largest joint change, are checked
 /// (in bisection order, so a collision is found early); a is checked too when `check_start`.
-bool MotionFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX& a, const VecX& b,
-                double resolution, bool check_start = false);
+bool MotionFree(const CollisionModel& model, CollisionWorkspace& ws,
+                const Eigen::Ref<const VecX>& a, const Eigen::Ref<const VecX>& b, double resolution,
+                bool check_start = false);
 
 /// True when the end effector alone, open, with the attached body, at TCP pose X_WT touches
 /// nothing in the world: the free-flying check of the end-effector roadmap search.

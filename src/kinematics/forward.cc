@@ -4,14 +4,15 @@
 
 namespace jist {
 
-void UpdateKinematics(const RobotModel& model, Workspace& ws, const VecX& q) {
+void UpdateKinematics(const RobotModel& model, Workspace& ws, const Eigen::Ref<const VecX>& q) {
   JIST_DEMAND(q.size() == model.num_joints(), "configuration has ", q.size(), " values, the arm ",
               model.num_joints());
   model.SetArmConfiguration(q, ws.data->qpos);
   mj_kinematics(model.mj(), ws.data.get());
 }
 
-void UpdateKinematicsAndJacobians(const RobotModel& model, Workspace& ws, const VecX& q) {
+void UpdateKinematicsAndJacobians(const RobotModel& model, Workspace& ws,
+                                  const Eigen::Ref<const VecX>& q) {
   UpdateKinematics(model, ws, q);
   mj_comPos(model.mj(), ws.data.get());
 }
@@ -30,7 +31,7 @@ void SiteJacobian(const RobotModel& model, Workspace& ws, int site, ArmJacobian&
   }
 }
 
-Transform TcpPoseAt(const RobotModel& model, Workspace& ws, const VecX& q) {
+Transform TcpPoseAt(const RobotModel& model, Workspace& ws, const Eigen::Ref<const VecX>& q) {
   UpdateKinematics(model, ws, q);
   return TcpPose(model, ws);
 }

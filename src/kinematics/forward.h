@@ -12,10 +12,11 @@ using ArmJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 /// Writes the planning-joint values q (n) into ws.data->qpos and runs mj_kinematics. The other
 /// joints keep their values.
-void UpdateKinematics(const RobotModel& model, Workspace& ws, const VecX& q);
+void UpdateKinematics(const RobotModel& model, Workspace& ws, const Eigen::Ref<const VecX>& q);
 
 /// UpdateKinematics plus mj_comPos, which MuJoCo's Jacobians need.
-void UpdateKinematicsAndJacobians(const RobotModel& model, Workspace& ws, const VecX& q);
+void UpdateKinematicsAndJacobians(const RobotModel& model, Workspace& ws,
+                                  const Eigen::Ref<const VecX>& q);
 
 /// Pose of a site in the world. Requires UpdateKinematics.
 Transform SitePose(const Workspace& ws, int site);
@@ -29,6 +30,6 @@ inline Transform TcpPose(const RobotModel& model, const Workspace& ws) {
 void SiteJacobian(const RobotModel& model, Workspace& ws, int site, ArmJacobian& J);
 
 /// FK of the TCP for a configuration: UpdateKinematics then TcpPose.
-Transform TcpPoseAt(const RobotModel& model, Workspace& ws, const VecX& q);
+Transform TcpPoseAt(const RobotModel& model, Workspace& ws, const Eigen::Ref<const VecX>& q);
 
 }  // namespace jist

@@ -214,11 +214,11 @@ VecX RobotModel::ArmConfiguration(const VecX& qpos) const {
   return q;
 }
 
-void RobotModel::SetArmConfiguration(const VecX& q, double* qpos) const {
+void RobotModel::SetArmConfiguration(const Eigen::Ref<const VecX>& q, double* qpos) const {
   for (int i = 0; i < num_joints(); ++i) qpos[qpos_adr_[i]] = q[i];
 }
 
-bool RobotModel::WithinLimits(const VecX& q, double tolerance) const {
+bool RobotModel::WithinLimits(const Eigen::Ref<const VecX>& q, double tolerance) const {
   if (q.size() != num_joints()) return false;
   for (int i = 0; i < num_joints(); ++i) {
     if (!std::isfinite(q[i]) || q[i] < lower_[i] - tolerance || q[i] > upper_[i] + tolerance) {

@@ -71,9 +71,9 @@ class RobotModel {
   /// Planning-joint values (n) extracted from a full qpos.
   VecX ArmConfiguration(const VecX& qpos) const;
   /// Writes planning-joint values into a full qpos.
-  void SetArmConfiguration(const VecX& q, double* qpos) const;
+  void SetArmConfiguration(const Eigen::Ref<const VecX>& q, double* qpos) const;
   /// True when q is finite and inside the joint limits (with a tolerance).
-  bool WithinLimits(const VecX& q, double tolerance = 1e-9) const;
+  bool WithinLimits(const Eigen::Ref<const VecX>& q, double tolerance = 1e-9) const;
 
  private:
   RobotModel() = default;

@@ -3,6 +3,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "common/rng.h"
+#include "jist/plan_result.h"
+#include "jist/planning_problem.h"
+#include "manipulation/problem.h"
 #include "scene/scene_builder.h"
 
 namespace jist::cli {
@@ -14,9 +18,29 @@ void RegisterUrdf2Mjcf(CLI::App& app);
 void RegisterScene(CLI::App& app);
 void RegisterGrasps(CLI::App& app);
 void RegisterDemo(CLI::App& app);
+void RegisterPlan(CLI::App& app);
 
 /// The options that choose a scene (--robot --gripper --arm --scene --seed --objects
 /// --clearance), shared by scene, grasps, plan and run.
 void AddSceneOptions(CLI::App* cmd, SceneRequest& request);
+
+/// How to plan: shared by plan and run.
+struct PlanningOptions {
+  std::string task = "pick";
+  double time = 10.0;
+  uint64_t iterations = 0;
+  std::string planner = "jist";
+  std::vector<std::string> settings;
+  int roadmap_vertices = 25000;
+  std::string cache_dir;
+};
+void AddPlanningOptions(CLI::App* cmd, PlanningOptions& options);
+
+/// Runs the chosen planner on the problem (building or loading the roadmap it needs).
+PlanResult RunPlanner(const ManipulationProblem& problem, const PlanningOptions& options, Rng& rng,
+                      PlanningProblem* planning = nullptr);
+
+/// Thrown by a command whose job did not succeed (exit status 1, message already printed).
+struct PlanNotSolved {};
 
 }  // namespace jist::cli

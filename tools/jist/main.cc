@@ -22,10 +22,13 @@ int main(int argc, char** argv) {
   jist::cli::RegisterUrdf2Mjcf(app);
   jist::cli::RegisterScene(app);
   jist::cli::RegisterGrasps(app);
+  jist::cli::RegisterPlan(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const jist::cli::PlanNotSolved&) {
+    return 1;
   } catch (const jist::InputError& e) {
     std::fprintf(stderr, "jist: error: %s\n", e.what());
     return 2;

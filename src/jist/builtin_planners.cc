@@ -1,0 +1,9 @@
+#include "jist/builtin_planners.h"
+
+namespace jist {
+
+std::vector<PlannerInfo> BuiltinPlanners() {
+  return {JistPlannerInfo()};
+}
+
+}  // namespace jist

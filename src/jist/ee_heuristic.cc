@@ -1,0 +1,154 @@
+#include "jist/ee_heuristic.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "collision/checks.h"
+#include "common/check.h"
+#include "kinematics/disp.h"
+#include "kinematics/forward.h"
+
+namespace jist {
+
+// The roadmap with goals and start attached, as MsmoAStar reads it; edge collisions are
+// counted on first use and cached.
+class EeHeuristic::Graph {
+ public:
+  Graph(EeHeuristic& h, const PlanningProblem& problem, CollisionWorkspace& ws)
+      : h_(h), problem_(problem), ws_(ws), E_(h.roadmap_->num_edges()) {}
+
+  int num_vertices() const { return h_.num_vertices(); }
+
+  template <class F>
+  void ForEachEdge(int u, F&& f) const {
+    const EeRoadmap& r = *h_.roadmap_;
+    if (u < h_.V_) {
+      for (int e = r.edge_begin(u); e < r.edge_end(u); ++e) f(r.edge_target(e), e);
+    }
+    for (int l : h_.out_links_[u]) f(h_.links_[l].to, E_ + l);
+  }
+
+  double EdgeCost(int, int, int edge) const {
+    return edge < E_ ? h_.roadmap_->edge_cost(edge) : h_.links_[edge - E_].cost;
+  }
+
+  // Colliding poses along the edge from u to v: its interpolated poses after u, v included.
+  int EdgeCollisions(int u, int v, int edge) {
+    int& cached = h_.collisions_[edge];
+    if (cached >= 0) return cached;
+    const int steps = edge < E_ ? h_.roadmap_->edge_steps(edge) : h_.links_[edge - E_].steps;
+    const Transform Xu = Pose(u), Xv = Pose(v);
+    int count = 0;
+    for (int s = 1; s <= steps; ++s) {
+      count += !GripperPoseFree(*problem_.collision, ws_, h_.X_WB_ * Interpolate(Xu, Xv, double(s) / steps));
+    }
+    cached = count;
+    return count;
+  }
+
+  double Heuristic(int v) const {
+    return DispStacked(h_.hull(v), h_.hull(h_.start_vertex()), h_.dim_ / 3);
+  }
+
+ private:
+  Transform Pose(int v) const {
+    return v < h_.V_ ? h_.roadmap_->pose(v) : h_.extra_pose_[v - h_.V_];
+  }
+
+  EeHeuristic& h_;
+  const PlanningProblem& problem_;
+  CollisionWorkspace& ws_;
+  int E_;
+};
+
+const double* EeHeuristic::hull(int v) const {
+  return v < V_ ? roadmap_->hull(v) : extra_hull_.data() + static_cast<size_t>(v - V_) * dim_;
+}
+
+Transform EeHeuristic::pose_world(int v) const {
+  return X_WB_ * (v < V_ ? roadmap_->pose(v) : extra_pose_[v - V_]);
+}
+
+void EeHeuristic::Compute(const PlanningProblem& problem, CollisionWorkspace& ws,
+                          const EeHeuristicSettings& settings) {
+  JIST_DEMAND(problem.roadmap != nullptr, "JIST needs an end-effector roadmap");
+  roadmap_ = problem.roadmap.get();
+  X_WB_ = problem.X_WB;
+  V_ = roadmap_->num_vertices();
+  G_ = static_cast<int>(problem.goals.size());
+  dim_ = roadmap_->dim();
+  const Eigen::Matrix3Xd& hull_T = problem.hull();
+  JIST_DEMAND(3 * hull_T.cols() == dim_, "the roadmap was built for another end effector");
+  const Transform X_BW = X_WB_.inverse();
+
+  // 1. The goals and the start as extra vertices, in the base frame.
+  extra_pose_.clear();
+  for (const Transform& X_WG : problem.goals) extra_pose_.push_back(X_BW * X_WG);
+  extra_pose_.push_back(X_BW * TcpPoseAt(*problem.robot, ws.kin, problem.q_start));
+  extra_hull_.resize(static_cast<size_t>(G_ + 1) * dim_);
+  for (int i = 0; i <= G_; ++i) {
+    StackHullPoints(hull_T, extra_pose_[i], extra_hull_.data() + static_cast<size_t>(i) * dim_);
+  }
+
+  // 2. Each joins its nearest roadmap vertices (both directions).
+  const int k = settings.attach_neighbours > 0
+                    ? settings.attach_neighbours
+                    : std::max(1, static_cast<int>(std::ceil(std::log(double(V_)))));
+  links_.clear();
+  out_links_.assign(num_vertices(), {});
+  std::vector<int> ids(k);
+  std::vector<double> dists(k);
+  const double resolution = roadmap_->settings().pose_resolution;
+  for (int i = 0; i <= G_; ++i) {
+    const int v = V_ + i;
+    const int found = roadmap_->index().Nearest(hull(v), k, ids.data(), dists.data());
+    for (int j = 0; j < found; ++j) {
+      const Transform Xa = extra_pose_[i], Xb = roadmap_->pose(ids[j]);
+      const int steps = std::max(1, static_cast<int>(std::ceil(dists[j] / resolution)));
+      double cost = 0;
+      Transform previous = Xa;
+      for (int s = 1; s <= steps; ++s) {
+        const Transform X = Interpolate(Xa, Xb, double(s) / steps);
+        cost += Disp(hull_T, previous, X);
+        previous = X;
+      }
+      out_links_[v].push_back(static_cast<int>(links_.size()));
+      links_.push_back({v, ids[j], cost, steps});
+      out_links_[ids[j]].push_back(static_cast<int>(links_.size()));
+      links_.push_back({ids[j], v, cost, steps});
+    }
+  }
+
+  // 3. MSMO A* from every goal toward the start.
+  collisions_.assign(roadmap_->num_edges() + links_.size(), -1);
+  std::vector<int> sources;
+  for (int g = 0; g < G_; ++g) sources.push_back(goal_vertex(g));
+  Graph graph(*this, problem, ws);
+  result_ = MsmoAStar(graph, sources, start_vertex(), astar_, settings.max_expansions);
+
+  // 4. Index the closed list for h and for GreedyEdges' nearest closed pose.
+  closed_ids_ = astar_.closed_order;
+  std::vector<double> points(closed_ids_.size() * dim_);
+  for (size_t i = 0; i < closed_ids_.size(); ++i) {
+    std::copy(hull(closed_ids_[i]), hull(closed_ids_[i]) + dim_, points.begin() + i * dim_);
+  }
+  closed_index_ = KdTree<BlockMaxMetric>(dim_);
+  closed_index_.Build(points.data(), static_cast<int>(closed_ids_.size()));
+}
+
+double EeHeuristic::Value(const double* hull_base, int* nearest) const {
+  constexpr int kCandidates = 4;
+  int ids[kCandidates];
+  double dists[kCandidates];
+  const int found = closed_index_.Nearest(hull_base, kCandidates, ids, dists);
+  if (found == 0) {
+    if (nearest != nullptr) *nearest = -1;
+    return DispStacked(hull_base, hull(start_vertex()), dim_ / 3);
+  }
+  if (nearest != nullptr) *nearest = closed_ids_[ids[0]];
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < found; ++i) best = std::min(best, g2(closed_ids_[ids[i]]) + dists[i]);
+  return best;
+}
+
+}  // namespace jist

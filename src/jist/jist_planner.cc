@@ -1,0 +1,447 @@
+#include "jist/jist_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "collision/checks.h"
+#include "common/check.h"
+#include "jist/path_tools.h"
+#include "kinematics/disp.h"
+#include "kinematics/forward.h"
+
+namespace jist {
+namespace {
+
+using Action = JistWorkspace::Action;
+using Kind = JistWorkspace::ActionKind;
+using Candidates = JistWorkspace::Candidates;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One run of Algorithm 1 over a workspace.
+class Search {
+ public:
+  Search(const PlanningProblem& problem, const JistSettings& settings,
+         const Termination& termination, JistWorkspace& ws, Rng& rng)
+      : p_(problem), s_(settings), term_(termination), ws_(ws), rng_(rng),
+        robot_(*problem.robot), X_BW_(problem.X_WB.inverse()) {}
+
+  PlanResult Run();
+
+ private:
+  int AddNode(int parent, double g, int goal);
+  int Select();
+  void GreedyEdges(int node);
+  void FallbackEdges(int node);
+  bool PopBest(int node, Action* action);
+  bool Steer(int from, const Action& action);
+  void AppendInterpolation(const Eigen::Ref<const VecX>& a, const Eigen::Ref<const VecX>& b);
+  double EdgeCostAndEnd(int from);
+  bool EdgeFree(int from);
+  int GoalAt(const Transform& X_WT) const;
+  void PushAction(int node, Kind kind, double h, int target);
+  double Weight(int node) const;
+  std::vector<VecX> PathTo(int node) const;
+
+  const PlanningProblem& p_;
+  const JistSettings& s_;
+  const Termination& term_;
+  JistWorkspace& ws_;
+  Rng& rng_;
+  const RobotModel& robot_;
+  const Transform X_BW_;
+  int kappa_ = 1;
+  double f_ref_ = 1;
+  double best_cost_ = kInf;
+  int best_node_ = -1;
+  // The end of the edge being tried: its hull points (base frame) and TCP pose.
+  std::vector<double> end_hull_, prev_hull_;
+  Transform end_X_WT_ = Transform::Identity();
+  // Marks for GreedyEdges (no duplicate targets), stamped per call.
+  std::vector<uint32_t> mark_;
+  uint32_t stamp_ = 0;
+};
+
+double Search::Weight(int node) const {
+  // Nodes with a low cost-to-come plus heuristic are drawn more often; none has weight 0.
+  const double f = ws_.g[node] + ws_.h[node];
+  return std::pow(f_ref_ / (f + 0.01 * f_ref_), s_.selection_power);
+}
+
+int Search::GoalAt(const Transform& X_WT) const {
+  for (size_t g = 0; g < p_.goals.size(); ++g) {
+    const Transform& G = p_.goals[g];
+    if ((X_WT.translation() - G.translation()).norm() <= p_.goal_position_tolerance &&
+        RotationAngle(X_WT.linear(), G.linear()) <= p_.goal_rotation_tolerance) {
+      return static_cast<int>(g);
+    }
+  }
+  return -1;
+}
+
+// Appends the node whose configuration is the last of ws_.steer (or the start, for the root)
+// and whose hull and pose are end_hull_ / end_X_WT_.
+int Search::AddNode(int parent, double g, int goal) {
+  const int id = ws_.size();
+  const int n = ws_.n;
+  const int count = static_cast<int>(ws_.steer.size()) / n;
+  if (parent < 0) {
+    ws_.q.insert(ws_.q.end(), p_.q_start.data(), p_.q_start.data() + n);
+  } else {
+    ws_.q.insert(ws_.q.end(), ws_.steer.end() - n, ws_.steer.end());
+  }
+  ws_.hull.insert(ws_.hull.end(), end_hull_.begin(), end_hull_.end());
+  ws_.parent.push_back(parent);
+  ws_.g.push_back(g);
+  ws_.h.push_back(goal >= 0 ? 0.0 : ws_.heuristic.Value(end_hull_.data()));
+  ws_.edge_begin.push_back(static_cast<int>(ws_.waypoints.size()) / n);
+  ws_.edge_count.push_back(parent < 0 ? 0 : count);
+  if (parent >= 0) ws_.waypoints.insert(ws_.waypoints.end(), ws_.steer.begin(), ws_.steer.end());
+  ws_.candidates.push_back(Candidates::kNone);
+  ws_.action_begin.push_back(0);
+  ws_.action_count.push_back(0);
+  ws_.goal_of_node.push_back(goal);
+  ws_.selection.Add(Weight(id));
+  return id;
+}
+
+int Search::Select() {
+  const int size = ws_.size();
+  for (int tries = 0; tries < 64; ++tries) {
+    int node = rng_.Bernoulli(s_.uniform_selection) ? static_cast<int>(rng_.UniformIndex(size))
+                                                    : ws_.selection.Sample(rng_);
+    if (node < 0) node = static_cast<int>(rng_.UniformIndex(size));
+    // Branch and bound: a node that already costs as much as the best solution is done.
+    if (s_.branch_and_bound && ws_.g[node] >= best_cost_) {
+      ws_.selection.Set(node, 0.0);
+      continue;
+    }
+    return node;
+  }
+  return 0;
+}
+
+void Search::PushAction(int node, Kind kind, double h, int target) {
+  ws_.actions.push_back({kind, h, target});
+  ++ws_.action_count[node];
+}
+
+// Target poses traced along the A* search tree from the closed vertex nearest the node:
+// its closed neighbours with a better heuristic than the node, then its predecessor's, and so
+// on toward the goals; goal poses fill the rest.
+void Search::GreedyEdges(int node) {
+  ws_.action_begin[node] = static_cast<int>(ws_.actions.size());
+  ws_.action_count[node] = 0;
+  const EeHeuristic& eh = ws_.heuristic;
+  if (mark_.size() != static_cast<size_t>(eh.num_vertices())) mark_.assign(eh.num_vertices(), 0);
+  if (++stamp_ == 0) {
+    std::fill(mark_.begin(), mark_.end(), 0);
+    stamp_ = 1;
+  }
+  const double h_node = ws_.h[node];
+  auto consider = [&](int w) {
+    if (ws_.action_count[node] >= kappa_ || !eh.closed(w) || mark_[w] == stamp_) return;
+    if (!(eh.g2(w) < h_node)) return;
+    mark_[w] = stamp_;
+    PushAction(node, Kind::kPose, eh.g2(w), w);
+  };
+  int v = -1;
+  eh.Value(ws_.hull.data() + static_cast<size_t>(node) * ws_.hull_dim, &v);
+  while (v >= 0 && ws_.action_count[node] < kappa_) {
+    eh.ForEachNeighbour(v, consider);
+    consider(v);
+    v = eh.predecessor(v);
+  }
+  const int goals = static_cast<int>(p_.goals.size());
+  for (int attempt = 0; ws_.action_count[node] < kappa_ && attempt < 4 * kappa_; ++attempt) {
+    const int w = eh.goal_vertex(static_cast<int>(rng_.UniformIndex(goals)));
+    if (mark_[w] == stamp_) continue;
+    mark_[w] = stamp_;
+    PushAction(node, Kind::kPose, 0.0, w);
+  }
+  ws_.candidates[node] = ws_.action_count[node] > 0 ? Candidates::kSome : Candidates::kExhausted;
+}
+
+// A random joint velocity for a random duration, and steering to a goal configuration
+// already found.
+void Search::FallbackEdges(int node) {
+  ws_.action_begin[node] = static_cast<int>(ws_.actions.size());
+  ws_.action_count[node] = 0;
+  PushAction(node, Kind::kRandom, ws_.h[node], -1);
+  if (!ws_.goal_nodes.empty()) {
+    PushAction(node, Kind::kGoalConfiguration, 0.0,
+               ws_.goal_nodes[rng_.UniformIndex(ws_.goal_nodes.size())]);
+  }
+  ws_.candidates[node] = Candidates::kSome;
+}
+
+bool Search::PopBest(int node, Action* action) {
+  const int begin = ws_.action_begin[node];
+  int& count = ws_.action_count[node];
+  if (count == 0) return false;
+  int best = begin;
+  for (int i = begin + 1; i < begin + count; ++i) {
+    if (ws_.actions[i].h < ws_.actions[best].h) best = i;
+  }
+  *action = ws_.actions[best];
+  std::swap(ws_.actions[best], ws_.actions[begin + count - 1]);
+  if (--count == 0) ws_.candidates[node] = Candidates::kExhausted;
+  return true;
+}
+
+void Search::AppendInterpolation(const Eigen::Ref<const VecX>& a, const Eigen::Ref<const VecX>& b) {
+  const double largest = (b - a).cwiseAbs().maxCoeff();
+  if (largest < 1e-9) return;
+  const int steps = std::max(1, static_cast<int>(std::ceil(largest / s_.steering.max_joint_step)));
+  for (int i = 1; i <= steps; ++i) {
+    ws_.q_b = a + (b - a) * (double(i) / steps);
+    ws_.steer.insert(ws_.steer.end(), ws_.q_b.data(), ws_.q_b.data() + ws_.n);
+  }
+}
+
+// Fills ws_.steer with the waypoints from the node (excluded) along the action.
+bool Search::Steer(int from, const Action& action) {
+  ws_.steer.clear();
+  ws_.q_a = ws_.Q(from);
+  switch (action.kind) {
+    case Kind::kPose: {
+      // Jacobian pseudo-inverse steering toward the target pose.
+      ws_.q_b = ws_.q_a;
+      SteerToPose(robot_, ws_.collision.kin, ws_.heuristic.pose_world(action.target), s_.steering,
+                  ws_.q_b, &ws_.steer);
+      break;
+    }
+    case Kind::kGoalConfiguration:
+      AppendInterpolation(ws_.q_a, ws_.Q(action.target));
+      break;
+    case Kind::kRandom: {
+      const double duration = rng_.Uniform(s_.random_duration_min, s_.random_duration_max);
+      VecX& end = ws_.q_c;
+      for (int i = 0; i < ws_.n; ++i) {
+        const double v = rng_.Uniform(-1, 1) * robot_.max_velocity()[i];
+        end[i] = std::clamp(ws_.q_a[i] + v * duration, robot_.lower()[i], robot_.upper()[i]);
+      }
+      AppendInterpolation(ws_.q_a, end);
+      break;
+    }
+  }
+  return !ws_.steer.empty();
+}
+
+// DISP summed along the edge (eq. 2); leaves the end's hull and TCP pose in end_*.
+double Search::EdgeCostAndEnd(int from) {
+  const int n = ws_.n;
+  const int dim = ws_.hull_dim;
+  const double* start = ws_.hull.data() + static_cast<size_t>(from) * dim;
+  prev_hull_.assign(start, start + dim);
+  double cost = 0;
+  const int count = static_cast<int>(ws_.steer.size()) / n;
+  for (int i = 0; i < count; ++i) {
+    end_X_WT_ = TcpPoseAt(robot_, ws_.collision.kin,
+                          Eigen::Map<const VecX>(ws_.steer.data() + static_cast<size_t>(i) * n, n));
+    StackHullPoints(p_.hull(), X_BW_ * end_X_WT_, end_hull_.data());
+    cost += DispStacked(prev_hull_.data(), end_hull_.data(), dim / 3);
+    prev_hull_ = end_hull_;
+  }
+  return cost;
+}
+
+bool Search::EdgeFree(int from) {
+  const int n = ws_.n;
+  const int count = static_cast<int>(ws_.steer.size()) / n;
+  const double* previous = ws_.q.data() + static_cast<size_t>(from) * n;
+  for (int i = 0; i < count; ++i) {
+    const double* next = ws_.steer.data() + static_cast<size_t>(i) * n;
+    if (!MotionFree(*p_.collision, ws_.collision, Eigen::Map<const VecX>(previous, n),
+                    Eigen::Map<const VecX>(next, n), s_.collision_resolution)) {
+      return false;
+    }
+    previous = next;
+  }
+  return true;
+}
+
+std::vector<VecX> Search::PathTo(int node) const {
+  std::vector<int> chain;
+  for (int v = node; v >= 0; v = ws_.parent[v]) chain.push_back(v);
+  std::reverse(chain.begin(), chain.end());
+  std::vector<VecX> path;
+  path.push_back(p_.q_start);
+  for (size_t c = 1; c < chain.size(); ++c) {
+    const int v = chain[c];
+    for (int w = 0; w < ws_.edge_count[v]; ++w) {
+      path.emplace_back(Eigen::Map<const VecX>(
+          ws_.waypoints.data() + static_cast<size_t>(ws_.edge_begin[v] + w) * ws_.n, ws_.n));
+    }
+  }
+  return path;
+}
+
+PlanResult Search::Run() {
+  using Clock = std::chrono::steady_clock;
+  PlanResult result;
+  const auto t0 = Clock::now();
+  std::string message;
+  const PlanStatus check = CheckProblem(p_, ws_.collision, &message);
+  if (check != PlanStatus::kSolved) {
+    result.status = check;
+    result.message = message;
+    return result;
+  }
+
+  // 1. The heuristic: MSMO A* over R_ee from the goals toward the start.
+  ws_.Clear();
+  ws_.heuristic.Compute(p_, ws_.collision, s_.heuristic);
+  const auto t1 = Clock::now();
+  result.counters.time_astar = std::chrono::duration<double>(t1 - t0).count();
+  result.counters.astar_expansions = ws_.heuristic.expansions();
+  const int V = ws_.heuristic.num_roadmap_vertices();
+  kappa_ = s_.kappa > 0 ? s_.kappa : 2 * static_cast<int>(std::ceil(std::log(double(V))));
+
+  // 2. The tree, rooted at the start.
+  ws_.hull_dim = p_.robot ? 3 * static_cast<int>(p_.hull().cols()) : 0;
+  end_hull_.resize(ws_.hull_dim);
+  prev_hull_.resize(ws_.hull_dim);
+  end_X_WT_ = TcpPoseAt(robot_, ws_.collision.kin, p_.q_start);
+  StackHullPoints(p_.hull(), X_BW_ * end_X_WT_, end_hull_.data());
+  f_ref_ = std::max(1e-3, ws_.heuristic.Value(end_hull_.data()));
+  ws_.steer.clear();
+  const int root_goal = GoalAt(end_X_WT_);
+  AddNode(-1, 0.0, root_goal);
+  if (root_goal >= 0) {
+    ws_.goal_nodes.push_back(0);
+    best_cost_ = 0;
+    best_node_ = 0;
+    result.history.push_back({term_.Elapsed(), 0.0, 0});
+  }
+
+  uint64_t iteration = 0;
+  int new_node = -1;
+  for (; !term_.Done(iteration); ++iteration) {
+    // Select: the node just added if it improved on its parent, else a weighted draw.
+    int sel;
+    if (new_node >= 0 && ws_.h[new_node] < ws_.h[ws_.parent[new_node]]) {
+      sel = new_node;
+    } else {
+      sel = Select();
+    }
+    new_node = -1;
+    if (ws_.candidates[sel] == Candidates::kNone) {
+      GreedyEdges(sel);
+    } else if (ws_.candidates[sel] == Candidates::kExhausted) {
+      FallbackEdges(sel);
+    }
+    Action action;
+    if (!PopBest(sel, &action) || !Steer(sel, action)) continue;
+    const double g = ws_.g[sel] + EdgeCostAndEnd(sel);
+    if (s_.branch_and_bound && g >= best_cost_) continue;
+    if (!EdgeFree(sel)) continue;
+    const int goal = GoalAt(end_X_WT_);
+    new_node = AddNode(sel, g, goal);
+    if (goal >= 0) {
+      ws_.goal_nodes.push_back(new_node);
+      if (g < best_cost_) {
+        best_cost_ = g;
+        best_node_ = new_node;
+        result.history.push_back({term_.Elapsed(), g, iteration});
+      }
+    }
+  }
+
+  // 3. The result.
+  const auto t2 = Clock::now();
+  result.counters.time_tree = std::chrono::duration<double>(t2 - t1).count();
+  result.counters.time_total = std::chrono::duration<double>(t2 - t0).count();
+  result.counters.iterations = iteration;
+  result.counters.tree_size = ws_.size();
+  result.counters.configuration_checks = ws_.collision.counters.configurations;
+  result.counters.gripper_checks = ws_.collision.counters.gripper_poses;
+  result.counters.motion_checks = ws_.collision.counters.motions;
+  if (best_node_ >= 0) {
+    result.status = PlanStatus::kSolved;
+    result.path = PathTo(best_node_);
+    result.cost = best_cost_;
+    result.goal_index = ws_.goal_of_node[best_node_];
+    result.time_to_first = result.history.front().time;
+  } else if (term_.Cancelled()) {
+    result.status = PlanStatus::kCancelled;
+  } else if (term_.TimeUp()) {
+    result.status = PlanStatus::kTimeout;
+  } else {
+    result.status = PlanStatus::kIterationLimit;
+  }
+  if (!result.solved()) {
+    result.message = ws_.heuristic.reached_start()
+                         ? "no goal configuration reached in time"
+                         : "no goal configuration reached; the end effector's roadmap search "
+                           "found no way from the goals to the start";
+  }
+  return result;
+}
+
+}  // namespace
+
+JistWorkspace::JistWorkspace(const PlanningProblem& problem)
+    : collision(*problem.collision), n(problem.robot->num_joints()) {
+  q_a.resize(n);
+  q_b.resize(n);
+  q_c.resize(n);
+}
+
+void JistWorkspace::Clear() {
+  q.clear();
+  hull.clear();
+  parent.clear();
+  g.clear();
+  h.clear();
+  edge_begin.clear();
+  edge_count.clear();
+  waypoints.clear();
+  candidates.clear();
+  action_begin.clear();
+  action_count.clear();
+  actions.clear();
+  selection = WeightedSampler();
+  goal_nodes.clear();
+  goal_of_node.clear();
+  steer.clear();
+}
+
+PlanResult SolveJist(const PlanningProblem& problem, const JistSettings& settings,
+                     const Termination& termination, JistWorkspace& workspace, Rng& rng) {
+  return Search(problem, settings, termination, workspace, rng).Run();
+}
+
+JistSettings ParseJistSettings(const PlannerOptions& options) {
+  JistSettings s;
+  OptionReader r(options, "jist");
+  s.kappa = r.Integer("kappa", s.kappa, 0, 1000);
+  s.collision_resolution = r.Number("resolution", s.collision_resolution, 1e-4, 0.5);
+  s.steering.max_steps = r.Integer("steer_steps", s.steering.max_steps, 1, 10000);
+  s.steering.max_joint_step = r.Number("joint_step", s.steering.max_joint_step, 1e-4, 1.0);
+  s.selection_power = r.Number("selection_power", s.selection_power, 0, 20);
+  s.uniform_selection = r.Number("uniform_selection", s.uniform_selection, 0, 1);
+  s.branch_and_bound = r.Flag("bab", s.branch_and_bound);
+  r.Finish();
+  return s;
+}
+
+PlannerInfo JistPlannerInfo() {
+  PlannerInfo info;
+  info.name = "jist";
+  info.description =
+      "Jacobian Informed Search Tree (Kimmel et al. 2018): MSMO A* over the end-effector "
+      "roadmap guides a Jacobian-steered anytime tree";
+  info.needs_roadmap = true;
+  info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
+                  const Termination& termination, Rng& rng) {
+    const JistSettings settings = ParseJistSettings(options);
+    JistWorkspace workspace(problem);
+    return SolveJist(problem, settings, termination, workspace, rng);
+  };
+  return info;
+}
+
+}  // namespace jist

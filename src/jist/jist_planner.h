@@ -1,0 +1,99 @@
+// The Jacobian Informed Search Tree (Algorithm 1 of the paper).
+//
+//   result = SolveJist(problem, settings, termination, workspace, rng);
+//
+// A tree of arm configurations grows from the start. Each iteration selects a node (the one
+// just added when it improved on its parent's heuristic, otherwise a draw favouring low
+// cost-to-come plus heuristic), takes its best untried action and steers: greedy actions are
+// target end-effector poses traced along the MSMO A* closed list toward the goals (then goal
+// poses), reached by Jacobian pseudo-inverse steering; fallback actions are random joint
+// velocities for a random duration and C-space steering to an already found goal
+// configuration. A new node must beat the best solution's cost (branch and bound) and its
+// edge must be collision-free. Every goal configuration found is kept; the search goes on
+// after the first solution, recording each improvement (anytime).
+#pragma once
+
+#include <vector>
+
+#include "collision/collision_model.h"
+#include "common/rng.h"
+#include "jist/ee_heuristic.h"
+#include "jist/plan_result.h"
+#include "jist/planner_registry.h"
+#include "jist/planning_problem.h"
+#include "kinematics/steering.h"
+#include "planning/termination.h"
+#include "planning/weighted_sampler.h"
+
+namespace jist {
+
+struct JistSettings {
+  int kappa = 0;                       ///< greedy target poses per node; 0: 2 ceil(log |V_ee|)
+  double collision_resolution = 0.02;  ///< edge checks: largest joint change between checks (rad)
+  /// Jacobian steering toward a target pose (a few roadmap edges away).
+  SteeringSettings steering{.damping = 0.02,
+                            .max_joint_step = 0.05,
+                            .max_task_step = 0.03,
+                            .rotation_scale = 0.15,
+                            .position_tolerance = 0.001,
+                            .rotation_tolerance = 0.01,
+                            .max_steps = 40,
+                            .min_progress = 0.01};
+  double random_duration_min = 0.1;    ///< fallback random controls: duration range (s)
+  double random_duration_max = 0.5;
+  double selection_power = 3;          ///< SearchSelection weight: (f_min / f)^power
+  double uniform_selection = 0.1;      ///< probability of a uniform draw instead
+  bool branch_and_bound = true;
+  EeHeuristicSettings heuristic;
+};
+
+/// Parses `--set name=value` overrides (kappa, resolution, steer_steps, joint_step,
+/// selection_power, uniform_selection, bab); throws InputError for unknown names.
+JistSettings ParseJistSettings(const PlannerOptions& options);
+
+/// What one JIST search keeps between iterations: the tree, its actions, the heuristic.
+/// Reuse it across problems to avoid reallocating.
+struct JistWorkspace {
+  explicit JistWorkspace(const PlanningProblem& problem);
+
+  CollisionWorkspace collision;
+  EeHeuristic heuristic;
+
+  enum class ActionKind : uint8_t { kPose, kRandom, kGoalConfiguration };
+  struct Action {
+    ActionKind kind;
+    double h;     ///< heuristic of the pose it leads to (for the argmin)
+    int target;   ///< kPose: heuristic vertex; kGoalConfiguration: tree node
+  };
+  enum class Candidates : uint8_t { kNone, kSome, kExhausted };
+
+  // The tree, one entry per node (parents as indices, configurations and edge waypoints in
+  // flat arrays).
+  int n = 0;                      ///< joints
+  int hull_dim = 0;
+  std::vector<double> q;          ///< n per node
+  std::vector<double> hull;       ///< stacked hull points (base frame) per node
+  std::vector<int> parent;
+  std::vector<double> g, h;
+  std::vector<int> edge_begin, edge_count;  ///< waypoints of the edge from the parent
+  std::vector<double> waypoints;            ///< n per waypoint
+  std::vector<Candidates> candidates;
+  std::vector<int> action_begin, action_count;
+  std::vector<Action> actions;
+  WeightedSampler selection;
+  std::vector<int> goal_nodes;    ///< nodes at a goal (Q_goal)
+  std::vector<int> goal_of_node;  ///< goal index per node, -1 if none
+
+  // Scratch, reused every iteration.
+  std::vector<double> steer;      ///< waypoints of the edge being tried
+  VecX q_a, q_b, q_c;
+
+  void Clear();
+  int size() const { return static_cast<int>(parent.size()); }
+  Eigen::Map<const VecX> Q(int node) const { return {q.data() + static_cast<size_t>(node) * n, n}; }
+};
+
+PlanResult SolveJist(const PlanningProblem& problem, const JistSettings& settings,
+                     const Termination& termination, JistWorkspace& workspace, Rng& rng);
+
+}  // namespace jist

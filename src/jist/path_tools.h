@@ -1,0 +1,46 @@
+// Tools every planner shares: the DISP cost of a joint-space path, goal tests, input checks,
+// and the independent validation of a finished path with MuJoCo's own contacts.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "collision/collision_model.h"
+#include "jist/plan_result.h"
+#include "jist/planning_problem.h"
+
+namespace jist {
+
+/// DISP cost (eq. 2) of the straight joint-space segments through `path`, each discretised so
+/// that no joint moves more than `resolution` between evaluated configurations.
+double PathCost(const PlanningProblem& problem, Workspace& ws, const std::vector<VecX>& path,
+                double resolution = 0.02);
+
+/// The index of a goal whose pose the TCP at q reaches within the problem's tolerances, or -1.
+/// Requires nothing; computes FK in ws.
+int ReachedGoal(const PlanningProblem& problem, Workspace& ws, const VecX& q);
+
+/// Checks a problem before planning: the status to return (kSolved means "fine, go on"):
+/// kInvalidInput for wrong sizes or non-finite numbers, kInvalidStart for a start outside the
+/// limits or in collision, kNoGoal for an empty goal set. `message` says which.
+PlanStatus CheckProblem(const PlanningProblem& problem, CollisionWorkspace& ws,
+                        std::string* message);
+
+/// The verdict of an independent check of a path, at a finer resolution than planners use,
+/// with MuJoCo's own contacts (not FCL): every waypoint within the joint limits, no moving geom
+/// (arm, end effector, held object) penetrating anything, the end within 1 cm and 5 degrees
+/// of a goal.
+struct PathValidation {
+  bool valid = false;
+  std::string reason;              ///< why not, naming the bodies or the joint
+  double deepest_penetration = 0;  ///< m, worst MuJoCo contact distance below zero
+  double goal_position_error = 0;  ///< m, at the end
+  double goal_rotation_error = 0;  ///< rad, at the end
+  int checked_configurations = 0;
+};
+
+PathValidation ValidatePathWithMujoco(const PlanningProblem& problem,
+                                      const std::vector<VecX>& path, double resolution = 0.005,
+                                      double penetration_tolerance = 1e-4);
+
+}  // namespace jist

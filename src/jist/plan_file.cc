@@ -1,0 +1,203 @@
+#include "jist/plan_file.h"
+
+#include <cmath>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "common/check.h"
+#include "model/catalog.h"
+
+namespace jist {
+namespace {
+
+using nlohmann::json;
+
+json PoseJson(const Transform& X) {
+  double q[4];
+  QuatWxyz(X, q);
+  return {{"pos", {X.translation().x(), X.translation().y(), X.translation().z()}},
+          {"quat", {q[0], q[1], q[2], q[3]}}};
+}
+
+// JSON has no infinity: an unsolved plan's cost is null.
+json Number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+[[noreturn]] void Bad(const std::string& path, const std::string& field, const std::string& what) {
+  throw InputError(StrCat("plan file '", path, "': ", field, " ", what));
+}
+
+const json& Field(const json& doc, const char* name, const std::string& path) {
+  auto it = doc.find(name);
+  if (it == doc.end()) Bad(path, name, "is missing");
+  return *it;
+}
+
+Transform ReadPose(const json& j, const std::string& path, const std::string& field) {
+  if (!j.is_object() || !j.contains("pos") || !j.contains("quat") || !j["pos"].is_array() ||
+      j["pos"].size() != 3 || !j["quat"].is_array() || j["quat"].size() != 4) {
+    Bad(path, field, "must be {\"pos\": [x, y, z], \"quat\": [w, x, y, z]}");
+  }
+  double p[3], q[4];
+  for (int i = 0; i < 3; ++i) p[i] = j["pos"][i].get<double>();
+  for (int i = 0; i < 4; ++i) q[i] = j["quat"][i].get<double>();
+  return TransformFromPosQuat(p, q);
+}
+
+}  // namespace
+
+PlanFile MakePlanFile(const ManipulationProblem& problem, const PlanResult& result,
+                      const std::string& planner, const std::string& scene_file) {
+  PlanFile f;
+  f.scene = scene_file;
+  f.robot = problem.robot->robot_id();
+  f.gripper = problem.robot->gripper_id();
+  f.arm = problem.robot->arm();
+  f.scene_name = problem.scene.spec.id;
+  f.task = TaskName(problem.task);
+  f.seed = problem.scene.request.seed;
+  f.planner = planner;
+  f.status = PlanStatusName(result.status);
+  f.message = result.message;
+  f.joints = problem.robot->joint_names();
+  f.path = result.path;
+  for (const GoalPose& g : problem.goals) {
+    f.goals.push_back(g.X_WG);
+    f.goal_finals.push_back(g.X_WG_final);
+    f.goal_preshapes.push_back(g.grasp.preshape);
+    f.goal_kinds.push_back(g.grasp.kind);
+  }
+  f.goal_index = result.goal_index;
+  if (problem.attached_body >= 0) {
+    f.attached_body = mj_id2name(problem.robot->mj(), mjOBJ_BODY, problem.attached_body);
+    f.X_TO = problem.X_TO;
+  }
+  f.cost = result.cost;
+  f.time_to_first = result.time_to_first;
+  f.solutions = result.history;
+  f.counters = result.counters;
+  return f;
+}
+
+void WritePlanFile(const PlanFile& f, const std::string& path) {
+  json doc;
+  doc["format"] = "jist-plan/1";
+  doc["scene"] = f.scene;
+  doc["robot"] = f.robot;
+  doc["gripper"] = f.gripper;
+  doc["arm"] = f.arm;
+  doc["scene_name"] = f.scene_name;
+  doc["task"] = f.task;
+  doc["seed"] = f.seed;
+  doc["planner"] = f.planner;
+  doc["status"] = f.status;
+  if (!f.message.empty()) doc["message"] = f.message;
+  doc["joints"] = f.joints;
+  json waypoints = json::array();
+  for (const VecX& q : f.path) waypoints.push_back(std::vector<double>(q.data(), q.data() + q.size()));
+  doc["path"] = waypoints;
+  doc["tcp_site"] = f.tcp_site;
+  json goals = json::array(), finals = json::array();
+  for (size_t i = 0; i < f.goals.size(); ++i) {
+    goals.push_back(PoseJson(f.goals[i]));
+    json g = PoseJson(f.goal_finals[i]);
+    g["preshape"] = f.goal_preshapes[i];
+    g["kind"] = f.goal_kinds[i];
+    finals.push_back(g);
+  }
+  doc["goals"] = goals;
+  doc["goal_finals"] = finals;
+  doc["goal_index"] = f.goal_index;
+  if (f.attached_body) {
+    json a = PoseJson(f.X_TO);
+    a["body"] = *f.attached_body;
+    doc["attached"] = a;
+  } else {
+    doc["attached"] = nullptr;
+  }
+  doc["cost"] = Number(f.cost);
+  doc["time_to_first"] = f.time_to_first >= 0 ? json(f.time_to_first) : json(nullptr);
+  json solutions = json::array();
+  for (const Improvement& s : f.solutions) {
+    solutions.push_back({{"time", s.time}, {"cost", s.cost}, {"iteration", s.iteration}});
+  }
+  doc["solutions"] = solutions;
+  const PlanCounters& c = f.counters;
+  doc["counters"] = {{"iterations", c.iterations},
+                     {"configuration_checks", c.configuration_checks},
+                     {"gripper_checks", c.gripper_checks},
+                     {"motion_checks", c.motion_checks},
+                     {"tree_size", c.tree_size},
+                     {"astar_expansions", c.astar_expansions},
+                     {"time_astar", c.time_astar},
+                     {"time_tree", c.time_tree},
+                     {"time_total", c.time_total}};
+  std::ofstream out(path);
+  if (!out) throw InputError(StrCat("--out: cannot write '", path, "'"));
+  out << doc.dump(1) << "\n";
+}
+
+PlanFile ReadPlanFile(const std::string& path) {
+  json doc;
+  try {
+    doc = json::parse(ReadTextFile(path));
+  } catch (const json::exception& e) {
+    throw InputError(StrCat("plan file '", path, "' is not valid JSON: ", e.what()));
+  }
+  if (!doc.is_object()) Bad(path, "the document", "must be a JSON object");
+  const json& format = Field(doc, "format", path);
+  if (format != "jist-plan/1") {
+    Bad(path, "format", StrCat("is ", format.dump(), "; this version reads \"jist-plan/1\""));
+  }
+  PlanFile f;
+  try {
+    f.scene = Field(doc, "scene", path).get<std::string>();
+    f.robot = Field(doc, "robot", path).get<std::string>();
+    f.gripper = Field(doc, "gripper", path).get<std::string>();
+    f.arm = Field(doc, "arm", path).get<std::string>();
+    f.scene_name = Field(doc, "scene_name", path).get<std::string>();
+    f.task = Field(doc, "task", path).get<std::string>();
+    f.seed = Field(doc, "seed", path).get<uint64_t>();
+    f.planner = Field(doc, "planner", path).get<std::string>();
+    f.status = Field(doc, "status", path).get<std::string>();
+    f.joints = Field(doc, "joints", path).get<std::vector<std::string>>();
+    f.tcp_site = Field(doc, "tcp_site", path).get<std::string>();
+    for (const json& w : Field(doc, "path", path)) {
+      const std::vector<double> q = w.get<std::vector<double>>();
+      if (q.size() != f.joints.size()) {
+        Bad(path, "path", StrCat("has a waypoint of ", q.size(), " values for ", f.joints.size(),
+                                 " joints"));
+      }
+      f.path.push_back(Eigen::Map<const VecX>(q.data(), static_cast<int>(q.size())));
+    }
+    const json& goals = Field(doc, "goals", path);
+    for (size_t i = 0; i < goals.size(); ++i) f.goals.push_back(ReadPose(goals[i], path, StrCat("goals[", i, "]")));
+    if (doc.contains("goal_finals")) {
+      for (size_t i = 0; i < doc["goal_finals"].size(); ++i) {
+        const json& g = doc["goal_finals"][i];
+        f.goal_finals.push_back(ReadPose(g, path, StrCat("goal_finals[", i, "]")));
+        f.goal_preshapes.push_back(g.value("preshape", 0.0));
+        f.goal_kinds.push_back(g.value("kind", std::string()));
+      }
+    }
+    f.goal_index = doc.value("goal_index", -1);
+    const json& attached = Field(doc, "attached", path);
+    if (!attached.is_null()) {
+      f.attached_body = attached.at("body").get<std::string>();
+      f.X_TO = ReadPose(attached, path, "attached");
+    }
+    const json& cost = Field(doc, "cost", path);
+    f.cost = cost.is_null() ? std::numeric_limits<double>::infinity() : cost.get<double>();
+    const json& ttf = Field(doc, "time_to_first", path);
+    f.time_to_first = ttf.is_null() ? -1 : ttf.get<double>();
+    for (const json& s : Field(doc, "solutions", path)) {
+      f.solutions.push_back({s.at("time").get<double>(), s.at("cost").get<double>(),
+                             s.value("iteration", uint64_t{0})});
+    }
+  } catch (const json::exception& e) {
+    throw InputError(StrCat("plan file '", path, "': a field has the wrong type: ", e.what()));
+  }
+  return f;
+}
+
+}  // namespace jist

@@ -1,0 +1,45 @@
+// Plan files: JSON, "format": "jist-plan/1". The fields the planner issue fixes, plus the
+// grasp each goal belongs to (the executor needs it), counters and the validation verdict.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "jist/plan_result.h"
+#include "manipulation/problem.h"
+
+namespace jist {
+
+struct PlanFile {
+  std::string scene;        ///< path of the scene MJCF, relative to the plan file
+  std::string robot, gripper, arm, scene_name, task, planner, status, message;
+  uint64_t seed = 0;
+  std::vector<std::string> joints;   ///< planning joints, in column order
+  std::vector<VecX> path;            ///< waypoints; the first is the start keyframe's
+  std::string tcp_site = "tcp";
+  std::vector<Transform> goals;      ///< world frame
+  std::vector<Transform> goal_finals;  ///< grasp / placement TCP pose per goal
+  std::vector<double> goal_preshapes;
+  std::vector<std::string> goal_kinds;
+  int goal_index = -1;
+  /// Place: the held body and its pose in the tcp frame.
+  std::optional<std::string> attached_body;
+  Transform X_TO = Transform::Identity();
+  double cost = std::numeric_limits<double>::infinity();
+  double time_to_first = -1;
+  std::vector<Improvement> solutions;
+  PlanCounters counters;
+};
+
+/// The plan file of a result for a problem (scene_file: the MJCF path relative to the plan).
+PlanFile MakePlanFile(const ManipulationProblem& problem, const PlanResult& result,
+                      const std::string& planner, const std::string& scene_file);
+
+/// Writes it as JSON; throws InputError if the file cannot be written.
+void WritePlanFile(const PlanFile& plan, const std::string& path);
+
+/// Reads a plan file; throws InputError naming the field for a malformed one.
+PlanFile ReadPlanFile(const std::string& path);
+
+}  // namespace jist

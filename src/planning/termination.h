@@ -1,0 +1,62 @@
+// When a planner must stop: a deadline, an iteration cap and a cancel flag, whichever comes
+// first. Tests use iteration caps (deterministic); users and benchmarks use deadlines.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <limits>
+
+namespace jist {
+
+class Termination {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  /// No limit at all (combine with the setters below).
+  Termination() : start_(Clock::now()) {}
+
+  /// Stop after `seconds` of wall time from now.
+  static Termination After(double seconds) {
+    Termination t;
+    t.SetTimeLimit(seconds);
+    return t;
+  }
+  /// Stop after `iterations` planner iterations.
+  static Termination AfterIterations(uint64_t iterations) {
+    Termination t;
+    t.max_iterations_ = iterations;
+    return t;
+  }
+
+  void SetTimeLimit(double seconds) {
+    deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(
+                             std::chrono::duration<double>(seconds));
+    has_deadline_ = true;
+  }
+  void SetIterationLimit(uint64_t iterations) { max_iterations_ = iterations; }
+  /// The planner stops soon after *flag becomes true (from any thread).
+  void SetCancelFlag(const std::atomic<bool>* flag) { cancel_ = flag; }
+
+  bool TimeUp() const { return has_deadline_ && Clock::now() >= deadline_; }
+  bool IterationsUp(uint64_t iteration) const { return iteration >= max_iterations_; }
+  bool Cancelled() const { return cancel_ != nullptr && cancel_->load(std::memory_order_relaxed); }
+  bool Done(uint64_t iteration) const {
+    return IterationsUp(iteration) || Cancelled() || TimeUp();
+  }
+  /// Seconds since this termination was created (the planner's clock for its history).
+  double Elapsed() const {
+    return std::chrono::duration<double>(Clock::now() - start_).count();
+  }
+  uint64_t max_iterations() const { return max_iterations_; }
+  bool has_deadline() const { return has_deadline_; }
+
+ private:
+  Clock::time_point start_;
+  Clock::time_point deadline_{};
+  bool has_deadline_ = false;
+  uint64_t max_iterations_ = std::numeric_limits<uint64_t>::max();
+  const std::atomic<bool>* cancel_ = nullptr;
+};
+
+}  // namespace jist

@@ -1,0 +1,132 @@
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "commands.h"
+#include "common/check.h"
+#include "common/data_dir.h"
+#include "jist/ee_roadmap.h"
+#include "jist/path_tools.h"
+#include "jist/plan_file.h"
+#include "jist/planner_registry.h"
+#include "manipulation/problem.h"
+
+namespace jist::cli {
+
+void AddPlanningOptions(CLI::App* cmd, PlanningOptions& o) {
+  cmd->add_option("--task", o.task, "pick (reach a pre-grasp) or place (reach a pre-placement "
+                                    "with the object in hand)")->capture_default_str();
+  cmd->add_option("--time", o.time, "Planning time in seconds (anytime planners use all of it)")
+      ->capture_default_str();
+  cmd->add_option("--iterations", o.iterations, "Stop after this many iterations instead (0: no cap)")
+      ->capture_default_str();
+  std::string names;
+  for (const PlannerInfo& p : Planners()) names += "\n    " + p.name + ": " + p.description;
+  cmd->add_option("--planner", o.planner, "Planner:" + names)->capture_default_str();
+  cmd->add_option("--set", o.settings, "Planner setting name=value (repeatable), e.g. kappa=20");
+  cmd->add_option("--roadmap-vertices", o.roadmap_vertices,
+                  "Size of JIST's end-effector roadmap R_ee (built once, then cached)")
+      ->capture_default_str();
+  cmd->add_option("--cache-dir", o.cache_dir,
+                  "Where roadmaps are cached (default $JIST_CACHE_DIR or ~/.cache/jist)");
+}
+
+PlanResult RunPlanner(const ManipulationProblem& problem, const PlanningOptions& o, Rng& rng,
+                      PlanningProblem* planning_out) {
+  const PlannerInfo& planner = FindPlanner(o.planner);
+  PlannerOptions options;
+  for (const std::string& kv : o.settings) {
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError(StrCat("--set '", kv, "': expected name=value"));
+    }
+    options[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  PlanningProblem planning = MakePlanningProblem(problem);
+  if (planner.needs_roadmap) {
+    CompositionRequest robot;
+    robot.robot = problem.scene.request.robot;
+    robot.gripper = problem.scene.request.gripper;
+    robot.arm = problem.scene.request.arm;
+    EeRoadmapSettings settings;
+    settings.vertices = o.roadmap_vertices;
+    planning.roadmap = LoadOrBuildRoadmap(robot, settings,
+                                          o.cache_dir.empty() ? CacheDir() : std::filesystem::path(o.cache_dir));
+  }
+  Termination termination;
+  if (!(o.time > 0) && o.iterations == 0) {
+    throw InputError(StrCat("--time ", o.time, ": give a positive time or --iterations"));
+  }
+  if (o.time > 0) termination.SetTimeLimit(o.time);
+  if (o.iterations > 0) termination.SetIterationLimit(o.iterations);
+  PlanResult result = planner.solve(planning, options, termination, rng);
+  if (planning_out != nullptr) *planning_out = planning;
+  return result;
+}
+
+void RegisterPlan(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "plan", "Plan a pick or a place in a scene and write the plan (JSON) and the scene (MJCF)");
+  cmd->footer(
+      "Writes PLAN.json (format jist-plan/1) and, next to it, PLAN.scene.xml: the composed scene\n"
+      "whose keyframe 'start' is the start state. The path's waypoints are joint values of the\n"
+      "planning joints (\"joints\"); straight joint-space segments between them are the motion.\n"
+      "Exit status: 0 solved, 1 not solved (timeout, no goal, invalid start), 2 bad input.");
+  auto request = std::make_shared<SceneRequest>();
+  auto o = std::make_shared<PlanningOptions>();
+  auto out = std::make_shared<std::string>();
+  AddSceneOptions(cmd, *request);
+  AddPlanningOptions(cmd, *o);
+  cmd->add_option("--out", *out, "Output plan file (JSON)")->required();
+  cmd->callback([=] {
+    const ManipulationProblem problem = MakeProblem(*request, ParseTask(o->task));
+    std::printf("%s + %s at the %s (seed %llu), %s: %zu goals; planning with %s for %.1f s\n",
+                problem.robot->robot_id().c_str(), problem.robot->gripper_id().c_str(),
+                problem.scene.spec.id.c_str(), static_cast<unsigned long long>(request->seed),
+                o->task.c_str(), problem.goals.size(), o->planner.c_str(), o->time);
+    Rng rng(request->seed);
+    PlanningProblem planning;
+    const PlanResult result = RunPlanner(problem, *o, rng, &planning);
+    PathValidation validation;
+    if (result.solved()) validation = ValidatePathWithMujoco(planning, result.path);
+    // The scene next to the plan, named after it.
+    const std::filesystem::path plan_path(*out);
+    const std::filesystem::path scene_path =
+        plan_path.parent_path() / (plan_path.stem().string() + ".scene.xml");
+    {
+      std::ofstream scene(scene_path);
+      if (!scene) throw InputError(StrCat("cannot write '", scene_path.string(), "'"));
+      scene << problem.scene.composed.xml;
+    }
+    WritePlanFile(MakePlanFile(problem, result, o->planner, scene_path.filename().string()),
+                  *out);
+    std::printf("  status: %s", PlanStatusName(result.status));
+    if (result.solved()) {
+      std::printf(", cost %.3f (DISP), first solution after %.3f s, %zu improvements, %zu "
+                  "waypoints\n", result.cost, result.time_to_first, result.history.size(),
+                  result.path.size());
+    } else {
+      std::printf(" (%s)\n", result.message.c_str());
+    }
+    if (result.solved()) {
+      std::printf("  MuJoCo check at 5 mrad: %s (%d configurations, deepest contact %.2f mm, "
+                  "end %.2f mm / %.2f deg from the goal)\n",
+                  validation.valid ? "valid" : ("INVALID: " + validation.reason).c_str(),
+                  validation.checked_configurations, validation.deepest_penetration * 1000,
+                  validation.goal_position_error * 1000,
+                  validation.goal_rotation_error * 180 / M_PI);
+    }
+    const PlanCounters& c = result.counters;
+    std::printf("  %llu iterations, tree %llu nodes, A* %llu expansions (%.3f s), tree %.3f s, "
+                "%llu configuration checks\n",
+                static_cast<unsigned long long>(c.iterations),
+                static_cast<unsigned long long>(c.tree_size),
+                static_cast<unsigned long long>(c.astar_expansions), c.time_astar, c.time_tree,
+                static_cast<unsigned long long>(c.configuration_checks));
+    std::printf("wrote %s and %s\n", out->c_str(), scene_path.string().c_str());
+    if (!result.solved()) throw PlanNotSolved();
+  });
+}
+
+}  // namespace jist::cli
