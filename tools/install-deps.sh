@@ -17,6 +17,7 @@ packages=(
   nlohmann-json3-dev       # plan and result files
   libcli11-dev             # command-line parsing
   libompl-dev              # baseline planners (RRTConnect, RRT*)
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev  # named by OMPL's CMake package
   googletest libgtest-dev libgmock-dev  # tests
   libbenchmark-dev         # micro-benchmarks
   python3 python3-matplotlib  # benchmark plots

@@ -3,7 +3,7 @@
 namespace jist {
 
 std::vector<PlannerInfo> BuiltinPlanners() {
-  return {JistPlannerInfo()};
+  return {JistPlannerInfo(), GraspRrtPlannerInfo(), IkBiRrtPlannerInfo(), RrtStarPlannerInfo()};
 }
 
 }  // namespace jist

@@ -8,7 +8,11 @@
 
 namespace jist {
 
-PlannerInfo JistPlannerInfo();  // jist/jist_planner.cc
+PlannerInfo JistPlannerInfo();      // jist/jist_planner.cc
+PlannerInfo GraspRrtPlannerInfo();  // jist/baseline_grasp_rrt.cc
+PlannerInfo IkBiRrtPlannerInfo();   // jist/baseline_ik_birrt.cc
+PlannerInfo RrtStarPlannerInfo();   // jist/baseline_rrtstar.cc
+PlannerInfo ChompPlannerInfo();     // jist/baseline_chomp.cc
 
 std::vector<PlannerInfo> BuiltinPlanners();
 

@@ -56,6 +56,7 @@ class Search {
   double f_ref_ = 1;
   double best_cost_ = kInf;
   int best_node_ = -1;
+  uint64_t iteration_ = 0;
   // The end of the edge being tried: its hull points (base frame) and TCP pose.
   std::vector<double> end_hull_, prev_hull_;
   Transform end_X_WT_ = Transform::Identity();
@@ -103,6 +104,7 @@ int Search::AddNode(int parent, double g, int goal) {
   ws_.action_begin.push_back(0);
   ws_.action_count.push_back(0);
   ws_.goal_of_node.push_back(goal);
+  ws_.node_iteration.push_back(iteration_);
   ws_.selection.Add(Weight(id));
   return id;
 }
@@ -320,6 +322,7 @@ PlanResult Search::Run() {
   uint64_t iteration = 0;
   int new_node = -1;
   for (; !term_.Done(iteration); ++iteration) {
+    iteration_ = iteration;
     // Select: the node just added if it improved on its parent, else a weighted draw.
     int sel;
     if (new_node >= 0 && ws_.h[new_node] < ws_.h[ws_.parent[new_node]]) {
@@ -406,6 +409,7 @@ void JistWorkspace::Clear() {
   selection = WeightedSampler();
   goal_nodes.clear();
   goal_of_node.clear();
+  node_iteration.clear();
   steer.clear();
 }
 

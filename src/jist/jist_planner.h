@@ -83,6 +83,7 @@ struct JistWorkspace {
   WeightedSampler selection;
   std::vector<int> goal_nodes;    ///< nodes at a goal (Q_goal)
   std::vector<int> goal_of_node;  ///< goal index per node, -1 if none
+  std::vector<uint64_t> node_iteration;  ///< the iteration that added each node
 
   // Scratch, reused every iteration.
   std::vector<double> steer;      ///< waypoints of the edge being tried

@@ -99,39 +99,45 @@ void ChoosePostGraspStart(ManipulationProblem& p, const ProblemSettings& setting
   CollisionWorkspace cws(*p.collision);
   Rng rng(settings.seed);
   IkSettings ik;
-  ik.restarts = 8;
+  ik.restarts = 0;
   const int target_body = mj_name2id(p.robot->mj(), mjOBJ_BODY, "target");
+  std::vector<Grasp> grasps;
   for (const Grasp& grasp : GenerateGrasps(KindOf(*p.robot), target.shape)) {
-    const Transform X_WG = target.X_WO * grasp.X_OG;
-    if (!GripperPoseFree(*p.collision, cws, X_WG)) continue;
-    const auto q_grasp = SolveIk(*p.robot, cws.kin, X_WG, p.q_start, rng, ik);
-    if (!q_grasp || !ConfigurationFree(*p.collision, cws, *q_grasp)) continue;
-    Transform X_WG_lift = X_WG;
-    X_WG_lift.translation().z() += settings.lift_height;
-    IkSettings near = ik;
-    near.restarts = 0;
-    const auto q_lift = SolveIk(*p.robot, cws.kin, X_WG_lift, *q_grasp, rng, near);
-    if (!q_lift) continue;
-    CollisionSetup held;
-    held.reference_qpos = p.start_qpos;
-    held.attached_body = target_body;
-    held.X_TO = grasp.X_OG.inverse();
-    const CollisionModel with_object(p.robot, held);
-    CollisionWorkspace hws(with_object);
-    if (!MotionFree(with_object, hws, *q_grasp, *q_lift, 0.02, false)) continue;
-    // Found: write the new start state (arm lifted, object in the hand).
-    std::map<std::string, std::vector<double>> start;
-    const RobotModel& r = *p.robot;
-    for (int i = 0; i < r.num_joints(); ++i) start[r.joint_names()[i]] = {(*q_lift)[i]};
-    const Transform X_WO = X_WG_lift * held.X_TO;
-    const Quat q(X_WO.linear());
-    start["target_free"] = {X_WO.translation().x(), X_WO.translation().y(),
-                            X_WO.translation().z(), q.w(), q.x(), q.y(), q.z()};
-    p.scene = RebuildWithStart(p.scene, start);
-    p.held_grasp = grasp;
-    p.X_TO = held.X_TO;
-    p.attached_body = target_body;
-    return;
+    if (GripperPoseFree(*p.collision, cws, target.X_WO * grasp.X_OG)) grasps.push_back(grasp);
+  }
+  // Rounds of IK over every free grasp, from the start first, then from random
+  // configurations, until one grasp is reachable without collision and liftable.
+  for (int attempt = 0; attempt < settings.feasibility_attempts; ++attempt) {
+    for (const Grasp& grasp : grasps) {
+      const Transform X_WG = target.X_WO * grasp.X_OG;
+      const VecX seed = attempt == 0 ? p.q_start : RandomConfiguration(*p.robot, rng);
+      const auto q_grasp = SolveIk(*p.robot, cws.kin, X_WG, seed, rng, ik);
+      if (!q_grasp || !ConfigurationFree(*p.collision, cws, *q_grasp)) continue;
+      Transform X_WG_lift = X_WG;
+      X_WG_lift.translation().z() += settings.lift_height;
+      const auto q_lift = SolveIk(*p.robot, cws.kin, X_WG_lift, *q_grasp, rng, ik);
+      if (!q_lift) continue;
+      CollisionSetup held;
+      held.reference_qpos = p.start_qpos;
+      held.attached_body = target_body;
+      held.X_TO = grasp.X_OG.inverse();
+      const CollisionModel with_object(p.robot, held);
+      CollisionWorkspace hws(with_object);
+      if (!MotionFree(with_object, hws, *q_grasp, *q_lift, 0.02, false)) continue;
+      // Found: write the new start state (arm lifted, object in the hand).
+      std::map<std::string, std::vector<double>> start;
+      const RobotModel& r = *p.robot;
+      for (int i = 0; i < r.num_joints(); ++i) start[r.joint_names()[i]] = {(*q_lift)[i]};
+      const Transform X_WO = X_WG_lift * held.X_TO;
+      const Quat q(X_WO.linear());
+      start["target_free"] = {X_WO.translation().x(), X_WO.translation().y(),
+                              X_WO.translation().z(), q.w(), q.x(), q.y(), q.z()};
+      p.scene = RebuildWithStart(p.scene, start);
+      p.held_grasp = grasp;
+      p.X_TO = held.X_TO;
+      p.attached_body = target_body;
+      return;
+    }
   }
   throw InputError(StrCat("place task in scene '", p.scene.spec.id, "' (seed ",
                           p.scene.request.seed, "): no grasp of the target is reachable ",

@@ -19,6 +19,9 @@ void RegisterScene(CLI::App& app);
 void RegisterGrasps(CLI::App& app);
 void RegisterDemo(CLI::App& app);
 void RegisterPlan(CLI::App& app);
+void RegisterRun(CLI::App& app);       // cmd_run.cc
+void RegisterBench(CLI::App& app);     // cmd_bench.cc
+void RegisterBenchMerge(CLI::App& app);  // cmd_bench.cc
 
 /// The options that choose a scene (--robot --gripper --arm --scene --seed --objects
 /// --clearance), shared by scene, grasps, plan and run.

@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
   jist::cli::RegisterScene(app);
   jist::cli::RegisterGrasps(app);
   jist::cli::RegisterPlan(app);
+  jist::cli::RegisterRun(app);
+  jist::cli::RegisterBench(app);
+  jist::cli::RegisterBenchMerge(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

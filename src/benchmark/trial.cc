@@ -1,0 +1,126 @@
+#include "benchmark/trial.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "collision/checks.h"
+#include "common/check.h"
+#include "common/hash.h"
+#include "common/rng.h"
+#include "jist/path_tools.h"
+#include "jist/planner_registry.h"
+#include "planning/termination.h"
+
+namespace jist::bench {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+uint64_t PlannerSeed(uint64_t seed, const std::string& planner) {
+  uint64_t h = Fnv1a(planner);
+  h = Fnv1a(&seed, sizeof(seed), h);
+  return Rng(h).Next();
+}
+
+SceneRequest SetupScene(const BenchSetup& setup, uint64_t seed) {
+  SceneRequest request;
+  request.robot = setup.robot;
+  request.gripper = setup.gripper;
+  request.arm = setup.arm;
+  request.scene = setup.scene;
+  request.seed = seed;
+  request.objects = setup.objects;
+  return request;
+}
+
+void RecordResult(const BenchSuite& suite, const PlanResult& result, TrialRecord& r) {
+  r.status = PlanStatusName(result.status);
+  r.solved = result.solved();
+  r.message = result.solved() ? "" : result.message;
+  r.cost = result.solved() ? result.cost : std::numeric_limits<double>::infinity();
+  r.counters = result.counters;
+  r.history = result.history;
+  r.time_to_first = result.solved() ? result.time_to_first : -1;
+  r.first_iteration = result.history.empty() ? -1 : int64_t(result.history.front().iteration);
+  r.waypoints = static_cast<int>(result.path.size());
+  r.checkpoint_costs.clear();
+  for (double c : suite.checkpoints) r.checkpoint_costs.push_back(CostAt(r.history, suite.axis(), c));
+}
+
+TrialRecord RunTrial(const TrialContext& context, int setup_index, int trial, int planner_index) {
+  const BenchSuite& suite = *context.suite;
+  const BenchSetup& setup = suite.setups.at(setup_index);
+  TrialRecord r;
+  r.setup_index = setup_index;
+  r.planner_index = planner_index;
+  r.trial = trial;
+  r.seed = suite.seed_base + static_cast<uint64_t>(trial);
+  r.setup = setup.id;
+  r.robot = setup.robot;
+  r.gripper = setup.gripper;
+  r.arm = setup.arm;
+  r.scene = setup.scene;
+  r.task = TaskName(setup.task);
+  r.planner = suite.planners.at(planner_index);
+  r.checkpoint_costs.assign(suite.checkpoints.size(), std::numeric_limits<double>::infinity());
+
+  // 1. The problem for this seed (the same for every planner).
+  const auto t0 = std::chrono::steady_clock::now();
+  ManipulationProblem problem;
+  try {
+    ProblemSettings settings;
+    settings.seed = r.seed;
+    problem = MakeProblem(SetupScene(setup, r.seed), setup.task, settings);
+  } catch (const InputError& e) {
+    r.status = kProblemErrorStatus;
+    r.message = e.what();
+    r.time_problem = SecondsSince(t0);
+    return r;
+  }
+  r.time_problem = SecondsSince(t0);
+  r.goals = static_cast<int>(problem.goals.size());
+  PlanningProblem planning = MakePlanningProblem(problem);
+  const PlannerInfo& planner = FindPlanner(r.planner);
+  if (planner.needs_roadmap) {
+    planning.roadmap = context.roadmaps.at(setup_index);
+    JIST_DEMAND(planning.roadmap != nullptr, "setup ", setup.id, ": planner ", r.planner,
+                " needs a roadmap and none was prepared");
+  }
+
+  // 2. Plan within the budget.
+  PlannerOptions options;
+  if (auto it = suite.planner_settings.find(r.planner); it != suite.planner_settings.end()) {
+    options = it->second;
+  }
+  Rng rng(PlannerSeed(r.seed, r.planner));
+  Termination termination;
+  if (suite.time_limit > 0) termination.SetTimeLimit(suite.time_limit);
+  if (suite.iteration_limit > 0) termination.SetIterationLimit(suite.iteration_limit);
+  if (context.cancel != nullptr) termination.SetCancelFlag(context.cancel);
+  const PlanResult result = planner.solve(planning, options, termination, rng);
+  RecordResult(suite, result, r);
+
+  // 3. Check the path: clearance at its waypoints, MuJoCo's own contacts along it.
+  if (result.solved()) {
+    const auto t1 = std::chrono::steady_clock::now();
+    CollisionWorkspace ws(*planning.collision);
+    double clearance = std::numeric_limits<double>::infinity();
+    for (const VecX& q : result.path) {
+      clearance = std::min(clearance, Clearance(*planning.collision, ws, q));
+    }
+    r.clearance = result.path.empty() ? std::numeric_limits<double>::quiet_NaN() : clearance;
+    const PathValidation validation = ValidatePathWithMujoco(planning, result.path);
+    r.valid = validation.valid;
+    r.validation = validation.valid ? "" : validation.reason;
+    r.time_validation = SecondsSince(t1);
+    if (context.execute) r.execution = context.execute(problem, planning, result);
+  }
+  return r;
+}
+
+}  // namespace jist::bench

@@ -1,0 +1,100 @@
+#include "jist/baseline_ik_birrt.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include "jist/baseline_ompl.h"
+#include "jist/path_tools.h"
+
+namespace jist {
+
+PlanResult SolveIkBiRrt(const PlanningProblem& problem, const IkBiRrtSettings& settings,
+                        const Termination& termination, Rng& rng) {
+  PlanResult result;
+  CollisionWorkspace ws(*problem.collision);
+  std::string message;
+  const PlanStatus check = CheckProblem(problem, ws, &message);
+  if (check != PlanStatus::kSolved) {
+    result.status = check;
+    result.message = message;
+    return result;
+  }
+  QuietOmplLogging();
+  uint64_t iterations = 0;
+
+  // 1. Goal-tree roots: collision-free IK solutions at the goal poses.
+  GoalIkSolver ik(problem, ws, settings.ik, rng);
+  SolveGoalIk(ik, rng, termination, &iterations);
+  if (ik.solutions().empty()) {
+    FinishResult(problem, termination, iterations, ws,
+                 "no collision-free IK solution at any goal pose in time", &result);
+    return result;
+  }
+
+  // 2. RRTConnect from the start to the goal states.
+  OmplSpace space(problem, &ws, settings.collision_resolution, rng);
+  ob::ProblemDefinitionPtr pdef = MakeGoalStatesProblem(space, problem.q_start, ik.solutions());
+  auto planner = std::make_shared<Seeded<og::RRTConnect>>(static_cast<uint32_t>(rng.Next()),
+                                                          space.si);
+  if (settings.range > 0) planner->setRange(settings.range);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  const ob::PlannerTerminationCondition ptc = CountingTermination(termination, &iterations);
+  const ob::PlannerStatus status = planner->solve(ptc);
+  ob::PlannerData data(space.si);
+  planner->getPlannerData(data);
+  result.counters.tree_size = data.numVertices();
+
+  if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+    auto* solution = pdef->getSolutionPath()->as<og::PathGeometric>();
+    og::PathGeometric path(*solution);
+    result.path = space.ToPath(path);
+    result.history.push_back(
+        {termination.Elapsed(), PathCost(problem, ws.kin, result.path), iterations});
+    // 3. Shortcut it, minimising DISP, with our validity checker.
+    if (settings.simplify) {
+      auto objective = std::make_shared<DispObjective>(space.si, problem, &ws.kin);
+      Seeded<og::PathSimplifier> simplifier(static_cast<uint32_t>(rng.Next()), space.si,
+                                            ob::GoalPtr(), objective);
+      simplifier.simplify(path, ptc);
+      std::vector<VecX> shorter = space.ToPath(path);
+      const double cost = PathCost(problem, ws.kin, shorter);
+      if (cost < result.history.back().cost && ReachedGoal(problem, ws.kin, shorter.back()) >= 0) {
+        result.path = std::move(shorter);
+        result.history.push_back({termination.Elapsed(), cost, iterations});
+      }
+    }
+  }
+  FinishResult(problem, termination, iterations, ws,
+               "the start tree did not meet a goal tree in time", &result);
+  return result;
+}
+
+IkBiRrtSettings ParseIkBiRrtSettings(const PlannerOptions& options) {
+  IkBiRrtSettings s;
+  OptionReader r(options, "ik-birrt");
+  s.range = r.Number("range", s.range, 0, 100);
+  s.collision_resolution = r.Number("resolution", s.collision_resolution, 1e-4, 0.5);
+  s.simplify = r.Flag("simplify", s.simplify);
+  s.ik.per_goal = r.Integer("ik_per_goal", s.ik.per_goal, 1, 100);
+  s.ik.attempts = r.Integer("ik_attempts", s.ik.attempts, 1, 10000);
+  r.Finish();
+  return s;
+}
+
+PlannerInfo IkBiRrtPlannerInfo() {
+  PlannerInfo info;
+  info.name = "ik-birrt";
+  info.description =
+      "IK-BiRRT: OMPL RRTConnect from the start to IK solutions at the goal poses, then "
+      "shortcut (PathSimplifier, DISP). Settings: range=0 (OMPL default), resolution=0.02, "
+      "simplify=true, ik_per_goal=2, ik_attempts=8";
+  info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
+                  const Termination& termination, Rng& rng) {
+    return SolveIkBiRrt(problem, ParseIkBiRrtSettings(options), termination, rng);
+  };
+  return info;
+}
+
+}  // namespace jist

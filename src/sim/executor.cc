@@ -1,0 +1,616 @@
+#include "sim/executor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <tuple>
+
+#include "common/check.h"
+#include "kinematics/forward.h"
+#include "sim/controller.h"
+
+namespace jist {
+
+const char* PhaseName(Phase phase) {
+  switch (phase) {
+    case Phase::kSettle: return "settle";
+    case Phase::kSecure: return "secure";
+    case Phase::kTransit: return "transit";
+    case Phase::kPreshape: return "preshape";
+    case Phase::kApproach: return "approach";
+    case Phase::kClose: return "close";
+    case Phase::kLift: return "lift";
+    case Phase::kHold: return "hold";
+    case Phase::kLower: return "lower";
+    case Phase::kRelease: return "release";
+    case Phase::kRetreat: return "retreat";
+    case Phase::kRest: return "rest";
+    case Phase::kDone: return "done";
+  }
+  return "?";
+}
+
+const char* FailureName(Failure failure) {
+  switch (failure) {
+    case Failure::kNone: return "none";
+    case Failure::kTimeout: return "timeout";
+    case Failure::kUnreachable: return "unreachable";
+    case Failure::kFingersBlocked: return "fingers_blocked";
+    case Failure::kNothingGrasped: return "nothing_grasped";
+    case Failure::kDropped: return "dropped";
+    case Failure::kSlipped: return "slipped";
+    case Failure::kNotLifted: return "not_lifted";
+    case Failure::kNotReleased: return "not_released";
+    case Failure::kPlacementOff: return "placement_off";
+    case Failure::kTipped: return "tipped";
+    case Failure::kUnstable: return "unstable";
+  }
+  return "?";
+}
+
+namespace {
+
+Transform BodyPose(const mjData* d, int body) {
+  return TransformFromPosMat(d->xpos + 3 * body, d->xmat + 9 * body);
+}
+
+double Cm(double metres) { return metres * 100; }
+double Mm(double metres) { return metres * 1000; }
+double Deg(double radians) { return radians * 180 / M_PI; }
+
+// Distance from p to the polyline through `points`.
+double DistanceToCurve(const std::vector<Vec3>& points, const Vec3& p) {
+  if (points.size() == 1) return (points[0] - p).norm();
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < points.size(); ++i) {
+    const Vec3 ab = points[i + 1] - points[i];
+    const double len2 = ab.squaredNorm();
+    const double u = len2 > 0 ? std::clamp((p - points[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (points[i] + u * ab - p).norm());
+  }
+  return best;
+}
+
+// What the gripper and the object touch.
+struct Contacts {
+  bool gripper_object = false;       // the gripper touches the object
+  bool object_other = false;         // the object touches something other than the robot
+  std::vector<int> gripper_others;   // other bodies the gripper touches (not the object, not the robot)
+};
+
+// One execution: the physics state and its bookkeeping.
+class Run {
+ public:
+  Run(const ManipulationProblem& problem, const ExecutionSettings& settings,
+      ExecutionObserver* observer)
+      : p_(problem),
+        robot_(*problem.robot),
+        m_(problem.robot->mj()),
+        s_(settings),
+        observer_(observer),
+        data_(mj_makeData(m_)),
+        d_(data_.get()),
+        controller_(robot_),
+        kin_(robot_),
+        n_(robot_.num_joints()),
+        q_ref_(VecX::Zero(n_)),
+        qd_ref_(VecX::Zero(n_)),
+        qdd_ref_(VecX::Zero(n_)),
+        q_now_(VecX::Zero(n_)) {
+    const int key = mj_name2id(m_, mjOBJ_KEY, "start");
+    JIST_DEMAND(key >= 0, "the scene has no keyframe 'start'");
+    mj_resetDataKeyframe(m_, d_, key);
+    for (int i = 0; i < m_->nv; ++i) d_->qfrc_applied[i] = 0;
+    controller_.SetHoldPositions(d_->qpos);
+    mju_copy(kin_.data->qpos, d_->qpos, m_->nq);
+    object_body_ = mj_name2id(m_, mjOBJ_BODY, "target");
+    JIST_DEMAND(object_body_ >= 0, "the scene has no body 'target'");
+    const int free_joint = m_->body_jntadr[object_body_];
+    JIST_DEMAND(free_joint >= 0 && m_->jnt_type[free_joint] == mjJNT_FREE,
+                "the target has no free joint");
+    object_qpos_ = m_->jnt_qposadr[free_joint];
+    object_dof_ = m_->jnt_dofadr[free_joint];
+    for (size_t i = 1; i < p_.scene.objects.size(); ++i) {
+      const int b = mj_name2id(m_, mjOBJ_BODY, p_.scene.objects[i].name.c_str());
+      if (b >= 0) clutter_bodies_.push_back({b, static_cast<int>(i)});
+    }
+    q_ref_ = robot_.ArmConfiguration(Eigen::Map<const VecX>(d_->qpos, m_->nq));
+    report_.task = p_.task;
+    next_frame_ = 0;
+  }
+
+  ExecutionReport Pick(const std::vector<VecX>& path, const GoalPose& goal);
+  ExecutionReport Place(const std::vector<VecX>& path, const GoalPose& goal);
+
+ private:
+  // --- stepping ---
+  void Begin(Phase phase) {
+    if (!report_.phases.empty()) report_.phases.back().end = d_->time;
+    report_.phases.push_back({phase, d_->time, d_->time});
+    phase_ = phase;
+  }
+  // One physics step with the controller tracking (q_ref_, qd_ref_, qdd_ref_).
+  void Step() {
+    mj_step1(m_, d_);
+    if (observer_ != nullptr) {
+      const double interval = observer_->frame_interval();
+      if (interval > 0 && d_->time >= next_frame_ - 1e-9) {
+        observer_->OnFrame(m_, d_, d_->time, phase_);
+        next_frame_ += interval;
+      }
+    }
+    if (tracking_) Measure();
+    controller_.Apply(d_, q_ref_, qd_ref_, qdd_ref_);
+    ApplyGripper();
+    if (observer_ != nullptr) observer_->OnControl(m_, d_, d_->time, phase_);
+    mj_step2(m_, d_);
+    if (pinned_) Pin();
+    ++report_.steps;
+    if (!unstable_) {
+      for (int i = 0; i < m_->nq; ++i) {
+        if (!std::isfinite(d_->qpos[i])) {
+          unstable_ = true;
+          break;
+        }
+      }
+    }
+  }
+  // Holds the arm at the current reference for `seconds`.
+  void Hold(double seconds) {
+    qd_ref_.setZero();
+    qdd_ref_.setZero();
+    const double end = d_->time + seconds;
+    while (d_->time < end - 1e-9 && !unstable_) Step();
+  }
+  // Follows the trajectory, then waits for the arm to arrive at its end. False on a timeout.
+  bool Follow(const JointTrajectory& traj) {
+    const double t0 = d_->time;
+    tracking_ = true;
+    traj_ = &traj;
+    traj_t0_ = t0;
+    while (d_->time - t0 < traj.duration() && !unstable_) {
+      traj.Sample(d_->time - t0, q_ref_, qd_ref_, qdd_ref_);
+      NoteLimits();
+      Step();
+    }
+    q_ref_ = traj.end();
+    qd_ref_.setZero();
+    qdd_ref_.setZero();
+    const double wait_end = d_->time + s_.arrival_timeout;
+    bool arrived = false;
+    while (!unstable_) {
+      ArmNow();
+      arrived = (q_now_ - q_ref_).cwiseAbs().maxCoeff() <= s_.arrival_tolerance;
+      if (arrived || d_->time >= wait_end) break;
+      Step();
+    }
+    tracking_ = false;
+    traj_ = nullptr;
+    return arrived;
+  }
+  void NoteLimits() {
+    for (int j = 0; j < n_; ++j) {
+      report_.peak_velocity_ratio = std::max(report_.peak_velocity_ratio,
+                                             std::abs(qd_ref_[j]) / robot_.max_velocity()[j]);
+      report_.peak_acceleration_ratio = std::max(
+          report_.peak_acceleration_ratio, std::abs(qdd_ref_[j]) / robot_.max_acceleration()[j]);
+    }
+  }
+  // Tracking error of the current state (kinematics from mj_step1) against the reference.
+  void Measure() {
+    ArmNow();
+    report_.joint_tracking_error =
+        std::max(report_.joint_tracking_error, (q_now_ - q_ref_).cwiseAbs().maxCoeff());
+    const Transform X_actual = TcpNow();
+    const Transform X_ref = TcpPoseAt(robot_, kin_, q_ref_);
+    report_.tracking_error = std::max(
+        report_.tracking_error, (X_actual.translation() - X_ref.translation()).norm());
+    report_.tracking_rotation_error = std::max(
+        report_.tracking_rotation_error, RotationAngle(X_actual.linear(), X_ref.linear()));
+    if (phase_ == Phase::kTransit && !planned_tcp_.empty() && report_.steps % 5 == 0) {
+      report_.path_deviation =
+          std::max(report_.path_deviation, DistanceToCurve(planned_tcp_, X_actual.translation()));
+    }
+  }
+  void ArmNow() {
+    for (int i = 0; i < n_; ++i) q_now_[i] = d_->qpos[robot_.qpos_adr()[i]];
+  }
+  Transform TcpNow() const {
+    const int site = robot_.tcp_site();
+    return TransformFromPosMat(d_->site_xpos + 3 * site, d_->site_xmat + 9 * site);
+  }
+  Transform ObjectNow() const { return BodyPose(d_, object_body_); }
+
+  // --- the gripper ---
+  void ApplyGripper() {
+    const GripperCommands& g = robot_.gripper();
+    for (size_t i = 0; i < g.actuators.size(); ++i) {
+      const int a = g.actuators[i];
+      double c = closed_ ? g.closed_ctrl[i] : g.open_ctrl[i];
+      if (a == g.preshape_actuator) c = preshape_;
+      if (a == g.suction_actuator) c = closed_ ? 1.0 : 0.0;
+      d_->ctrl[a] = c;
+    }
+  }
+  // Keeps the held object at its pose in the TCP frame, at rest relative to the world.
+  void Pin() {
+    mj_kinematics(m_, d_);
+    const Transform X_WO = TcpNow() * p_.X_TO;
+    const Quat q(X_WO.linear());
+    double* qpos = d_->qpos + object_qpos_;
+    qpos[0] = X_WO.translation().x();
+    qpos[1] = X_WO.translation().y();
+    qpos[2] = X_WO.translation().z();
+    qpos[3] = q.w();
+    qpos[4] = q.x();
+    qpos[5] = q.y();
+    qpos[6] = q.z();
+    for (int i = 0; i < 6; ++i) d_->qvel[object_dof_ + i] = 0;
+  }
+
+  // --- observations ---
+  Contacts Touching() const {
+    Contacts c;
+    for (int i = 0; i < d_->ncon; ++i) {
+      const mjContact& con = d_->contact[i];
+      if (con.dist > s_.contact_distance) continue;
+      const int b1 = m_->geom_bodyid[con.geom1];
+      const int b2 = m_->geom_bodyid[con.geom2];
+      for (const auto& [a, b] : {std::pair{b1, b2}, std::pair{b2, b1}}) {
+        if (robot_.BodyIsGripper(a)) {
+          if (b == object_body_) {
+            c.gripper_object = true;
+          } else if (!robot_.BodyMovesWithArm(b) && !robot_.BodyIsGripper(b) &&
+                     std::find(c.gripper_others.begin(), c.gripper_others.end(), b) ==
+                         c.gripper_others.end()) {
+            c.gripper_others.push_back(b);
+          }
+        }
+        if (a == object_body_ && !robot_.BodyMovesWithArm(b) && !robot_.BodyIsGripper(b)) {
+          c.object_other = true;
+        }
+      }
+    }
+    return c;
+  }
+  // "clutter_2 (soda can)" or the body name.
+  std::string BodyLabel(int body) const {
+    const char* name = mj_id2name(m_, mjOBJ_BODY, body);
+    std::string label = name != nullptr ? name : StrCat("body ", body);
+    for (const SceneObject& o : p_.scene.objects) {
+      if (o.name == label && !o.label.empty()) return StrCat(label, " (", o.label, ")");
+    }
+    return label == "world" ? "the static scene" : label;
+  }
+  std::string BodyList(const std::vector<int>& bodies) const {
+    std::vector<std::string> names;
+    for (int b : bodies) names.push_back(BodyLabel(b));
+    return JoinNames(names);
+  }
+  // Bodies the arm or the gripper touches outside the robot (for a timeout's reason), with the
+  // robot's bodies that touch them.
+  std::string ArmContacts() const {
+    std::vector<std::string> pairs;
+    for (int i = 0; i < d_->ncon; ++i) {
+      const mjContact& con = d_->contact[i];
+      if (con.dist > 0) continue;
+      const int b1 = m_->geom_bodyid[con.geom1];
+      const int b2 = m_->geom_bodyid[con.geom2];
+      for (const auto& [a, b, gb] : {std::tuple{b1, b2, con.geom2}, std::tuple{b2, b1, con.geom1}}) {
+        const bool a_robot = robot_.BodyMovesWithArm(a) || robot_.BodyIsGripper(a);
+        const bool b_robot = robot_.BodyMovesWithArm(b) || robot_.BodyIsGripper(b);
+        if (!a_robot || b_robot) continue;
+        if (b == object_body_ && (p_.task == Task::kPlace || robot_.BodyIsGripper(a))) continue;
+        const char* name = mj_id2name(m_, mjOBJ_BODY, a);
+        const char* geom = mj_id2name(m_, mjOBJ_GEOM, gb);
+        std::string pair = StrCat(name != nullptr ? name : "robot", " on ", BodyLabel(b));
+        if (m_->body_weldid[b] == 0 && geom != nullptr) pair += StrCat(" (", geom, ")");
+        if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
+      }
+    }
+    return pairs.empty() ? "touching nothing" : "touching: " + JoinNames(pairs);
+  }
+
+  // --- motions ---
+  // A straight TCP line from the end of the current reference, time-parameterised and followed.
+  bool StraightLine(const Transform& X_target, const char* what) {
+    mju_copy(kin_.data->qpos, d_->qpos, m_->nq);  // the held joints as they are
+    std::vector<VecX> line;
+    std::string why;
+    if (!StraightLinePath(robot_, kin_, q_ref_, X_target, s_.cartesian_step, line, &why)) {
+      Fail(Failure::kUnreachable, StrCat(what, ": ", why));
+      return false;
+    }
+    const JointTrajectory traj = TimeParameterise(line, robot_.max_velocity(),
+                                                  robot_.max_acceleration(), s_.cartesian);
+    if (!Follow(traj)) {
+      Fail(Failure::kTimeout, StrCat(what, ": the arm did not arrive within ",
+                                     s_.arrival_timeout, " s of the motion's end (", ArmContacts(), ")"));
+      return false;
+    }
+    return true;
+  }
+  bool Transit(const std::vector<VecX>& path, const char* goal_name) {
+    // The planned path's TCP curve, for the deviation figure.
+    mju_copy(kin_.data->qpos, d_->qpos, m_->nq);
+    for (size_t i = 0; i + 1 < path.size(); ++i) {
+      const double change = (path[i + 1] - path[i]).cwiseAbs().maxCoeff();
+      const int k = std::max(1, static_cast<int>(std::ceil(change / 0.01)));
+      for (int j = 0; j < k; ++j) {
+        const VecX q = path[i] + (path[i + 1] - path[i]) * (static_cast<double>(j) / k);
+        planned_tcp_.push_back(TcpPoseAt(robot_, kin_, q).translation());
+      }
+    }
+    planned_tcp_.push_back(TcpPoseAt(robot_, kin_, path.back()).translation());
+    const JointTrajectory traj = TimeParameterise(path, robot_.max_velocity(),
+                                                  robot_.max_acceleration(), s_.transit);
+    report_.timing_deviation = traj.deviation_bound();
+    report_.transit_duration = traj.duration();
+    const bool arrived = Follow(traj);
+    planned_tcp_.clear();
+    if (!arrived) {
+      ArmNow();
+      Fail(Failure::kTimeout,
+           StrCat("the arm did not reach the ", goal_name, " within ", s_.arrival_timeout,
+                  " s of the plan's end (", Deg((q_now_ - q_ref_).cwiseAbs().maxCoeff()),
+                  " deg off, ", ArmContacts(), ")"));
+    }
+    return arrived;
+  }
+
+  // --- verdict bookkeeping ---
+  void Fail(Failure failure, std::string reason) {
+    if (report_.failure != Failure::kNone) return;  // the first failure is the reason
+    report_.failure = failure;
+    report_.reason = std::move(reason);
+    report_.failed_phase = phase_;
+  }
+  void RecordRestPoses() {
+    rest_.clear();
+    for (const auto& [body, index] : clutter_bodies_) rest_.push_back(BodyPose(d_, body));
+    object_rest_ = ObjectNow();
+  }
+  void Finish() {
+    if (!report_.phases.empty()) report_.phases.back().end = d_->time;
+    mj_forward(m_, d_);
+    for (size_t i = 0; i < clutter_bodies_.size(); ++i) {
+      const auto [body, index] = clutter_bodies_[i];
+      const Transform X = BodyPose(d_, body);
+      ObjectMotion motion;
+      motion.name = p_.scene.objects[index].name;
+      motion.displacement = (X.translation() - rest_[i].translation()).norm();
+      motion.rotation = RotationAngle(X.linear(), rest_[i].linear());
+      report_.max_clutter_displacement =
+          std::max(report_.max_clutter_displacement, motion.displacement);
+      report_.clutter.push_back(motion);
+    }
+    report_.sim_time = d_->time;
+    report_.warnings = DataWarnings(d_);
+    if (unstable_ || !report_.warnings.empty()) {
+      report_.failure = Failure::kNone;  // instability overrides any other verdict
+      Fail(Failure::kUnstable,
+           StrCat("the simulation became unstable (",
+                  report_.warnings.empty() ? "non-finite state" : JoinNames(report_.warnings),
+                  ")"));
+    }
+    report_.success = report_.failure == Failure::kNone;
+    if (observer_ != nullptr) observer_->OnFinish(report_, m_, d_);
+  }
+  void KeyFrame(const char* name) {
+    if (observer_ == nullptr) return;
+    mj_forward(m_, d_);
+    observer_->OnKeyFrame(name, m_, d_);
+  }
+
+  const ManipulationProblem& p_;
+  const RobotModel& robot_;
+  const mjModel* m_;
+  const ExecutionSettings& s_;
+  ExecutionObserver* observer_;
+  MjDataPtr data_;
+  mjData* d_;
+  ArmController controller_;
+  Workspace kin_;  // kinematics of references and straight lines
+  int n_;
+  VecX q_ref_, qd_ref_, qdd_ref_, q_now_;
+  const JointTrajectory* traj_ = nullptr;
+  double traj_t0_ = 0;
+  bool tracking_ = false, pinned_ = false, closed_ = false, unstable_ = false;
+  double preshape_ = 0;
+  double next_frame_ = 0;
+  Phase phase_ = Phase::kSettle;
+  int object_body_ = -1, object_qpos_ = -1, object_dof_ = -1;
+  std::vector<std::pair<int, int>> clutter_bodies_;  // body id, index into scene.objects
+  std::vector<Transform> rest_;
+  Transform object_rest_ = Transform::Identity();
+  std::vector<Vec3> planned_tcp_;
+  ExecutionReport report_;
+};
+
+ExecutionReport Run::Pick(const std::vector<VecX>& path, const GoalPose& goal) {
+  // The scene settles under gravity; the arm holds its start.
+  Begin(Phase::kSettle);
+  Hold(s_.settle_time);
+  RecordRestPoses();
+  KeyFrame("start");
+  // The planned path to the pre-grasp.
+  Begin(Phase::kTransit);
+  bool ok = Transit(path, "pre-grasp");
+  KeyFrame("pregrasp");
+  // The ReFlex fingers turn to the grasp's preshape.
+  if (robot_.gripper().preshape_actuator >= 0) {
+    Begin(Phase::kPreshape);
+    preshape_ = goal.grasp.preshape;
+    Hold(s_.preshape_time);
+  }
+  // Straight along the approach axis to the grasp.
+  Begin(Phase::kApproach);
+  if (ok) ok = StraightLine(goal.X_WG_final, "approach");
+  // Close.
+  Begin(Phase::kClose);
+  closed_ = true;
+  Hold(s_.close_time);
+  mj_forward(m_, d_);
+  const Contacts closed = Touching();
+  if (!closed.gripper_object) {
+    if (!closed.gripper_others.empty()) {
+      Fail(Failure::kFingersBlocked, StrCat("the gripper closed on ", BodyList(closed.gripper_others),
+                                            ", not on the target"));
+    } else {
+      Fail(Failure::kNothingGrasped,
+           "the gripper closed on nothing: the target is not between the fingers");
+    }
+  }
+  KeyFrame("grasp");
+  // Lift straight up.
+  Begin(Phase::kLift);
+  if (ok) {
+    Transform X_lift = TcpPoseAt(robot_, kin_, q_ref_);
+    X_lift.translation().z() += s_.lift_height;
+    ok = StraightLine(X_lift, "lift");
+  }
+  mj_forward(m_, d_);
+  const Transform X_TO_lifted = TcpNow().inverse() * ObjectNow();
+  KeyFrame("lift");
+  // Hold.
+  Begin(Phase::kHold);
+  Hold(s_.hold_time);
+  Begin(Phase::kDone);
+  mj_forward(m_, d_);
+  const Contacts end = Touching();
+  const Transform X_TO_held = TcpNow().inverse() * ObjectNow();
+  report_.lift = ObjectNow().translation().z() - object_rest_.translation().z();
+  report_.slip = (X_TO_held.translation() - X_TO_lifted.translation()).norm();
+  report_.in_hand = end.gripper_object;
+  if (report_.lift < s_.min_lift) {
+    if (!report_.in_hand) {
+      Fail(Failure::kDropped, StrCat("the target is not in the gripper: it rose ",
+                                     Cm(report_.lift), " cm and fell out"));
+    } else {
+      Fail(Failure::kNotLifted, StrCat("the target rose only ", Cm(report_.lift), " cm (needs ",
+                                       Cm(s_.min_lift), " cm)"));
+    }
+  }
+  if (report_.slip > s_.max_slip) {
+    Fail(Failure::kSlipped, StrCat("the target slipped ", Mm(report_.slip),
+                                   " mm in the gripper while held"));
+  }
+  if (!report_.in_hand) Fail(Failure::kDropped, "the target fell out of the gripper");
+  if (report_.failure == Failure::kNone) {
+    report_.reason = StrCat("picked: the target rose ", Cm(report_.lift),
+                            " cm and stayed in the gripper (", Mm(report_.slip), " mm slip)");
+  }
+  Finish();
+  return report_;
+}
+
+ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) {
+  // The gripper closes on the held object, pinned to the hand meanwhile.
+  Begin(Phase::kSecure);
+  preshape_ = p_.held_grasp.preshape;
+  closed_ = true;
+  pinned_ = true;
+  Hold(s_.close_time);
+  pinned_ = false;
+  Hold(0.3);
+  RecordRestPoses();
+  mj_forward(m_, d_);
+  if (!Touching().gripper_object) {
+    Fail(Failure::kDropped, "the gripper does not hold the object at the start");
+  }
+  KeyFrame("start");
+  // The planned path to the pre-placement.
+  Begin(Phase::kTransit);
+  bool ok = Transit(path, "pre-placement");
+  KeyFrame("preplace");
+  // Lower straight down.
+  Begin(Phase::kLower);
+  if (ok) {
+    Transform X_low = TcpPoseAt(robot_, kin_, q_ref_);
+    X_low.translation().z() -= s_.lower_distance;
+    ok = StraightLine(X_low, "lower");
+  }
+  mj_forward(m_, d_);
+  if (!Touching().gripper_object) {
+    Fail(Failure::kDropped, "the object fell out of the gripper before it was placed");
+  }
+  KeyFrame("placed");
+  // Release.
+  Begin(Phase::kRelease);
+  closed_ = false;
+  Hold(s_.release_time);
+  KeyFrame("release");
+  // Retreat back along the approach axis.
+  Begin(Phase::kRetreat);
+  if (ok) {
+    Transform X_back = TcpPoseAt(robot_, kin_, q_ref_);
+    X_back.translation() -= X_back.linear().col(2) * s_.retreat_distance;
+    ok = StraightLine(X_back, "retreat");
+  }
+  Begin(Phase::kRest);
+  Hold(s_.rest_time);
+  Begin(Phase::kDone);
+  mj_forward(m_, d_);
+  const Transform X_WO = ObjectNow();
+  const Transform& X_goal = goal.X_WO_final;
+  report_.place_position_error = (X_WO.translation() - X_goal.translation()).norm();
+  report_.place_tilt = std::acos(std::clamp(X_WO.linear()(2, 2), -1.0, 1.0));
+  const bool cylinder = p_.scene.target().shape.kind == ShapeKind::kCylinder;
+  report_.place_rotation_error =
+      cylinder ? report_.place_tilt : RotationAngle(X_WO.linear(), X_goal.linear());
+  const double* v = d_->qvel + object_dof_;
+  report_.object_speed = Vec3(v[0], v[1], v[2]).norm();
+  if (Touching().gripper_object) {
+    Fail(Failure::kNotReleased, "the object is still in contact with the gripper after release");
+  }
+  if (report_.place_tilt > s_.place_rotation_tolerance) {
+    Fail(Failure::kTipped, StrCat("the object does not stand upright: tilted ",
+                                  Deg(report_.place_tilt), " deg"));
+  }
+  if (report_.place_position_error > s_.place_position_tolerance ||
+      report_.place_rotation_error > s_.place_rotation_tolerance) {
+    Fail(Failure::kPlacementOff,
+         StrCat("the object rests ", Mm(report_.place_position_error), " mm and ",
+                Deg(report_.place_rotation_error), " deg from the placement (allowed ",
+                Mm(s_.place_position_tolerance), " mm, ", Deg(s_.place_rotation_tolerance),
+                " deg)"));
+  }
+  if (report_.failure == Failure::kNone) {
+    report_.reason = StrCat("placed: the object rests ", Mm(report_.place_position_error),
+                            " mm and ", Deg(report_.place_rotation_error),
+                            " deg from the placement, upright");
+  }
+  Finish();
+  return report_;
+}
+
+}  // namespace
+
+ExecutionReport Execute(const ManipulationProblem& problem, const std::vector<VecX>& path,
+                        int goal_index, const ExecutionSettings& settings,
+                        ExecutionObserver* observer) {
+  if (!problem.robot) throw InputError("execute: the problem has no robot model");
+  const int n = problem.robot->num_joints();
+  if (path.empty()) throw InputError("execute: path: no waypoint (was the plan solved?)");
+  for (size_t i = 0; i < path.size(); ++i) {
+    if (path[i].size() != n || !path[i].allFinite()) {
+      throw InputError(StrCat("execute: path[", i, "]: expected ", n, " finite joint values, got ",
+                              path[i].size()));
+    }
+  }
+  if ((path.front() - problem.q_start).cwiseAbs().maxCoeff() > 1e-3) {
+    throw InputError("execute: path[0] is not the problem's start configuration");
+  }
+  if (goal_index < 0 || goal_index >= static_cast<int>(problem.goals.size())) {
+    throw InputError(StrCat("execute: goal_index ", goal_index, " out of range: the problem has ",
+                            problem.goals.size(), " goals"));
+  }
+  if (problem.task == Task::kPlace && problem.attached_body < 0) {
+    throw InputError("execute: a place problem without a held object (attached_body)");
+  }
+  Run run(problem, settings, observer);
+  const GoalPose& goal = problem.goals[goal_index];
+  return problem.task == Task::kPick ? run.Pick(path, goal) : run.Place(path, goal);
+}
+
+}  // namespace jist

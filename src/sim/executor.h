@@ -1,0 +1,185 @@
+// Simulated execution of a planned pick or place in MuJoCo physics (gravity, contacts, the
+// clutter as free bodies), with an honest verdict.
+//
+//   ExecutionReport report = Execute(problem, plan.path, plan.goal_index);
+//   if (!report.success) std::puts(report.reason.c_str());
+//
+// Pick: the scene settles; the arm follows the time-parameterised plan to the pre-grasp; the
+// ReFlex hand takes the grasp's preshape; the TCP moves `approach_distance` along its approach
+// axis on a straight line (damped least squares on the TCP); the gripper closes (fingers, jaws,
+// or suction on); the TCP rises `lift_height` straight up and holds for `hold_time`. Verdict:
+// the target rose at least `min_lift` and stays in the gripper (in contact, moving less than
+// `max_slip` in the gripper's frame during the hold). How far each clutter object was pushed
+// is reported.
+// Place: the gripper closes on the object held in the start state (pinned to the hand while it
+// closes); the arm follows the plan to the pre-placement, lowers the object `lower_distance`,
+// releases it, retreats `retreat_distance` back along the approach axis and waits. Verdict:
+// the object rests upright within `place_position_tolerance` and `place_rotation_tolerance` of
+// the placement.
+//
+// The simulator never plans and never renders: an ExecutionObserver sees the state at a frame
+// rate of its choice (and at key moments) and may disturb the run (fault injection).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "manipulation/problem.h"
+#include "sim/trajectory.h"
+
+namespace jist {
+
+/// The steps of an execution, in order.
+enum class Phase {
+  kSettle,     ///< pick: the scene settles under gravity before the arm moves
+  kSecure,     ///< place: the gripper closes on the held object
+  kTransit,    ///< the planned path, time-parameterised
+  kPreshape,   ///< pick: the ReFlex fingers turn to the grasp's preshape
+  kApproach,   ///< pick: straight along the approach axis to the grasp
+  kClose,      ///< pick: the gripper closes (suction on)
+  kLift,       ///< pick: straight up
+  kHold,       ///< pick: the object is held still
+  kLower,      ///< place: straight down onto the support
+  kRelease,    ///< place: the gripper opens (suction off)
+  kRetreat,    ///< place: straight back along the approach axis
+  kRest,       ///< place: the object comes to rest
+  kDone,
+};
+const char* PhaseName(Phase phase);
+
+/// Why an execution failed (kNone when it succeeded).
+enum class Failure {
+  kNone,
+  kTimeout,          ///< the arm did not reach a waypoint in time (blocked, or out of reach)
+  kUnreachable,      ///< a straight-line TCP motion has no joint-space solution
+  kFingersBlocked,   ///< the gripper closed on something other than the target
+  kNothingGrasped,   ///< the gripper closed on nothing
+  kDropped,          ///< the object fell out of the gripper
+  kSlipped,          ///< the object moved in the gripper while held
+  kNotLifted,        ///< the target did not rise far enough
+  kNotReleased,      ///< place: the object stuck to the gripper
+  kPlacementOff,     ///< place: the object rests too far from the placement
+  kTipped,           ///< place: the object does not stand upright
+  kUnstable,         ///< the simulation diverged (MuJoCo warnings, non-finite state)
+};
+/// "none", "timeout", "unreachable", "fingers_blocked", "nothing_grasped", "dropped",
+/// "slipped", "not_lifted", "not_released", "placement_off", "tipped", "unstable".
+const char* FailureName(Failure failure);
+
+struct ExecutionSettings {
+  /// Timing of the planned path (fractions of the joint limits).
+  TimingSettings transit{.velocity_scale = 0.6, .acceleration_scale = 0.5};
+  /// Timing of the straight-line TCP motions (slow, as near objects).
+  TimingSettings cartesian{.velocity_scale = 0.12,
+                           .acceleration_scale = 0.25,
+                           .thinning_tolerance = 2e-4,
+                           .blend_deviation = 2e-4};
+  double cartesian_step = 0.002;    ///< m between the straight line's IK waypoints
+  double approach_distance = 0.02;  ///< pick: from the pre-grasp to the grasp (m)
+  double lift_height = 0.10;        ///< pick (m)
+  double hold_time = 2.0;           ///< pick (s)
+  double lower_distance = 0.05;     ///< place: from the pre-placement down (m)
+  double retreat_distance = 0.05;   ///< place: back along the approach axis (m)
+  double settle_time = 0.3;         ///< pick: the scene settles first (s)
+  double preshape_time = 0.6;       ///< pick: the ReFlex preshape turns (s)
+  double close_time = 1.2;          ///< the gripper closes (s)
+  double release_time = 0.8;        ///< place: the gripper opens (s)
+  double rest_time = 1.0;           ///< place: the object comes to rest (s)
+  /// After a trajectory ends, the arm has this long to come within `arrival_tolerance` (rad,
+  /// largest joint error) of its end, else the step times out.
+  double arrival_timeout = 1.5;
+  double arrival_tolerance = 0.01;
+  // Verdict thresholds.
+  double min_lift = 0.08;                       ///< pick: the target rises at least this (m)
+  double max_slip = 0.01;                       ///< pick: largest motion in the hand while held (m)
+  double place_position_tolerance = 0.01;       ///< place (m)
+  double place_rotation_tolerance = 5 * M_PI / 180;  ///< place (rad)
+  /// A contact counts when its distance is below this (m): touching, or within a suction
+  /// cup's attraction margin.
+  double contact_distance = 0.002;
+};
+
+/// Each phase's interval of simulated time.
+struct PhaseSpan {
+  Phase phase;
+  double start = 0, end = 0;
+};
+
+/// How far a clutter object moved from its rest pose (after the scene settled).
+struct ObjectMotion {
+  std::string name;
+  double displacement = 0;  ///< m, of its centre
+  double rotation = 0;      ///< rad
+};
+
+struct ExecutionReport {
+  Task task = Task::kPick;
+  bool success = false;
+  Failure failure = Failure::kNone;
+  std::string reason;            ///< one sentence: why it failed, or what succeeded
+  Phase failed_phase = Phase::kDone;
+
+  // Tracking, over every arm motion (transit and the straight-line moves).
+  double tracking_error = 0;       ///< m: largest TCP distance from the reference at that time
+  double tracking_rotation_error = 0;  ///< rad: the same for the TCP orientation
+  double path_deviation = 0;       ///< m: largest TCP distance from the planned path's TCP curve (transit)
+  double joint_tracking_error = 0; ///< rad: largest joint error against the reference
+  double timing_deviation = 0;     ///< rad: the timing's bound on its distance from the polyline
+  double transit_duration = 0;     ///< s: the planned path, time-parameterised
+  double peak_velocity_ratio = 0;  ///< largest |qd_ref| / v_max of the references (<= 1)
+  double peak_acceleration_ratio = 0;  ///< largest |qdd_ref| / a_max of the references
+  double sim_time = 0;             ///< s of simulated time
+  long steps = 0;                  ///< physics steps
+
+  // Pick.
+  double lift = 0;      ///< m: the target's rise above its rest height at the end
+  double slip = 0;      ///< m: its motion in the TCP frame during the hold
+  bool in_hand = false; ///< in contact with the gripper at the end
+  // Place.
+  double place_position_error = 0;  ///< m: object centre to the placement's
+  double place_rotation_error = 0;  ///< rad: to the placement's orientation (cylinders: tilt)
+  double place_tilt = 0;            ///< rad: the object's z from the world's z
+  double object_speed = 0;          ///< m/s at the end
+
+  std::vector<ObjectMotion> clutter;
+  double max_clutter_displacement = 0;  ///< m
+  std::vector<PhaseSpan> phases;
+  std::vector<std::string> warnings;     ///< MuJoCo warnings raised during the run
+};
+
+/// Watches (and may disturb) an execution. Every callback gets the live mjData with current
+/// kinematics (the state at that time): render it, record it, or change ctrl / qfrc_applied /
+/// xfrc_applied in OnControl to inject faults.
+class ExecutionObserver {
+ public:
+  virtual ~ExecutionObserver() = default;
+  /// Simulated seconds between OnFrame calls; 0 (the default) for none.
+  virtual double frame_interval() const { return 0; }
+  /// At t = 0 and then every frame_interval() of simulated time.
+  virtual void OnFrame(const mjModel* /*m*/, mjData* /*d*/, double /*time*/, Phase /*phase*/) {}
+  /// At the key moments: "start", "pregrasp", "grasp", "lift" (pick); "start", "preplace",
+  /// "placed", "release" (place).
+  virtual void OnKeyFrame(const char* /*name*/, const mjModel* /*m*/, mjData* /*d*/) {}
+  /// Every physics step, after the controller wrote ctrl and qfrc_applied, before the step.
+  virtual void OnControl(const mjModel* /*m*/, mjData* /*d*/, double /*time*/, Phase /*phase*/) {}
+  /// Once at the end with the verdict and the final state.
+  virtual void OnFinish(const ExecutionReport& /*report*/, const mjModel* /*m*/, mjData* /*d*/) {}
+};
+
+/// Executes a planned path of `problem` (its task decides pick or place) ending at goal
+/// `goal_index`. The path's first waypoint must be the problem's start (within 1e-3 rad).
+/// Throws InputError for an empty or malformed path or a goal index out of range.
+ExecutionReport Execute(const ManipulationProblem& problem, const std::vector<VecX>& path,
+                        int goal_index, const ExecutionSettings& settings = {},
+                        ExecutionObserver* observer = nullptr);
+
+/// The joint waypoints (n each, `q_from` first) that move the TCP on a straight line from its
+/// pose at q_from to X_WT_target (position linear, orientation slerp), at most `step` metres
+/// (and 2 degrees) apart, each solved by damped least squares from the previous one. The
+/// other joints of ws.data->qpos are left as they are (set them to the scene's start first).
+/// Returns false with `why` when a waypoint cannot be reached within 0.5 mm and 0.3 degrees.
+bool StraightLinePath(const RobotModel& robot, Workspace& ws, const VecX& q_from,
+                      const Transform& X_WT_target, double step, std::vector<VecX>& path,
+                      std::string* why);
+
+}  // namespace jist

@@ -1,0 +1,335 @@
+#include "testbed/trial.h"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+
+#include "common/check.h"
+#include "common/data_dir.h"
+#include "jist/ee_roadmap.h"
+#include "testbed/recorder.h"
+
+namespace jist {
+namespace {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+json Number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json PoseJson(const Transform& X) {
+  double q[4];
+  QuatWxyz(X, q);
+  return {{"pos", {X.translation().x(), X.translation().y(), X.translation().z()}},
+          {"quat", {q[0], q[1], q[2], q[3]}}};
+}
+
+std::string Fixed(double v, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
+  return buffer;
+}
+
+}  // namespace
+
+namespace {
+
+// The camera's eye and the unit direction it looks along.
+void CameraEye(const CameraSpec& c, Vec3& eye, Vec3& forward) {
+  const double az = c.azimuth * M_PI / 180, el = c.elevation * M_PI / 180;
+  forward = Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  eye = c.lookat - c.distance * forward;
+}
+
+// True when the static scene (not the robot, not the objects) hides the target's centre.
+bool StaticSceneHidesTarget(const ManipulationProblem& problem, const CameraSpec& c) {
+  const mjModel* m = problem.robot->mj();
+  MjDataPtr d(mj_makeData(m));
+  mju_copy(d->qpos, problem.start_qpos.data(), m->nq);
+  mj_kinematics(m, d.get());
+  Vec3 eye, forward;
+  CameraEye(c, eye, forward);
+  const int target = mj_name2id(m, mjOBJ_BODY, "target");
+  if (target < 0) return false;
+  const Vec3 p(d->xpos + 3 * target);
+  const Vec3 ray = p - eye;
+  const mjtByte groups[mjNGROUP] = {1, 1, 1, 0, 0, 0};  // the visible groups
+  int geom = -1;
+  const double hit = mj_ray(m, d.get(), eye.data(), ray.data(), groups, 1, -1, &geom);
+  if (geom < 0 || hit < 0 || hit >= 1) return false;
+  return m->body_weldid[m->geom_bodyid[geom]] == 0;  // the first thing hit is static geometry
+}
+
+}  // namespace
+
+CameraSpec SceneCameraSpec(const ManipulationProblem& problem) {
+  const SceneCamera& c = problem.scene.spec.camera;
+  CameraSpec spec;
+  spec.lookat = c.lookat;
+  spec.distance = c.distance;
+  spec.azimuth = c.azimuth;
+  spec.elevation = c.elevation;
+  if (!problem.robot || problem.scene.objects.empty()) return spec;
+  // A preset that looks at the target through static geometry (e.g. the back of a shelf whose
+  // open side faces the robot) is mirrored to the robot's side (its viewing direction reflected
+  // across the vertical plane through the target square to the robot's approach), then turned
+  // toward the approach direction until the target is in view.
+  if (StaticSceneHidesTarget(problem, spec)) {
+    Vec3 toward = problem.scene.target().X_WO.translation() - problem.scene.X_WB.translation();
+    toward.z() = 0;
+    if (toward.norm() > 1e-6) {
+      toward.normalize();
+      Vec3 eye, forward;
+      CameraEye(spec, eye, forward);
+      Vec3 flat(forward.x(), forward.y(), 0);
+      flat -= 2 * flat.dot(toward) * toward;
+      const double mirrored = std::atan2(flat.y(), flat.x()) * 180 / M_PI;
+      const double straight = std::atan2(toward.y(), toward.x()) * 180 / M_PI;
+      double turn = std::remainder(straight - mirrored, 360.0);
+      for (int k = 0; k <= 8; ++k) {
+        CameraSpec candidate = spec;
+        candidate.azimuth = mirrored + turn * k / 8;
+        if (!StaticSceneHidesTarget(problem, candidate)) return candidate;
+      }
+    }
+  }
+  return spec;
+}
+
+ManipulationProblem PrepareTrial(const TrialRequest& request) {
+  SceneRequest scene;
+  scene.robot = request.robot;
+  scene.gripper = request.gripper;
+  scene.arm = request.arm;
+  scene.scene = request.scene;
+  scene.seed = request.seed;
+  scene.objects = request.objects;
+  scene.clearance = request.clearance;
+  ProblemSettings settings = request.problem;
+  settings.seed = request.seed;
+  return MakeProblem(scene, request.task, settings);
+}
+
+PlanResult PlanTrial(const ManipulationProblem& problem, const TrialRequest& request, Rng& rng,
+                     TrialTimings* timings, PathValidation* validation) {
+  const PlannerInfo& planner = FindPlanner(request.planner);
+  if (!(request.planning_time > 0) && request.iterations == 0) {
+    throw InputError(StrCat("planning_time ", request.planning_time,
+                            ": give a positive planning time or an iteration cap"));
+  }
+  if (!std::isfinite(request.planning_time) || request.planning_time < 0) {
+    throw InputError(StrCat("planning_time ", request.planning_time, ": must be >= 0 seconds"));
+  }
+  PlanningProblem planning = MakePlanningProblem(problem);
+  auto t0 = Clock::now();
+  if (planner.needs_roadmap) {
+    if (request.roadmap_vertices < 100) {
+      throw InputError(StrCat("roadmap_vertices ", request.roadmap_vertices,
+                              ": must be at least 100"));
+    }
+    CompositionRequest robot;
+    robot.robot = problem.scene.request.robot;
+    robot.gripper = problem.scene.request.gripper;
+    robot.arm = problem.scene.request.arm;
+    EeRoadmapSettings settings;
+    settings.vertices = request.roadmap_vertices;
+    planning.roadmap = LoadOrBuildRoadmap(
+        robot, settings, request.cache_dir.empty() ? CacheDir() : request.cache_dir,
+        request.verbose);
+  }
+  if (timings != nullptr) timings->roadmap = Since(t0);
+  Termination termination;
+  if (request.planning_time > 0) termination.SetTimeLimit(request.planning_time);
+  if (request.iterations > 0) termination.SetIterationLimit(request.iterations);
+  t0 = Clock::now();
+  PlanResult result = planner.solve(planning, request.planner_options, termination, rng);
+  if (timings != nullptr) timings->planning = Since(t0);
+  if (validation != nullptr && result.solved()) {
+    *validation = ValidatePathWithMujoco(planning, result.path);
+  }
+  return result;
+}
+
+void ExecuteTrial(TrialResult& result) {
+  const TrialRequest& request = result.request;
+  const auto t0 = Clock::now();
+  result.executed = false;
+  if (!result.plan.solved()) {
+    result.success = false;
+    result.summary = StrCat("failure (plan ", PlanStatusName(result.plan.status), "): ",
+                            result.plan.message.empty() ? "no path" : result.plan.message);
+    return;
+  }
+  std::unique_ptr<Recorder> recorder;
+  if (!request.video.empty() || !request.frames_dir.empty()) {
+    RecorderSettings rs;
+    rs.video = request.video;
+    rs.frames_dir = request.frames_dir;
+    rs.width = request.width;
+    rs.height = request.height;
+    rs.fps = request.fps;
+    rs.camera = request.camera ? *request.camera : SceneCameraSpec(result.problem);
+    const RobotModel& robot = *result.problem.robot;
+    rs.overlay = {
+        {"robot", StrCat(robot.robot_id(), " + ", robot.gripper_id())},
+        {"task", StrCat(TaskName(result.problem.task), " at the ", result.problem.scene.spec.id,
+                        ", seed ", request.seed)},
+        {"planner", request.planner},
+        {"planning", StrCat(Fixed(result.timings.planning, 2), " s")},
+        {"cost", Fixed(result.plan.cost, 3)},
+    };
+    recorder = std::make_unique<Recorder>(robot.mj(), rs);
+  }
+  ObserverList observers({recorder.get(), request.observer});
+  result.execution = Execute(result.problem, result.plan.path, result.plan.goal_index,
+                             request.execution, &observers);
+  if (recorder) {
+    recorder->Close();
+    result.key_frames = recorder->key_frames();
+    result.video_frames = recorder->video_frames();
+  }
+  result.executed = true;
+  result.success = result.execution.success;
+  result.summary = result.success
+                       ? StrCat("success: ", result.execution.reason)
+                       : StrCat("failure (", FailureName(result.execution.failure), ", ",
+                                PhaseName(result.execution.failed_phase),
+                                "): ", result.execution.reason);
+  result.timings.execution = Since(t0);
+}
+
+TrialResult RunTrial(const TrialRequest& request) {
+  const auto t0 = Clock::now();
+  TrialResult result;
+  result.request = request;
+  auto t = Clock::now();
+  result.problem = PrepareTrial(request);
+  result.timings.scene = Since(t);
+  Rng rng(request.seed);
+  result.plan = PlanTrial(result.problem, request, rng, &result.timings, &result.validation);
+  if (request.execute) {
+    ExecuteTrial(result);
+  } else {
+    result.success = result.plan.solved();
+    result.summary = result.success ? "planned (not executed)"
+                                    : StrCat("failure (plan ", PlanStatusName(result.plan.status), ")");
+  }
+  result.timings.total = Since(t0);
+  return result;
+}
+
+json TrialJson(const TrialResult& r) {
+  const TrialRequest& q = r.request;
+  const PlanResult& plan = r.plan;
+  json doc;
+  doc["format"] = "jist-trial/1";
+  doc["success"] = r.success;
+  doc["summary"] = r.summary;
+  doc["request"] = {{"robot", r.problem.robot ? r.problem.robot->robot_id() : q.robot},
+                    {"gripper", r.problem.robot ? r.problem.robot->gripper_id() : q.gripper},
+                    {"arm", r.problem.robot ? r.problem.robot->arm() : q.arm},
+                    {"scene", r.problem.scene.spec.id},
+                    {"seed", q.seed},
+                    {"task", TaskName(q.task)},
+                    {"planner", q.planner},
+                    {"planning_time", q.planning_time},
+                    {"iterations", q.iterations},
+                    {"roadmap_vertices", q.roadmap_vertices}};
+  json history = json::array();
+  for (const Improvement& i : plan.history) {
+    history.push_back({{"time", i.time}, {"cost", i.cost}, {"iteration", i.iteration}});
+  }
+  const PlanCounters& c = plan.counters;
+  json p = {{"status", PlanStatusName(plan.status)},
+            {"message", plan.message},
+            {"cost", Number(plan.cost)},
+            {"time_to_first", plan.time_to_first},
+            {"waypoints", plan.path.size()},
+            {"goal_index", plan.goal_index},
+            {"goals", r.problem.goals.size()},
+            {"history", history},
+            {"counters",
+             {{"iterations", c.iterations},
+              {"configuration_checks", c.configuration_checks},
+              {"gripper_checks", c.gripper_checks},
+              {"motion_checks", c.motion_checks},
+              {"tree_size", c.tree_size},
+              {"astar_expansions", c.astar_expansions},
+              {"time_astar", c.time_astar},
+              {"time_tree", c.time_tree},
+              {"time_total", c.time_total}}}};
+  if (plan.solved() && plan.goal_index >= 0 &&
+      plan.goal_index < static_cast<int>(r.problem.goals.size())) {
+    const GoalPose& g = r.problem.goals[plan.goal_index];
+    p["grasp"] = {{"kind", g.grasp.kind}, {"preshape", g.grasp.preshape},
+                  {"X_WG", PoseJson(g.X_WG)}, {"X_WG_final", PoseJson(g.X_WG_final)}};
+    p["validation"] = {{"valid", r.validation.valid},
+                       {"reason", r.validation.reason},
+                       {"deepest_penetration", r.validation.deepest_penetration},
+                       {"goal_position_error", r.validation.goal_position_error},
+                       {"goal_rotation_error", r.validation.goal_rotation_error}};
+  }
+  doc["plan"] = p;
+  if (r.executed) {
+    const ExecutionReport& e = r.execution;
+    json clutter = json::array();
+    for (const ObjectMotion& m : e.clutter) {
+      clutter.push_back({{"name", m.name}, {"displacement", m.displacement},
+                         {"rotation", m.rotation}});
+    }
+    json phases = json::array();
+    for (const PhaseSpan& s : e.phases) {
+      phases.push_back({{"phase", PhaseName(s.phase)}, {"start", s.start}, {"end", s.end}});
+    }
+    json x = {{"success", e.success},
+              {"failure", FailureName(e.failure)},
+              {"failed_phase", e.success ? "" : PhaseName(e.failed_phase)},
+              {"reason", e.reason},
+              {"tracking_error", e.tracking_error},
+              {"tracking_rotation_error", e.tracking_rotation_error},
+              {"path_deviation", e.path_deviation},
+              {"joint_tracking_error", e.joint_tracking_error},
+              {"timing_deviation_bound", e.timing_deviation},
+              {"transit_duration", e.transit_duration},
+              {"peak_velocity_ratio", e.peak_velocity_ratio},
+              {"peak_acceleration_ratio", e.peak_acceleration_ratio},
+              {"sim_time", e.sim_time},
+              {"steps", e.steps},
+              {"clutter", clutter},
+              {"max_clutter_displacement", e.max_clutter_displacement},
+              {"phases", phases},
+              {"warnings", e.warnings}};
+    if (e.task == Task::kPick) {
+      x["lift"] = e.lift;
+      x["slip"] = e.slip;
+      x["in_hand"] = e.in_hand;
+    } else {
+      x["place_position_error"] = e.place_position_error;
+      x["place_rotation_error"] = e.place_rotation_error;
+      x["place_tilt"] = e.place_tilt;
+      x["object_speed"] = e.object_speed;
+    }
+    doc["execution"] = x;
+  }
+  doc["renders"] = {{"video", q.video}, {"video_frames", r.video_frames},
+                    {"key_frames", r.key_frames}};
+  doc["timings"] = {{"scene", r.timings.scene},
+                    {"roadmap", r.timings.roadmap},
+                    {"planning", r.timings.planning},
+                    {"execution", r.timings.execution},
+                    {"total", r.timings.total}};
+  return doc;
+}
+
+void WriteTrialJson(const TrialResult& result, const std::string& path) {
+  std::ofstream file(path);
+  if (!file) throw InputError(StrCat("cannot write the result file '", path, "'"));
+  file << TrialJson(result).dump(2) << "\n";
+  if (!file) throw InputError(StrCat("cannot write the result file '", path, "'"));
+}
+
+}  // namespace jist

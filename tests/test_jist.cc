@@ -1,0 +1,359 @@
+// The JIST planner: the end-effector roadmap and its cache, the MSMO A* heuristic, and the
+// planner's properties on seeded problems for every robot (solved within an iteration cap,
+// valid under MuJoCo's contacts, anytime, branch and bound, deterministic), plus bad input.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "collision/checks.h"
+#include "common/check.h"
+#include "jist/ee_heuristic.h"
+#include "jist/ee_roadmap.h"
+#include "jist/jist_planner.h"
+#include "jist/path_tools.h"
+#include "jist/plan_file.h"
+#include "kinematics/disp.h"
+#include "kinematics/forward.h"
+#include "kinematics/steering.h"
+#include "manipulation/problem.h"
+#include "support/test_support.h"
+
+namespace jist {
+namespace {
+
+constexpr int kRoadmapVertices = 2500;
+
+CompositionRequest RobotAlone(const std::string& robot, const std::string& gripper) {
+  CompositionRequest r;
+  r.robot = robot;
+  r.gripper = gripper;
+  return r;
+}
+
+// Roadmaps for the tests, cached in one directory per test program run.
+EeRoadmapPtr Roadmap(const std::string& robot, const std::string& gripper) {
+  // Shared by the test processes of this build (ctest runs each test in its own process);
+  // a roadmap is written atomically, so concurrent builders are harmless.
+  static const std::string dir = std::string(JIST_BINARY_DIR) + "/test-cache";
+  EeRoadmapSettings settings;
+  settings.vertices = kRoadmapVertices;
+  return LoadOrBuildRoadmap(RobotAlone(robot, gripper), settings, dir, false);
+}
+
+struct TestProblem {
+  ManipulationProblem manipulation;
+  PlanningProblem planning;
+};
+
+TestProblem MakeSetup(const std::string& robot, const std::string& gripper, const std::string& scene,
+                uint64_t seed, Task task = Task::kPick) {
+  SceneRequest r;
+  r.robot = robot;
+  r.gripper = gripper;
+  r.scene = scene;
+  r.seed = seed;
+  TestProblem s;
+  s.manipulation = MakeProblem(r, task);
+  s.planning = MakePlanningProblem(s.manipulation);
+  s.planning.roadmap = Roadmap(robot, gripper);
+  return s;
+}
+
+class Roadmaps : public testing::MujocoTest {};
+
+TEST_F(Roadmaps, TheBuildIsDeterministicAcrossThreadCounts) {
+  const ComposedModel composed = Compose(RobotAlone("iiwa14", "parallel"));
+  EeRoadmapSettings one, two;
+  one.vertices = two.vertices = 600;
+  one.threads = 1;
+  two.threads = 2;
+  const EeRoadmapPtr a = EeRoadmap::Build(composed, one);
+  const EeRoadmapPtr b = EeRoadmap::Build(composed, two);
+  ASSERT_EQ(a->num_vertices(), b->num_vertices());
+  ASSERT_EQ(a->num_edges(), b->num_edges());
+  for (int v = 0; v < a->num_vertices(); ++v) {
+    for (int i = 0; i < a->dim(); ++i) ASSERT_EQ(a->hull(v)[i], b->hull(v)[i]);
+  }
+  for (int e = 0; e < a->num_edges(); ++e) {
+    ASSERT_EQ(a->edge_target(e), b->edge_target(e));
+    ASSERT_EQ(a->edge_cost(e), b->edge_cost(e));
+  }
+}
+
+TEST_F(Roadmaps, EdgesJoinNearNeighboursAndCostAtLeastTheirDisp) {
+  const EeRoadmapPtr r = Roadmap("iiwa14", "reflex");
+  ASSERT_EQ(r->num_vertices(), kRoadmapVertices);
+  const int k = static_cast<int>(std::ceil(std::log(double(kRoadmapVertices))));
+  const RobotModelPtr robot = testing::ComposeRobot("iiwa14", "reflex");
+  for (int u = 0; u < r->num_vertices(); ++u) {
+    ASSERT_GE(r->edge_end(u) - r->edge_begin(u), k);
+    for (int e = r->edge_begin(u); e < r->edge_end(u); ++e) {
+      const int v = r->edge_target(e);
+      const double direct = DispStacked(r->hull(u), r->hull(v), r->hull_points());
+      ASSERT_GE(r->edge_cost(e), direct - 1e-12);
+      // Interpolated poses move points on arcs, so an edge costs more than its endpoints'
+      // DISP, but not much more for near neighbours.
+      ASSERT_LE(r->edge_cost(e), direct * 2.0 + 1e-9);
+      ASSERT_GE(r->edge_steps(e), static_cast<int>(std::ceil(direct / 0.02 - 1e-9)));
+    }
+  }
+  // Vertices are TCP poses of self-collision-free configurations.
+  Workspace ws(*robot);
+  for (int v = 0; v < 50; ++v) {
+    const VecX q = Eigen::Map<const VecX>(r->configuration(v), r->dof());
+    const Transform X = TcpPoseAt(*robot, ws, q);
+    EXPECT_LT((X.translation() - r->pose(v).translation()).norm(), 1e-9);
+  }
+}
+
+TEST_F(Roadmaps, TheCacheRoundTripsAndDetectsCorruptAndStaleFiles) {
+  const ComposedModel composed = Compose(RobotAlone("iiwa14", "vacuum"));
+  EeRoadmapSettings settings;
+  settings.vertices = 400;
+  const EeRoadmapPtr built = EeRoadmap::Build(composed, settings);
+  const std::string dir = testing::TempDir();
+  const std::string file = dir + "/roadmap.bin";
+  built->Save(file);
+  std::string why;
+  const EeRoadmapPtr loaded = EeRoadmap::Load(file, built->model_hash(), settings, &why);
+  ASSERT_NE(loaded, nullptr) << why;
+  ASSERT_EQ(loaded->num_edges(), built->num_edges());
+  for (int e = 0; e < built->num_edges(); ++e) ASSERT_EQ(loaded->edge_cost(e), built->edge_cost(e));
+  // Another model: stale.
+  EXPECT_EQ(EeRoadmap::Load(file, built->model_hash() + 1, settings, &why), nullptr);
+  EXPECT_NE(why.find("stale"), std::string::npos) << why;
+  // Other settings: stale.
+  EeRoadmapSettings other = settings;
+  other.pose_resolution = 0.03;
+  EXPECT_EQ(EeRoadmap::Load(file, built->model_hash(), other, &why), nullptr);
+  EXPECT_NE(why.find("stale"), std::string::npos) << why;
+  // A flipped byte in the payload: corrupt.
+  {
+    std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(2000);
+    char c;
+    f.read(&c, 1);
+    f.seekp(2000);
+    c ^= 0x5a;
+    f.write(&c, 1);
+  }
+  EXPECT_EQ(EeRoadmap::Load(file, built->model_hash(), settings, &why), nullptr);
+  EXPECT_NE(why.find("corrupt"), std::string::npos) << why;
+  // Truncated: corrupt.
+  std::filesystem::resize_file(file, 100);
+  EXPECT_EQ(EeRoadmap::Load(file, built->model_hash(), settings, &why), nullptr);
+  EXPECT_NE(why.find("corrupt"), std::string::npos) << why;
+  // LoadOrBuild writes the cache, reads it back, and replaces a corrupt one.
+  const EeRoadmapPtr first = LoadOrBuildRoadmap(RobotAlone("iiwa14", "vacuum"), settings, dir, false);
+  const std::string cached = dir + "/roadmap_iiwa14_vacuum_arm_v400.bin";
+  ASSERT_TRUE(std::filesystem::exists(cached));
+  const EeRoadmapPtr second = LoadOrBuildRoadmap(RobotAlone("iiwa14", "vacuum"), settings, dir, false);
+  EXPECT_EQ(second->num_edges(), first->num_edges());
+  EXPECT_EQ(second->model_hash(), first->model_hash());
+  std::filesystem::resize_file(cached, 1000);
+  const EeRoadmapPtr third = LoadOrBuildRoadmap(RobotAlone("iiwa14", "vacuum"), settings, dir, false);
+  EXPECT_EQ(third->num_edges(), first->num_edges());
+  EXPECT_NE(EeRoadmap::Load(cached, first->model_hash(), settings, &why), nullptr) << why;
+}
+
+class Heuristic : public testing::MujocoTest {};
+
+TEST_F(Heuristic, TheSearchRunsFromTheGoalsToTheStart) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "table", 1);
+  CollisionWorkspace ws(*s.planning.collision);
+  EeHeuristic h;
+  h.Compute(s.planning, ws, {});
+  ASSERT_TRUE(h.reached_start());
+  ASSERT_GT(h.expansions(), 0u);
+  for (int g = 0; g < static_cast<int>(s.planning.goals.size()); ++g) {
+    EXPECT_EQ(h.g2(h.goal_vertex(g)), 0.0);
+  }
+  // Along the predecessors toward a goal, g2 falls to zero, each step by the edge's cost.
+  int v = h.start_vertex();
+  int steps = 0;
+  while (h.predecessor(v) >= 0) {
+    const int u = h.predecessor(v);
+    EXPECT_LT(h.g2(u), h.g2(v));
+    EXPECT_TRUE(h.closed(u));
+    v = u;
+    ASSERT_LT(++steps, 10000);
+  }
+  EXPECT_TRUE(h.is_goal(v));
+  // The heuristic is zero at a goal pose and at most the start's cost-to-go at the start (a
+  // closed neighbour may offer a shorter estimate through a straight DISP hop).
+  EXPECT_NEAR(h.Value(h.hull(h.goal_vertex(0))), 0.0, 1e-12);
+  EXPECT_LE(h.Value(h.hull(h.start_vertex())), h.g2(h.start_vertex()) + 1e-9);
+  EXPECT_GT(h.Value(h.hull(h.start_vertex())), 0.0);
+}
+
+struct PlanCase {
+  std::string robot, gripper, scene;
+  uint64_t seed;
+};
+void PrintTo(const PlanCase& c, std::ostream* os) {
+  *os << c.robot << "+" << c.gripper << "@" << c.scene << "#" << c.seed;
+}
+
+class JistSolves : public testing::MujocoTest, public ::testing::WithParamInterface<PlanCase> {};
+
+TEST_P(JistSolves, AValidPathWithinAnIterationCap) {
+  const PlanCase& c = GetParam();
+  TestProblem s = MakeSetup(c.robot, c.gripper, c.scene, c.seed);
+  ASSERT_FALSE(s.planning.goals.empty());
+  JistWorkspace ws(s.planning);
+  Rng rng(c.seed);
+  const PlanResult r = SolveJist(s.planning, JistSettings{}, Termination::AfterIterations(6000), ws, rng);
+  ASSERT_EQ(r.status, PlanStatus::kSolved) << r.message;
+  // Starts at the start, ends at a goal, valid under MuJoCo's own contacts at 5 mrad.
+  EXPECT_EQ((r.path.front() - s.planning.q_start).norm(), 0.0);
+  Workspace kin(*s.planning.robot);
+  EXPECT_GE(ReachedGoal(s.planning, kin, r.path.back()), 0);
+  EXPECT_EQ(ReachedGoal(s.planning, kin, r.path.back()), r.goal_index);
+  const PathValidation v = ValidatePathWithMujoco(s.planning, r.path);
+  EXPECT_TRUE(v.valid) << v.reason;
+  // Its cost is the DISP cost of the path.
+  EXPECT_NEAR(r.cost, PathCost(s.planning, kin, r.path), 0.02 * r.cost);
+  // Anytime: every improvement lowers the cost; branch and bound: no node was added that cost
+  // as much as the best solution known when it was added.
+  for (size_t i = 1; i < r.history.size(); ++i) {
+    EXPECT_LT(r.history[i].cost, r.history[i - 1].cost);
+    EXPECT_GE(r.history[i].time, r.history[i - 1].time);
+  }
+  EXPECT_DOUBLE_EQ(r.history.back().cost, r.cost);
+  for (int node = 0; node < ws.size(); ++node) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Improvement& imp : r.history) {
+      if (imp.iteration < ws.node_iteration[node]) best = std::min(best, imp.cost);
+    }
+    EXPECT_LT(ws.g[node], best) << "node " << node;
+  }
+  EXPECT_GT(r.counters.astar_expansions, 0u);
+  EXPECT_GT(r.counters.configuration_checks, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Robots, JistSolves,
+    ::testing::Values(PlanCase{"iiwa14", "reflex", "table", 1}, PlanCase{"iiwa14", "parallel", "shelf", 2},
+                      PlanCase{"baxter", "parallel", "table", 1}, PlanCase{"baxter", "vacuum", "shelf", 1},
+                      PlanCase{"sda10f", "reflex", "table", 3}, PlanCase{"sda10f", "vacuum", "shelf", 1}),
+    [](const auto& info) {
+      return info.param.robot + "_" + info.param.gripper + "_" + info.param.scene;
+    });
+
+class Jist : public testing::MujocoTest {};
+
+TEST_F(Jist, TheSameSeedGivesTheSamePath) {
+  TestProblem s = MakeSetup("iiwa14", "parallel", "table", 4);
+  auto solve = [&](uint64_t seed) {
+    JistWorkspace ws(s.planning);
+    Rng rng(seed);
+    return SolveJist(s.planning, JistSettings{}, Termination::AfterIterations(3000), ws, rng);
+  };
+  const PlanResult a = solve(9), b = solve(9);
+  ASSERT_TRUE(a.solved());
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i], b.path[i]);
+  EXPECT_EQ(a.cost, b.cost);
+  EXPECT_EQ(a.counters.tree_size, b.counters.tree_size);
+}
+
+TEST_F(Jist, PlansAPlaceWithTheObjectInTheHand) {
+  TestProblem s = MakeSetup("sda10f", "vacuum", "table", 2, Task::kPlace);
+  ASSERT_FALSE(s.planning.collision->attached().empty());
+  JistWorkspace ws(s.planning);
+  Rng rng(2);
+  const PlanResult r = SolveJist(s.planning, JistSettings{}, Termination::AfterIterations(6000), ws, rng);
+  ASSERT_TRUE(r.solved()) << r.message;
+  const PathValidation v = ValidatePathWithMujoco(s.planning, r.path);
+  EXPECT_TRUE(v.valid) << v.reason;
+}
+
+TEST_F(Jist, BadProblemsGetTheirStatus) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "table", 1);
+  auto solve = [&](const PlanningProblem& p) {
+    JistWorkspace ws(p);
+    Rng rng(1);
+    return SolveJist(p, JistSettings{}, Termination::AfterIterations(500), ws, rng);
+  };
+  // A start in collision.
+  {
+    PlanningProblem p = s.planning;
+    CollisionWorkspace cws(*p.collision);
+    Rng rng(3);
+    do {
+      p.q_start = RandomConfiguration(*p.robot, rng);
+    } while (ConfigurationFree(*p.collision, cws, p.q_start));
+    const PlanResult r = solve(p);
+    EXPECT_EQ(r.status, PlanStatus::kInvalidStart);
+    EXPECT_NE(r.message.find("collision"), std::string::npos) << r.message;
+    EXPECT_TRUE(r.path.empty());
+  }
+  // An empty goal set.
+  {
+    PlanningProblem p = s.planning;
+    p.goals.clear();
+    EXPECT_EQ(solve(p).status, PlanStatus::kNoGoal);
+  }
+  // A goal outside the workspace: no path within the cap, never a wrong one.
+  {
+    PlanningProblem p = s.planning;
+    p.goals = {MakeTransform(Vec3(4, 0, 1), Quat::Identity())};
+    const PlanResult r = solve(p);
+    EXPECT_EQ(r.status, PlanStatus::kIterationLimit);
+    EXPECT_TRUE(r.path.empty());
+  }
+  // Not-a-number inputs.
+  {
+    PlanningProblem p = s.planning;
+    p.q_start[2] = std::nan("");
+    EXPECT_EQ(solve(p).status, PlanStatus::kInvalidStart);
+    p = s.planning;
+    p.goals[0].translation().x() = std::nan("");
+    EXPECT_EQ(solve(p).status, PlanStatus::kInvalidInput);
+  }
+  // A start outside the joint limits names the joint.
+  {
+    PlanningProblem p = s.planning;
+    p.q_start[0] = p.robot->upper()[0] + 0.5;
+    const PlanResult r = solve(p);
+    EXPECT_EQ(r.status, PlanStatus::kInvalidStart);
+    EXPECT_NE(r.message.find("iiwa_joint_1"), std::string::npos) << r.message;
+  }
+}
+
+TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
+  EXPECT_EQ(ParseJistSettings({{"kappa", "12"}}).kappa, 12);
+  try {
+    ParseJistSettings({{"kapa", "12"}});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("kappa"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ParseJistSettings({{"kappa", "-3"}}), InputError);
+  EXPECT_THROW(ParseJistSettings({{"resolution", "fast"}}), InputError);
+}
+
+TEST_F(Jist, PlanFilesRoundTrip) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "table", 1);
+  JistWorkspace ws(s.planning);
+  Rng rng(1);
+  const PlanResult r = SolveJist(s.planning, JistSettings{}, Termination::AfterIterations(3000), ws, rng);
+  ASSERT_TRUE(r.solved());
+  const std::string path = testing::TempDir() + "/plan.json";
+  WritePlanFile(MakePlanFile(s.manipulation, r, "jist", "plan.scene.xml"), path);
+  const PlanFile f = ReadPlanFile(path);
+  EXPECT_EQ(f.status, "solved");
+  EXPECT_EQ(f.joints, s.planning.robot->joint_names());
+  ASSERT_EQ(f.path.size(), r.path.size());
+  EXPECT_LT((f.path.back() - r.path.back()).norm(), 1e-12);
+  EXPECT_EQ(f.goals.size(), s.planning.goals.size());
+  EXPECT_FALSE(f.attached_body.has_value());
+  EXPECT_DOUBLE_EQ(f.cost, r.cost);
+  EXPECT_EQ(f.solutions.size(), r.history.size());
+  std::ofstream(path) << "{\"format\": \"jist-plan/9\"}";
+  EXPECT_THROW(ReadPlanFile(path), InputError);
+}
+
+}  // namespace
+}  // namespace jist

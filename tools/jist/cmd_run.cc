@@ -1,0 +1,172 @@
+// jist run: scene, plan, execute in MuJoCo physics, verdict, renders.
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "commands.h"
+#include "common/check.h"
+#include "testbed/trial.h"
+
+namespace jist::cli {
+namespace {
+
+// --camera NAME (a camera of the model) or AZ,EL[,DIST[,X,Y,Z]] over the scene's default.
+CameraSpec ParseCamera(const std::string& text, const CameraSpec& base) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string item;
+  bool numeric = true;
+  while (std::getline(in, item, ',')) {
+    try {
+      size_t used = 0;
+      values.push_back(std::stod(item, &used));
+      if (used != item.size()) numeric = false;
+    } catch (const std::exception&) {
+      numeric = false;
+    }
+  }
+  CameraSpec camera = base;
+  if (!numeric) {
+    if (text.find(',') != std::string::npos) {
+      throw InputError(StrCat("--camera '", text, "': expected a model camera name or "
+                              "azimuth,elevation[,distance[,x,y,z]] in degrees and metres"));
+    }
+    camera.model_camera = text;
+    return camera;
+  }
+  if (values.size() != 2 && values.size() != 3 && values.size() != 6) {
+    throw InputError(StrCat("--camera '", text, "': expected 2, 3 or 6 numbers "
+                            "(azimuth,elevation[,distance[,x,y,z]]), got ", values.size()));
+  }
+  camera.azimuth = values[0];
+  camera.elevation = values[1];
+  if (values.size() >= 3) camera.distance = values[2];
+  if (values.size() == 6) camera.lookat = Vec3(values[3], values[4], values[5]);
+  return camera;
+}
+
+void PrintSummary(const TrialResult& r) {
+  const ManipulationProblem& p = r.problem;
+  std::printf("%s + %s (arm %s) at the %s, seed %llu, %s: %zu goals\n",
+              p.robot->robot_id().c_str(), p.robot->gripper_id().c_str(), p.robot->arm().c_str(),
+              p.scene.spec.id.c_str(), static_cast<unsigned long long>(r.request.seed),
+              TaskName(p.task), p.goals.size());
+  const PlanResult& plan = r.plan;
+  std::printf("  plan: %s", PlanStatusName(plan.status));
+  if (plan.solved()) {
+    std::printf(" by %s in %.2f s (first solution %.3f s), cost %.3f, %zu waypoints, %s grasp; "
+                "MuJoCo check: %s\n",
+                r.request.planner.c_str(), r.timings.planning, plan.time_to_first, plan.cost,
+                plan.path.size(), p.goals[plan.goal_index].grasp.kind.c_str(),
+                r.validation.valid ? "valid" : r.validation.reason.c_str());
+  } else {
+    std::printf(" (%s)\n", plan.message.c_str());
+  }
+  if (r.executed) {
+    const ExecutionReport& e = r.execution;
+    std::printf("  execution: %.1f s simulated (%.1f s of transit), tracking error %.1f mm / "
+                "%.2f deg, %.1f mm from the planned path\n",
+                e.sim_time, e.transit_duration, e.tracking_error * 1000,
+                e.tracking_rotation_error * 180 / M_PI, e.path_deviation * 1000);
+    if (p.task == Task::kPick) {
+      std::printf("  target lifted %.1f cm, %s, slip %.1f mm\n", e.lift * 100,
+                  e.in_hand ? "in the gripper" : "NOT in the gripper", e.slip * 1000);
+    } else {
+      std::printf("  object %.1f mm / %.1f deg from the placement, tilt %.1f deg\n",
+                  e.place_position_error * 1000, e.place_rotation_error * 180 / M_PI,
+                  e.place_tilt * 180 / M_PI);
+    }
+    std::printf("  clutter pushed: largest %.1f mm", e.max_clutter_displacement * 1000);
+    for (const ObjectMotion& m : e.clutter) {
+      if (m.displacement > 0.002) std::printf(", %s %.1f mm", m.name.c_str(), m.displacement * 1000);
+    }
+    std::printf("\n");
+  }
+  for (const std::string& f : r.key_frames) std::printf("  wrote %s\n", f.c_str());
+  if (r.video_frames > 0) {
+    std::printf("  wrote %s (%d frames)\n", r.request.video.c_str(), r.video_frames);
+  }
+  std::printf("%s\n", r.summary.c_str());
+}
+
+}  // namespace
+
+void RegisterRun(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Scene, plan, execute in MuJoCo physics, verdict: did the pick or place succeed?");
+  cmd->footer(
+      "Pick: follow the plan to the pre-grasp, approach 2 cm, close, lift 10 cm, hold 2 s;\n"
+      "success when the target rose >= 8 cm and stays in the gripper. Place: start with the\n"
+      "object in the hand, follow the plan to the pre-placement, lower 5 cm, release, retreat;\n"
+      "success when it rests upright within 1 cm and 5 deg of the placement.\n"
+      "Exit status: 0 success, 1 failure (not planned, or the execution failed), 2 bad input.");
+  auto request = std::make_shared<SceneRequest>();
+  auto o = std::make_shared<PlanningOptions>();
+  auto video = std::make_shared<std::string>();
+  auto frames = std::make_shared<std::string>();
+  auto json_path = std::make_shared<std::string>();
+  auto camera = std::make_shared<std::string>();
+  auto size = std::make_shared<std::vector<int>>(std::vector<int>{640, 480});
+  AddSceneOptions(cmd, *request);
+  AddPlanningOptions(cmd, *o);
+  cmd->add_option("--render", *video, "Write an MP4 video of the run (H.264, 30 fps)");
+  cmd->add_option("--frames", *frames, "Write key-frame PNGs (start, pre-grasp, grasp, lift / "
+                                       "release, end) into this directory");
+  cmd->add_option("--json", *json_path, "Write every figure of the run as JSON");
+  cmd->add_option("--camera", *camera,
+                  "Camera: a model camera name, or azimuth,elevation[,distance[,x,y,z]] "
+                  "(degrees, metres) replacing the scene's default view");
+  cmd->add_option("--size", *size, "Image width and height")->expected(2)->capture_default_str();
+  cmd->callback([=] {
+    TrialRequest r;
+    r.robot = request->robot;
+    r.gripper = request->gripper;
+    r.arm = request->arm;
+    r.scene = request->scene;
+    r.seed = request->seed;
+    r.objects = request->objects;
+    r.clearance = request->clearance;
+    r.task = ParseTask(o->task);
+    r.planner = o->planner;
+    for (const std::string& kv : o->settings) {
+      const size_t eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        throw InputError(StrCat("--set '", kv, "': expected name=value"));
+      }
+      r.planner_options[kv.substr(0, eq)] = kv.substr(eq + 1);
+    }
+    if (!(o->time > 0) && o->iterations == 0) {
+      throw InputError(StrCat("--time ", o->time, ": give a positive time or --iterations"));
+    }
+    r.planning_time = o->time;
+    r.iterations = o->iterations;
+    r.roadmap_vertices = o->roadmap_vertices;
+    r.cache_dir = o->cache_dir;
+    r.verbose = true;
+    r.video = *video;
+    r.frames_dir = *frames;
+    r.width = (*size)[0];
+    r.height = (*size)[1];
+    if (r.width < 640 || r.height < 480) {
+      throw InputError(StrCat("--size ", r.width, " ", r.height, ": at least 640 x 480"));
+    }
+    TrialResult result;
+    result.request = r;
+    result.problem = PrepareTrial(r);
+    if (!camera->empty()) {
+      result.request.camera = ParseCamera(*camera, SceneCameraSpec(result.problem));
+    }
+    Rng rng(r.seed);
+    result.plan = PlanTrial(result.problem, result.request, rng, &result.timings,
+                            &result.validation);
+    ExecuteTrial(result);
+    PrintSummary(result);
+    if (!json_path->empty()) {
+      WriteTrialJson(result, *json_path);
+      std::printf("wrote %s\n", json_path->c_str());
+    }
+    if (!result.success) throw PlanNotSolved();
+  });
+}
+
+}  // namespace jist::cli
