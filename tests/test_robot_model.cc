@@ -164,3 +164,41 @@ TEST(Disp, IsAMetricAndBoundsPointTravel) {
 
 }  // namespace
 }  // namespace jist
+
+namespace jist {
+namespace {
+
+TEST_P(EveryModel, SubtreeKinematicsEqualsMujocoKinematics) {
+  const RobotModelPtr model = Model();
+  ASSERT_GT(model->moving_body_end(), model->moving_body_begin());
+  Workspace ws(*model);
+  MjDataPtr full(mj_makeData(model->kinematics_mj()));
+  Rng rng(31);
+  const mjModel* m = model->kinematics_mj();
+  for (int trial = 0; trial < 20; ++trial) {
+    const VecX q = RandomConfiguration(*model, rng);
+    UpdateKinematics(*model, ws, q);  // the subtree only
+    mju_copy(full->qpos, ws.data->qpos, m->nq);
+    mj_kinematics(m, full.get());     // everything
+    for (int i = 0; i < 3 * m->nbody; ++i) ASSERT_EQ(ws.data->xpos[i], full->xpos[i]);
+    for (int i = 0; i < 9 * m->nbody; ++i) ASSERT_EQ(ws.data->xmat[i], full->xmat[i]);
+    for (int i = 0; i < 3 * m->ngeom; ++i) ASSERT_EQ(ws.data->geom_xpos[i], full->geom_xpos[i]);
+    for (int i = 0; i < 9 * m->ngeom; ++i) ASSERT_EQ(ws.data->geom_xmat[i], full->geom_xmat[i]);
+    for (int i = 0; i < 3 * m->nsite; ++i) ASSERT_EQ(ws.data->site_xpos[i], full->site_xpos[i]);
+    for (int i = 0; i < 3 * m->njnt; ++i) ASSERT_EQ(ws.data->xanchor[i], full->xanchor[i]);
+  }
+  // A joint outside the arm written into the workspace (the SDA10F's torso) is noticed: the
+  // next update is a full one.
+  if (model->robot_id() == "sda10f") {
+    const int torso = mj_name2id(m, mjOBJ_JOINT, "torso_joint_b1");
+    ws.data->qpos[m->jnt_qposadr[torso]] = 0.3;
+    const VecX q = RandomConfiguration(*model, rng);
+    UpdateKinematics(*model, ws, q);
+    mju_copy(full->qpos, ws.data->qpos, m->nq);
+    mj_kinematics(m, full.get());
+    for (int i = 0; i < 3 * m->nsite; ++i) ASSERT_EQ(ws.data->site_xpos[i], full->site_xpos[i]);
+  }
+}
+
+}  // namespace
+}  // namespace jist

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "common/check.h"
+#include "kinematics/forward.h"
 
 namespace jist {
 namespace {
@@ -101,9 +102,9 @@ CollisionModel::CollisionModel(RobotModelPtr robot, const CollisionSetup& setup)
   }
 
   // Pose everything at the reference state.
-  MjDataPtr d(mj_makeData(m));
+  MjDataPtr d(mj_makeData(robot_->kinematics_mj()));
   mju_copy(d->qpos, setup_.reference_qpos.data(), m->nq);
-  mj_kinematics(m, d.get());
+  mj_kinematics(robot_->kinematics_mj(), d.get());
   const Transform X_WT = TransformFromPosMat(d->site_xpos + 3 * robot_->tcp_site(),
                                              d->site_xmat + 9 * robot_->tcp_site());
   const Transform X_TW = X_WT.inverse();
@@ -187,7 +188,7 @@ CollisionWorkspace::CollisionWorkspace(const CollisionModel& model)
   // Start from the reference state: the joints the planner does not move stay there.
   const VecX& qpos = model.setup().reference_qpos;
   mju_copy(kin.data->qpos, qpos.data(), model.robot().mj()->nq);
-  mj_kinematics(model.robot().mj(), kin.data.get());
+  UpdateAllKinematics(model.robot(), kin);
   request.gjk_solver_type = fcl::GST_INDEP;
   distance_request.gjk_solver_type = fcl::GST_INDEP;
   distance_request.enable_nearest_points = false;

@@ -81,16 +81,26 @@ void EeHeuristic::Compute(const PlanningProblem& problem, CollisionWorkspace& ws
   JIST_DEMAND(3 * hull_T.cols() == dim_, "the roadmap was built for another end effector");
   const Transform X_BW = X_WB_.inverse();
 
-  // 1. The goals and the start as extra vertices, in the base frame.
+  // 1. The goals, the start and the goals' approach corridors as extra vertices, in the base
+  // frame.
   extra_pose_.clear();
   for (const Transform& X_WG : problem.goals) extra_pose_.push_back(X_BW * X_WG);
   extra_pose_.push_back(X_BW * TcpPoseAt(*problem.robot, ws.kin, problem.q_start));
-  extra_hull_.resize(static_cast<size_t>(G_ + 1) * dim_);
-  for (int i = 0; i <= G_; ++i) {
+  for (const Transform& X_WG : problem.goals) {
+    for (int step = 1; step <= settings.approach_steps; ++step) {
+      Transform X = X_WG;
+      X.translation() -= step * settings.approach_step * X_WG.linear().col(2);
+      extra_pose_.push_back(X_BW * X);
+    }
+  }
+  const int extras = static_cast<int>(extra_pose_.size());
+  extra_hull_.resize(static_cast<size_t>(extras) * dim_);
+  for (int i = 0; i < extras; ++i) {
     StackHullPoints(hull_T, extra_pose_[i], extra_hull_.data() + static_cast<size_t>(i) * dim_);
   }
 
-  // 2. Each joins its nearest roadmap vertices (both directions).
+  // 2. Each extra vertex joins its nearest roadmap vertices, and each corridor is a chain
+  // from its goal (links both ways).
   const int k = settings.attach_neighbours > 0
                     ? settings.attach_neighbours
                     : std::max(1, static_cast<int>(std::ceil(std::log(double(V_)))));
@@ -99,23 +109,34 @@ void EeHeuristic::Compute(const PlanningProblem& problem, CollisionWorkspace& ws
   std::vector<int> ids(k);
   std::vector<double> dists(k);
   const double resolution = roadmap_->settings().pose_resolution;
-  for (int i = 0; i <= G_; ++i) {
+  auto link = [&](int a, int b) {
+    const Transform Xa = a < V_ ? roadmap_->pose(a) : extra_pose_[a - V_];
+    const Transform Xb = b < V_ ? roadmap_->pose(b) : extra_pose_[b - V_];
+    const double direct = DispStacked(hull(a), hull(b), dim_ / 3);
+    const int steps = std::max(1, static_cast<int>(std::ceil(direct / resolution)));
+    double cost = 0;
+    Transform previous = Xa;
+    for (int s = 1; s <= steps; ++s) {
+      const Transform X = Interpolate(Xa, Xb, double(s) / steps);
+      cost += Disp(hull_T, previous, X);
+      previous = X;
+    }
+    out_links_[a].push_back(static_cast<int>(links_.size()));
+    links_.push_back({a, b, cost, steps});
+    out_links_[b].push_back(static_cast<int>(links_.size()));
+    links_.push_back({b, a, cost, steps});
+  };
+  for (int i = 0; i < extras; ++i) {
     const int v = V_ + i;
     const int found = roadmap_->index().Nearest(hull(v), k, ids.data(), dists.data());
-    for (int j = 0; j < found; ++j) {
-      const Transform Xa = extra_pose_[i], Xb = roadmap_->pose(ids[j]);
-      const int steps = std::max(1, static_cast<int>(std::ceil(dists[j] / resolution)));
-      double cost = 0;
-      Transform previous = Xa;
-      for (int s = 1; s <= steps; ++s) {
-        const Transform X = Interpolate(Xa, Xb, double(s) / steps);
-        cost += Disp(hull_T, previous, X);
-        previous = X;
-      }
-      out_links_[v].push_back(static_cast<int>(links_.size()));
-      links_.push_back({v, ids[j], cost, steps});
-      out_links_[ids[j]].push_back(static_cast<int>(links_.size()));
-      links_.push_back({ids[j], v, cost, steps});
+    for (int j = 0; j < found; ++j) link(v, ids[j]);
+  }
+  for (int g = 0; g < G_; ++g) {
+    int previous = goal_vertex(g);
+    for (int step = 1; step <= settings.approach_steps; ++step) {
+      const int v = V_ + G_ + 1 + g * settings.approach_steps + (step - 1);
+      link(previous, v);
+      previous = v;
     }
   }
 

@@ -19,6 +19,12 @@ namespace jist {
 struct EeHeuristicSettings {
   int attach_neighbours = 0;  ///< roadmap vertices each goal and the start join; 0: ceil(log|V|)
   uint64_t max_expansions = std::numeric_limits<uint64_t>::max();
+  /// Each goal also gets a corridor of poses backed off along its approach direction (the way
+  /// the end effector enters: out of a bin, up from a table), joined in a chain and to the
+  /// roadmap. R_ee is sampled without the scene and is sparse in narrow places like a bin;
+  /// the corridor gives the search the free way in that a grasp's approach implies.
+  int approach_steps = 8;
+  double approach_step = 0.04;  ///< m between corridor poses
 };
 
 /// Per-problem search state; reusable for the next problem with the same roadmap.
@@ -29,8 +35,9 @@ class EeHeuristic {
   void Compute(const PlanningProblem& problem, CollisionWorkspace& ws,
                const EeHeuristicSettings& settings);
 
-  // Vertex ids: [0, V) roadmap, [V, V + G) the goals, V + G the start.
-  int num_vertices() const { return V_ + G_ + 1; }
+  // Vertex ids: [0, V) roadmap, [V, V + G) the goals, V + G the start, then the goals'
+  // approach corridors.
+  int num_vertices() const { return V_ + static_cast<int>(extra_pose_.size()); }
   int num_roadmap_vertices() const { return V_; }
   int goal_vertex(int g) const { return V_ + g; }
   int start_vertex() const { return V_ + G_; }

@@ -32,6 +32,7 @@ class Search {
 
  private:
   int AddNode(int parent, double g, int goal);
+  void Failed(int node);
   int Select();
   void GreedyEdges(int node);
   void FallbackEdges(int node);
@@ -66,9 +67,16 @@ class Search {
 };
 
 double Search::Weight(int node) const {
-  // Nodes with a low cost-to-come plus heuristic are drawn more often; none has weight 0.
+  // Nodes with a low cost-to-come plus heuristic are drawn more often, nodes that failed to
+  // expand less; none has weight 0.
   const double f = ws_.g[node] + ws_.h[node];
-  return std::pow(f_ref_ / (f + 0.01 * f_ref_), s_.selection_power);
+  return std::pow(f_ref_ / (f + 0.01 * f_ref_), s_.selection_power) /
+         std::pow(1.0 + ws_.failures[node], s_.failure_decay);
+}
+
+void Search::Failed(int node) {
+  ++ws_.failures[node];
+  if (ws_.selection.weight(node) > 0) ws_.selection.Set(node, Weight(node));
 }
 
 int Search::GoalAt(const Transform& X_WT) const {
@@ -105,6 +113,7 @@ int Search::AddNode(int parent, double g, int goal) {
   ws_.action_count.push_back(0);
   ws_.goal_of_node.push_back(goal);
   ws_.node_iteration.push_back(iteration_);
+  ws_.failures.push_back(0);
   ws_.selection.Add(Weight(id));
   return id;
 }
@@ -337,10 +346,23 @@ PlanResult Search::Run() {
       FallbackEdges(sel);
     }
     Action action;
-    if (!PopBest(sel, &action) || !Steer(sel, action)) continue;
+    if (!PopBest(sel, &action)) continue;
+    if (!Steer(sel, action)) {
+      ++result.counters.steer_failures;
+      Failed(sel);
+      continue;
+    }
     const double g = ws_.g[sel] + EdgeCostAndEnd(sel);
-    if (s_.branch_and_bound && g >= best_cost_) continue;
-    if (!EdgeFree(sel)) continue;
+    if (s_.branch_and_bound && g >= best_cost_) {
+      ++result.counters.rejected_bound;
+      Failed(sel);
+      continue;
+    }
+    if (!EdgeFree(sel)) {
+      ++result.counters.rejected_collision;
+      Failed(sel);
+      continue;
+    }
     const int goal = GoalAt(end_X_WT_);
     new_node = AddNode(sel, g, goal);
     if (goal >= 0) {
@@ -349,6 +371,10 @@ PlanResult Search::Run() {
         best_cost_ = g;
         best_node_ = new_node;
         result.history.push_back({term_.Elapsed(), g, iteration});
+        if (term_.stop_at_first_solution()) {
+          ++iteration;
+          break;
+        }
       }
     }
   }
@@ -410,6 +436,7 @@ void JistWorkspace::Clear() {
   goal_nodes.clear();
   goal_of_node.clear();
   node_iteration.clear();
+  failures.clear();
   steer.clear();
 }
 
@@ -427,6 +454,8 @@ JistSettings ParseJistSettings(const PlannerOptions& options) {
   s.steering.max_joint_step = r.Number("joint_step", s.steering.max_joint_step, 1e-4, 1.0);
   s.selection_power = r.Number("selection_power", s.selection_power, 0, 20);
   s.uniform_selection = r.Number("uniform_selection", s.uniform_selection, 0, 1);
+  s.failure_decay = r.Number("failure_decay", s.failure_decay, 0, 10);
+  s.steering.limit_avoidance = r.Number("limit_avoidance", s.steering.limit_avoidance, 0, 10);
   s.branch_and_bound = r.Flag("bab", s.branch_and_bound);
   r.Finish();
   return s;
@@ -437,7 +466,9 @@ PlannerInfo JistPlannerInfo() {
   info.name = "jist";
   info.description =
       "Jacobian Informed Search Tree (Kimmel et al. 2018): MSMO A* over the end-effector "
-      "roadmap guides a Jacobian-steered anytime tree";
+      "roadmap guides a Jacobian-steered anytime tree. Settings: kappa=0 (2 ceil(log|V_ee|)), "
+      "resolution=0.02, steer_steps=40, joint_step=0.05, selection_power=3, "
+      "uniform_selection=0.1, failure_decay=0, limit_avoidance=0.05, bab=true";
   info.needs_roadmap = true;
   info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
                   const Termination& termination, Rng& rng) {

@@ -38,11 +38,15 @@ struct JistSettings {
                             .position_tolerance = 0.001,
                             .rotation_tolerance = 0.01,
                             .max_steps = 40,
-                            .min_progress = 0.01};
+                            .min_progress = 0.01,
+                            .limit_avoidance = 0.05};
   double random_duration_min = 0.1;    ///< fallback random controls: duration range (s)
   double random_duration_max = 0.5;
   double selection_power = 3;          ///< SearchSelection weight: (f_min / f)^power
   double uniform_selection = 0.1;      ///< probability of a uniform draw instead
+  /// A node's weight is divided by (1 + failed expansions)^decay: a node in a dead end (a
+  /// joint limit, a wall) gives way to others, and never reaches probability zero.
+  double failure_decay = 0.0;
   bool branch_and_bound = true;
   EeHeuristicSettings heuristic;
 };
@@ -84,6 +88,7 @@ struct JistWorkspace {
   std::vector<int> goal_nodes;    ///< nodes at a goal (Q_goal)
   std::vector<int> goal_of_node;  ///< goal index per node, -1 if none
   std::vector<uint64_t> node_iteration;  ///< the iteration that added each node
+  std::vector<int> failures;      ///< failed expansions per node
 
   // Scratch, reused every iteration.
   std::vector<double> steer;      ///< waypoints of the edge being tried

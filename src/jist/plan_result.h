@@ -38,6 +38,9 @@ struct PlanCounters {
   uint64_t gripper_checks = 0;        ///< free-flying end-effector poses checked
   uint64_t motion_checks = 0;
   uint64_t tree_size = 0;             ///< nodes of the search tree(s)
+  uint64_t rejected_collision = 0;    ///< new edges rejected by the collision check
+  uint64_t rejected_bound = 0;        ///< new edges rejected by branch and bound
+  uint64_t steer_failures = 0;        ///< steering that produced no motion
   uint64_t astar_expansions = 0;      ///< JIST: vertices closed by the MSMO A*
   double time_astar = 0;              ///< seconds in the end-effector roadmap search
   double time_tree = 0;               ///< seconds growing the arm's tree

@@ -8,13 +8,73 @@ void UpdateKinematics(const RobotModel& model, Workspace& ws, const Eigen::Ref<c
   JIST_DEMAND(q.size() == model.num_joints(), "configuration has ", q.size(), " values, the arm ",
               model.num_joints());
   model.SetArmConfiguration(q, ws.data->qpos);
-  mj_kinematics(model.mj(), ws.data.get());
+  if (ws.static_frames_valid && model.moving_body_end() > model.moving_body_begin()) {
+    // Joints outside the arm must not have moved since the last full update (cheap to check,
+    // and it keeps callers who write other joints' qpos correct).
+    const int nq = model.mj()->nq;
+    const double* now = ws.data->qpos;
+    const double* then = ws.qpos_at_full.data();
+    const std::vector<bool>& arm = model.is_arm_qpos();
+    bool unchanged = true;
+    for (int i = 0; i < nq && unchanged; ++i) unchanged = arm[i] || now[i] == then[i];
+    if (unchanged) {
+      SubtreeKinematics(model, ws.data.get());
+      return;
+    }
+  }
+  UpdateAllKinematics(model, ws);
+}
+
+void UpdateAllKinematics(const RobotModel& model, Workspace& ws) {
+  mj_kinematics(model.kinematics_mj(), ws.data.get());
+  ws.qpos_at_full = Eigen::Map<const VecX>(ws.data->qpos, model.mj()->nq);
+  ws.static_frames_valid = true;
+}
+
+void SubtreeKinematics(const RobotModel& model, mjData* d) {
+  const mjModel* m = model.kinematics_mj();
+  for (int i = model.moving_body_begin(); i < model.moving_body_end(); ++i) {
+    mjtNum xpos[3], xquat[4];
+    const int pid = m->body_parentid[i];
+    mju_rotVecMat(xpos, m->body_pos + 3 * i, d->xmat + 9 * pid);
+    mju_addTo3(xpos, d->xpos + 3 * pid);
+    mju_mulQuat(xquat, d->xquat + 4 * pid, m->body_quat + 4 * i);
+    for (int j = m->body_jntadr[i]; j >= 0 && j < m->body_jntadr[i] + m->body_jntnum[i]; ++j) {
+      const int qadr = m->jnt_qposadr[j];
+      mju_rotVecQuat(d->xaxis + 3 * j, m->jnt_axis + 3 * j, xquat);
+      mju_rotVecQuat(d->xanchor + 3 * j, m->jnt_pos + 3 * j, xquat);
+      mju_addTo3(d->xanchor + 3 * j, xpos);
+      if (m->jnt_type[j] == mjJNT_SLIDE) {
+        mju_addToScl3(xpos, d->xaxis + 3 * j, d->qpos[qadr] - m->qpos0[qadr]);
+      } else {  // hinge: turn about the anchor
+        mjtNum qloc[4], vec[3];
+        mju_axisAngle2Quat(qloc, m->jnt_axis + 3 * j, d->qpos[qadr] - m->qpos0[qadr]);
+        mju_mulQuat(xquat, xquat, qloc);
+        mju_rotVecQuat(vec, m->jnt_pos + 3 * j, xquat);
+        mju_sub3(xpos, d->xanchor + 3 * j, vec);
+      }
+    }
+    mju_normalize4(xquat);
+    mju_copy4(d->xquat + 4 * i, xquat);
+    mju_copy3(d->xpos + 3 * i, xpos);
+    mju_quat2Mat(d->xmat + 9 * i, xquat);
+    mj_local2Global(d, d->xipos + 3 * i, d->ximat + 9 * i, m->body_ipos + 3 * i,
+                    m->body_iquat + 4 * i, i, m->body_sameframe[i]);
+  }
+  for (int g : model.moving_geoms()) {
+    mj_local2Global(d, d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m->geom_pos + 3 * g,
+                    m->geom_quat + 4 * g, m->geom_bodyid[g], m->geom_sameframe[g]);
+  }
+  for (int s : model.moving_sites()) {
+    mj_local2Global(d, d->site_xpos + 3 * s, d->site_xmat + 9 * s, m->site_pos + 3 * s,
+                    m->site_quat + 4 * s, m->site_bodyid[s], m->site_sameframe[s]);
+  }
 }
 
 void UpdateKinematicsAndJacobians(const RobotModel& model, Workspace& ws,
                                   const Eigen::Ref<const VecX>& q) {
   UpdateKinematics(model, ws, q);
-  mj_comPos(model.mj(), ws.data.get());
+  mj_comPos(model.kinematics_mj(), ws.data.get());
 }
 
 Transform SitePose(const Workspace& ws, int site) {
@@ -22,7 +82,7 @@ Transform SitePose(const Workspace& ws, int site) {
 }
 
 void SiteJacobian(const RobotModel& model, Workspace& ws, int site, ArmJacobian& J) {
-  mj_jacSite(model.mj(), ws.data.get(), ws.jacp.data(), ws.jacr.data(), site);
+  mj_jacSite(model.kinematics_mj(), ws.data.get(), ws.jacp.data(), ws.jacr.data(), site);
   J.resize(6, model.num_joints());
   for (int i = 0; i < model.num_joints(); ++i) {
     const int dof = model.dof_adr()[i];

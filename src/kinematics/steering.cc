@@ -27,7 +27,7 @@ SteerResult SteerToPose(const RobotModel& model, Workspace& ws, const Transform&
                         const SteeringSettings& s, VecX& q, std::vector<double>* waypoints) {
   const int n = model.num_joints();
   JIST_DEMAND(n <= kMaxJoints, "steering supports up to ", kMaxJoints, " joints");
-  const mjModel* m = model.mj();
+  const mjModel* m = model.kinematics_mj();
   Jacobian J(6, n);
   Step dq(n);
   SteerResult result;
@@ -75,7 +75,21 @@ SteerResult SteerToPose(const RobotModel& model, Workspace& ws, const Transform&
     for (int pass = 0; pass <= n; ++pass) {
       Eigen::Matrix<double, 6, 6> JJt = J * J.transpose();
       JJt.diagonal().array() += s.damping * s.damping;
-      dq.noalias() = J.transpose() * JJt.ldlt().solve(de);
+      const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(JJt);
+      dq.noalias() = J.transpose() * solver.solve(de);
+      if (s.limit_avoidance > 0) {
+        // Secondary task: descend H = sum ((q - mid) / half)^4, projected by N = I - J+ J so
+        // the hand's motion is unchanged.
+        Step grad(n);
+        for (int i = 0; i < n; ++i) {
+          const double mid = 0.5 * (model.lower()[i] + model.upper()[i]);
+          const double half = 0.5 * (model.upper()[i] - model.lower()[i]);
+          const double x = (q[i] - mid) / half;
+          grad[i] = J.col(i).squaredNorm() > 0 ? -s.limit_avoidance * 4 * x * x * x / half : 0.0;
+        }
+        const Eigen::Matrix<double, 6, 1> Jg = J * grad;
+        dq.noalias() += grad - J.transpose() * solver.solve(Jg);
+      }
       bool locked = false;
       for (int i = 0; i < n; ++i) {
         const bool at_lower = q[i] <= model.lower()[i] + 1e-9 && dq[i] < 0;

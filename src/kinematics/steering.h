@@ -21,6 +21,10 @@ struct SteeringSettings {
   int max_steps = 150;              ///< step limit per call
   /// Stalled when the weighted error shrinks by less than this fraction over 5 steps.
   double min_progress = 1e-3;
+  /// Gain of a secondary motion in the Jacobian's null space that pulls joints away from
+  /// their limits (gradient projection of sum ((q - mid) / half_range)^4); 0 disables it.
+  /// A redundant arm pinned at a limit can then still turn the hand the last degrees.
+  double limit_avoidance = 0.0;
 };
 
 enum class SteerStatus { kReached, kStalled, kStepLimit };
@@ -34,7 +38,8 @@ struct SteerResult {
 
 /// Steers the arm from q toward the TCP pose X_WT_target: each step solves J dq = de by
 /// damped least squares, dq = J^T (J J^T + lambda^2 I)^-1 de, with de the (clamped) pose error,
-/// dq clamped to max_joint_step and q clamped to the joint limits.
+/// plus (when limit_avoidance > 0) a joint-limit avoiding motion projected into the null space
+/// of J, dq clamped to max_joint_step and q clamped to the joint limits.
 /// q is updated in place. When `waypoints` is non-null, each step's configuration is appended
 /// to it (n values per step). Uses ws.data (leaves the kinematics of the final q in it).
 SteerResult SteerToPose(const RobotModel& model, Workspace& ws, const Transform& X_WT_target,

@@ -94,6 +94,10 @@ std::shared_ptr<const RobotModel> RobotModel::FromComposition(const ComposedMode
 
 void RobotModel::Initialize() {
   const mjModel* m = model_.get();
+  kinematics_model_.reset(mj_copyModel(nullptr, m));
+  kinematics_model_->njmax = 1;
+  kinematics_model_->nconmax = 1;
+  kinematics_model_->nstack = std::min(kinematics_model_->nstack, 100000);
   flange_site_ = mj_name2id(m, mjOBJ_SITE, "flange");
   tcp_site_ = mj_name2id(m, mjOBJ_SITE, "tcp");
   gripper_mount_body_ = mj_name2id(m, mjOBJ_BODY, "gripper_mount");
@@ -158,6 +162,9 @@ void RobotModel::Initialize() {
     max_acceleration_[i] = amax;
   }
 
+  is_arm_qpos_.assign(m->nq, false);
+  for (int adr : qpos_adr_) is_arm_qpos_[adr] = true;
+
   // Bodies moved by the arm: the subtree of the first planning joint's body.
   moves_with_arm_.assign(m->nbody, false);
   is_gripper_.assign(m->nbody, false);
@@ -169,13 +176,36 @@ void RobotModel::Initialize() {
     }
   }
 
+  // The moving subtree as a contiguous body range (MuJoCo numbers bodies depth first).
+  moving_body_begin_ = first_moving;
+  moving_body_end_ = first_moving;
+  while (moving_body_end_ < m->nbody && moves_with_arm_[moving_body_end_]) ++moving_body_end_;
+  bool simple = true;
+  for (int b = 1; b < m->nbody; ++b) {
+    const bool inside = b >= moving_body_begin_ && b < moving_body_end_;
+    if (moves_with_arm_[b] != inside) simple = false;
+    for (int j = m->body_jntadr[b]; inside && j >= 0 && j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
+      if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) simple = false;
+    }
+  }
+  if (simple) {
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (moves_with_arm_[m->geom_bodyid[g]]) moving_geoms_.push_back(g);
+    }
+    for (int s = 0; s < m->nsite; ++s) {
+      if (moves_with_arm_[m->site_bodyid[s]]) moving_sites_.push_back(s);
+    }
+  } else {
+    moving_body_end_ = moving_body_begin_;
+  }
+
   // Hull points: sites hull_<i>, expressed in the TCP frame at the home keyframe (they sit on
   // the end effector's base body, so the configuration does not change them).
-  MjDataPtr d(mj_makeData(m));
+  MjDataPtr d(mj_makeData(kinematics_model_.get()));
   const int home = mj_name2id(m, mjOBJ_KEY, "home");
   if (home < 0) throw InputError("composed model has no keyframe 'home'");
-  mj_resetDataKeyframe(m, d.get(), home);
-  mj_kinematics(m, d.get());
+  mj_resetDataKeyframe(kinematics_model_.get(), d.get(), home);
+  mj_kinematics(kinematics_model_.get(), d.get());
   const Transform X_WT = TransformFromPosMat(d->site_xpos + 3 * tcp_site_,
                                              d->site_xmat + 9 * tcp_site_);
   std::vector<Vec3> hull;
@@ -229,10 +259,12 @@ bool RobotModel::WithinLimits(const Eigen::Ref<const VecX>& q, double tolerance)
 }
 
 Workspace::Workspace(const RobotModel& model)
-    : data(mj_makeData(model.mj())), jacp(3, model.mj()->nv), jacr(3, model.mj()->nv) {
-  const int home = mj_name2id(model.mj(), mjOBJ_KEY, "home");
-  mj_resetDataKeyframe(model.mj(), data.get(), home);
-  mj_forward(model.mj(), data.get());
+    : data(mj_makeData(model.kinematics_mj())), jacp(3, model.mj()->nv), jacr(3, model.mj()->nv) {
+  const mjModel* m = model.kinematics_mj();
+  mj_resetDataKeyframe(m, data.get(), mj_name2id(m, mjOBJ_KEY, "home"));
+  mj_kinematics(m, data.get());
+  qpos_at_full = Eigen::Map<const VecX>(data->qpos, m->nq);
+  static_frames_valid = true;
 }
 
 }  // namespace jist

@@ -34,6 +34,11 @@ class RobotModel {
   static std::shared_ptr<const RobotModel> FromComposition(const ComposedModel& composed);
 
   const mjModel* mj() const { return model_.get(); }
+  /// The same model with room for no contacts or constraints: the mjData of a Workspace is
+  /// made from it, so per-thread kinematics scratch costs kilobytes instead of the megabytes
+  /// MuJoCo 2.2.2 reserves for its constraint solver (njmax^2 numbers). Use it for
+  /// mj_kinematics, mj_comPos and the Jacobians; use mj() for anything that collides or steps.
+  const mjModel* kinematics_mj() const { return kinematics_model_.get(); }
   const std::string& xml() const { return xml_; }
   const std::string& robot_id() const { return robot_id_; }
   const std::string& gripper_id() const { return gripper_id_; }
@@ -62,6 +67,17 @@ class RobotModel {
   bool BodyIsGripper(int body) const { return is_gripper_[body]; }
   int gripper_mount_body() const { return gripper_mount_body_; }
 
+  /// The bodies the arm moves form one contiguous range [begin, end) in MuJoCo's depth-first
+  /// body order (the subtree of the first planning joint's body), with their geoms and sites:
+  /// the only frames that change when the planning joints do. Empty (begin == end) when the
+  /// subtree holds a joint other than hinge or slide; kinematics then update everything.
+  int moving_body_begin() const { return moving_body_begin_; }
+  int moving_body_end() const { return moving_body_end_; }
+  const std::vector<int>& moving_geoms() const { return moving_geoms_; }
+  const std::vector<int>& moving_sites() const { return moving_sites_; }
+  /// Per qpos entry (nq): whether it belongs to a planning joint.
+  const std::vector<bool>& is_arm_qpos() const { return is_arm_qpos_; }
+
   const GripperCommands& gripper() const { return gripper_; }
 
   /// Full qpos (nq) of a keyframe; throws InputError listing the keyframes if absent.
@@ -80,6 +96,7 @@ class RobotModel {
   void Initialize();
 
   MjModelPtr model_;
+  MjModelPtr kinematics_model_;
   std::string xml_;
   std::string robot_id_, gripper_id_, arm_;
   std::vector<int> joint_ids_, qpos_adr_, dof_adr_;
@@ -88,15 +105,24 @@ class RobotModel {
   int flange_site_ = -1, tcp_site_ = -1, gripper_mount_body_ = -1;
   Eigen::Matrix3Xd hull_points_tcp_;
   std::vector<bool> moves_with_arm_, is_gripper_;
+  int moving_body_begin_ = 0, moving_body_end_ = 0;
+  std::vector<int> moving_geoms_, moving_sites_;
+  std::vector<bool> is_arm_qpos_;
   GripperCommands gripper_;
 };
 
 using RobotModelPtr = std::shared_ptr<const RobotModel>;
 
-/// Per-thread mutable state for one RobotModel: MuJoCo data and scratch buffers.
+/// Per-thread mutable state for one RobotModel's kinematics: MuJoCo data (of
+/// kinematics_mj(): no room for contacts, never pass it to mj_collision, mj_forward or
+/// mj_step) and scratch buffers.
 struct Workspace {
   explicit Workspace(const RobotModel& model);
   MjDataPtr data;
+  /// True while every frame outside the arm's moving subtree matches data->qpos, so arm
+  /// kinematics may update the subtree alone. Clear it after writing other joints' qpos.
+  bool static_frames_valid = false;
+  VecX qpos_at_full;  ///< (nq) qpos of the last full update: a change outside the arm is seen
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp;  ///< (3 x nv) scratch
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacr;  ///< (3 x nv) scratch
 };

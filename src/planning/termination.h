@@ -37,6 +37,9 @@ class Termination {
   void SetIterationLimit(uint64_t iterations) { max_iterations_ = iterations; }
   /// The planner stops soon after *flag becomes true (from any thread).
   void SetCancelFlag(const std::atomic<bool>* flag) { cancel_ = flag; }
+  /// Anytime planners stop at their first solution instead of improving it.
+  void SetStopAtFirstSolution(bool stop = true) { stop_at_first_ = stop; }
+  bool stop_at_first_solution() const { return stop_at_first_; }
 
   bool TimeUp() const { return has_deadline_ && Clock::now() >= deadline_; }
   bool IterationsUp(uint64_t iteration) const { return iteration >= max_iterations_; }
@@ -57,6 +60,7 @@ class Termination {
   bool has_deadline_ = false;
   uint64_t max_iterations_ = std::numeric_limits<uint64_t>::max();
   const std::atomic<bool>* cancel_ = nullptr;
+  bool stop_at_first_ = false;
 };
 
 }  // namespace jist

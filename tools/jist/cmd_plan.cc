@@ -21,6 +21,8 @@ void AddPlanningOptions(CLI::App* cmd, PlanningOptions& o) {
       ->capture_default_str();
   cmd->add_option("--iterations", o.iterations, "Stop after this many iterations instead (0: no cap)")
       ->capture_default_str();
+  cmd->add_flag("--first-solution", o.first_solution,
+                "Stop at the first solution instead of improving it until --time");
   std::string names;
   for (const PlannerInfo& p : Planners()) names += "\n    " + p.name + ": " + p.description;
   cmd->add_option("--planner", o.planner, "Planner:" + names)->capture_default_str();
@@ -60,6 +62,7 @@ PlanResult RunPlanner(const ManipulationProblem& problem, const PlanningOptions&
   }
   if (o.time > 0) termination.SetTimeLimit(o.time);
   if (o.iterations > 0) termination.SetIterationLimit(o.iterations);
+  termination.SetStopAtFirstSolution(o.first_solution);
   PlanResult result = planner.solve(planning, options, termination, rng);
   if (planning_out != nullptr) *planning_out = planning;
   return result;

@@ -32,6 +32,7 @@ struct PlanningOptions {
   std::string task = "pick";
   double time = 10.0;
   uint64_t iterations = 0;
+  bool first_solution = false;
   std::string planner = "jist";
   std::vector<std::string> settings;
   int roadmap_vertices = 25000;
