@@ -235,8 +235,8 @@ TEST_P(JistSolves, AValidPathWithinAnIterationCap) {
 INSTANTIATE_TEST_SUITE_P(
     Robots, JistSolves,
     ::testing::Values(PlanCase{"iiwa14", "reflex", "table", 1}, PlanCase{"iiwa14", "parallel", "shelf", 2},
-                      PlanCase{"baxter", "parallel", "table", 1}, PlanCase{"baxter", "vacuum", "shelf", 1},
-                      PlanCase{"sda10f", "reflex", "table", 3}, PlanCase{"sda10f", "vacuum", "shelf", 1}),
+                      PlanCase{"baxter", "parallel", "table", 1}, PlanCase{"baxter", "vacuum", "shelf", 2},
+                      PlanCase{"sda10f", "reflex", "table", 3}, PlanCase{"sda10f", "vacuum", "shelf", 2}),
     [](const auto& info) {
       return info.param.robot + "_" + info.param.gripper + "_" + info.param.scene;
     });

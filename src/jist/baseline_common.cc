@@ -59,6 +59,7 @@ std::optional<GoalConfiguration> GoalIkSolver::Attempt(Rng& rng) {
     if (c.goal == goal && (c.q - q).cwiseAbs().maxCoeff() < s_.min_separation) return std::nullopt;
   }
   if (!ConfigurationFree(*p_.collision, ws_, q)) return std::nullopt;
+  if (!FollowUpAt(p_, ws_, q, goal)) return std::nullopt;
   ++found_[goal];
   solutions_.push_back({q, goal});
   return solutions_.back();

@@ -50,6 +50,7 @@ class GraspRrt {
   std::unordered_set<uint64_t> tried_;  // (node, goal) pairs already steered
   std::vector<double> steer_, hull_;
   int solution_ = -1;
+  uint64_t rejected_solutions_ = 0;
 };
 
 int GraspRrt::AddNode(int parent, const Eigen::Ref<const VecX>& q, const double* edge,
@@ -65,8 +66,14 @@ int GraspRrt::AddNode(int parent, const Eigen::Ref<const VecX>& q, const double*
   hull_.resize(hull_dim_);
   StackHullPoints(p_.hull(), X_WT, hull_.data());
   ee_.Insert(hull_.data());
-  goal_of_node_.push_back(ReachedGoal(p_, ws_.kin, VecX(q)));
-  if (goal_of_node_.back() >= 0 && solution_ < 0) solution_ = id;
+  goal_of_node_.push_back(AcceptedGoal(p_, ws_, VecX(q)));
+  if (goal_of_node_.back() >= 0 && solution_ < 0) {
+    if (SolutionPathFree(p_, ws_, PathTo(id))) {
+      solution_ = id;
+    } else {
+      ++rejected_solutions_;
+    }
+  }
   return id;
 }
 
@@ -157,6 +164,7 @@ PlanResult GraspRrt::Run() {
     result.history.push_back({term_.Elapsed(), PathCost(p_, ws_.kin, result.path), iteration});
   }
   result.counters.tree_size = parent_.size();
+  result.counters.rejected_solutions = rejected_solutions_;
   FinishResult(p_, term_, iteration, ws_, "no node reached a goal pose in time", &result);
   return result;
 }

@@ -50,6 +50,14 @@ PlanResult SolveIkBiRrt(const PlanningProblem& problem, const IkBiRrtSettings& s
     auto* solution = pdef->getSolutionPath()->as<og::PathGeometric>();
     og::PathGeometric path(*solution);
     result.path = space.ToPath(path);
+    if (!SolutionPathFree(problem, ws, result.path)) {
+      // RRTConnect's path grazes an obstacle between its checked states: no solution.
+      ++result.counters.rejected_solutions;
+      result.path.clear();
+      FinishResult(problem, termination, iterations, ws,
+                   "the only path found failed the fine collision check", &result);
+      return result;
+    }
     result.history.push_back(
         {termination.Elapsed(), PathCost(problem, ws.kin, result.path), iterations});
     // 3. Shortcut it, minimising DISP, with our validity checker.
@@ -60,7 +68,8 @@ PlanResult SolveIkBiRrt(const PlanningProblem& problem, const IkBiRrtSettings& s
       simplifier.simplify(path, ptc);
       std::vector<VecX> shorter = space.ToPath(path);
       const double cost = PathCost(problem, ws.kin, shorter);
-      if (cost < result.history.back().cost && ReachedGoal(problem, ws.kin, shorter.back()) >= 0) {
+      if (cost < result.history.back().cost && ReachedGoal(problem, ws.kin, shorter.back()) >= 0 &&
+          SolutionPathFree(problem, ws, shorter)) {
         result.path = std::move(shorter);
         result.history.push_back({termination.Elapsed(), cost, iterations});
       }

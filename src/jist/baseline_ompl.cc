@@ -9,6 +9,7 @@
 #include <ompl/util/Console.h>
 
 #include "collision/checks.h"
+#include "common/check.h"
 #include "kinematics/disp.h"
 #include "kinematics/forward.h"
 
@@ -97,7 +98,9 @@ bool CollisionMotionValidator::checkMotion(const ob::State* s1, const ob::State*
 
 DispObjective::DispObjective(const ob::SpaceInformationPtr& si, const PlanningProblem& problem,
                              Workspace* ws, double resolution)
-    : ob::OptimizationObjective(si), problem_(problem), ws_(ws), resolution_(resolution) {
+    : ob::OptimizationObjective(si), problem_(problem), ws_(ws), resolution_(resolution),
+      chain_(*problem.robot, ws->data->qpos) {
+  JIST_DEMAND(problem.robot->num_joints() <= 32, "DispObjective supports up to 32 joints");
   description_ = "DISP path cost";
   // Never "good enough": RRT* keeps improving until the termination.
   setCostThreshold(ob::Cost(0.0));
@@ -108,11 +111,17 @@ ob::Cost DispObjective::motionCost(const ob::State* s1, const ob::State* s2) con
   const int n = robot.num_joints();
   const Eigen::Map<const VecX> a(Values(s1), n), b(Values(s2), n);
   const double largest = (b - a).cwiseAbs().maxCoeff();
-  const int steps = std::max(1, static_cast<int>(std::ceil(largest / resolution_)));
-  Transform previous = TcpPoseAt(robot, *ws_, a);
+  const int steps =
+      resolution_ > 0 ? std::max(1, static_cast<int>(std::ceil(largest / resolution_))) : 1;
+  // Interpolated configurations in a fixed-capacity buffer: no allocation per evaluation.
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 32, 1> q(n);
+  auto tcp = [&]() { return chain_.supported() ? chain_.Pose(q) : TcpPoseAt(robot, *ws_, q); };
+  q = a;
+  Transform previous = tcp();
   double cost = 0;
   for (int s = 1; s <= steps; ++s) {
-    const Transform X = TcpPoseAt(robot, *ws_, a + (b - a) * (double(s) / steps));
+    q.noalias() = a + (b - a) * (double(s) / steps);
+    const Transform X = tcp();
     cost += Disp(problem_.hull(), previous, X);
     previous = X;
   }

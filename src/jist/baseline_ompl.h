@@ -37,6 +37,7 @@
 #include "collision/collision_model.h"
 #include "common/rng.h"
 #include "jist/baseline_common.h"
+#include "jist/baseline_tcp_chain.h"
 #include "jist/planning_problem.h"
 #include "planning/termination.h"
 
@@ -90,9 +91,12 @@ class CollisionMotionValidator : public ob::MotionValidator {
 };
 
 /// The DISP path cost (eq. 2) as an OMPL objective: a motion costs the DISP summed along the
-/// straight joint-space segment discretised exactly as PathCost does (no joint moves more than
-/// `resolution` between evaluated TCP poses), so the cost of an OMPL path is the PathCost of
-/// its waypoints. States cost nothing. Uses the workspace's MuJoCo data for FK.
+/// straight joint-space segment, discretised so that no joint moves more than `resolution`
+/// between evaluated TCP poses (0: the DISP between the two end poses only, a metric and a
+/// lower bound). At PathCost's resolution (0.02) the cost of an OMPL path is exactly the
+/// PathCost of its waypoints; coarser is cheaper (FK dominates) and a lower bound. States cost
+/// nothing. FK by TcpChain (the chain's fixed joints at the workspace's qpos), or with the
+/// workspace's MuJoCo data when the chain is not supported.
 class DispObjective : public ob::OptimizationObjective {
  public:
   DispObjective(const ob::SpaceInformationPtr& si, const PlanningProblem& problem, Workspace* ws,
@@ -104,6 +108,7 @@ class DispObjective : public ob::OptimizationObjective {
   const PlanningProblem& problem_;
   Workspace* ws_;
   double resolution_;
+  TcpChain chain_;
 };
 
 /// An OMPL planner (or path simplifier) whose own RNG is seeded: OMPL keeps it in a protected

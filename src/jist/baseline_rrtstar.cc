@@ -1,5 +1,9 @@
 #include "jist/baseline_rrtstar.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
@@ -7,6 +11,24 @@
 #include "jist/path_tools.h"
 
 namespace jist {
+namespace {
+
+// OMPL's RRT* with its RNG seeded, and the path to its current best goal motion (the
+// intermediate-solution callback only passes the states in between).
+class RrtStarWithPath : public Seeded<og::RRTstar> {
+ public:
+  using Seeded<og::RRTstar>::Seeded;
+  std::vector<VecX> BestPath(const OmplSpace& space) const {
+    std::vector<VecX> path;
+    for (const Motion* m = bestGoalMotion_; m != nullptr; m = m->parent) {
+      path.push_back(space.FromState(m->state));
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+};
+
+}  // namespace
 
 PlanResult SolveRrtStar(const PlanningProblem& problem, const RrtStarSettings& settings,
                         const Termination& termination, Rng& rng) {
@@ -31,19 +53,37 @@ PlanResult SolveRrtStar(const PlanningProblem& problem, const RrtStarSettings& s
     return result;
   }
 
-  // 2. RRT* on the DISP objective, recording every improvement.
+  // 2. RRT* on the DISP objective. Each new best solution RRT* reports is costed exactly
+  // (PathCost); the best of them is the answer and each improvement enters the history.
   OmplSpace space(problem, &ws, settings.collision_resolution, rng);
   ob::ProblemDefinitionPtr pdef = MakeGoalStatesProblem(space, problem.q_start, ik.solutions());
-  pdef->setOptimizationObjective(std::make_shared<DispObjective>(space.si, problem, &ws.kin));
+  pdef->setOptimizationObjective(
+      std::make_shared<DispObjective>(space.si, problem, &ws.kin, settings.cost_resolution));
+  double best_cost = std::numeric_limits<double>::infinity();
+  auto consider = [&](std::vector<VecX> path) {
+    if (path.empty() || ReachedGoal(problem, ws.kin, path.back()) < 0) return;
+    const double cost = PathCost(problem, ws.kin, path);
+    if (cost < best_cost && !SolutionPathFree(problem, ws, path)) {
+      ++result.counters.rejected_solutions;
+      return;
+    }
+    if (cost < best_cost) {
+      best_cost = cost;
+      result.path = std::move(path);
+      RecordImprovement(&result, termination.Elapsed(), cost, iterations);
+    }
+  };
   pdef->setIntermediateSolutionCallback(
-      [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
-        RecordImprovement(&result, termination.Elapsed(), cost.value(), iterations);
+      [&](const ob::Planner* planner, const std::vector<const ob::State*>&, const ob::Cost) {
+        consider(static_cast<const RrtStarWithPath*>(planner)->BestPath(space));
       });
-  auto planner = std::make_shared<Seeded<og::RRTstar>>(static_cast<uint32_t>(rng.Next()),
-                                                       space.si);
+  auto planner = std::make_shared<RrtStarWithPath>(static_cast<uint32_t>(rng.Next()), space.si);
   if (settings.range > 0) planner->setRange(settings.range);
   planner->setGoalBias(settings.goal_bias);
-  planner->setRewireFactor(settings.rewire_factor);
+  // k = rewire_factor e (1 + 1/d) log n neighbours: OMPL 1.5 computes its k from
+  // 2^(d+1) e (1 + 1/d), so divide that factor out (see RrtStarSettings::rewire_factor).
+  const double d = problem.robot->num_joints();
+  planner->setRewireFactor(settings.rewire_factor / std::pow(2.0, d + 1));
   planner->setProblemDefinition(pdef);
   planner->setup();
   const ob::PlannerTerminationCondition ptc = CountingTermination(termination, &iterations);
@@ -51,11 +91,8 @@ PlanResult SolveRrtStar(const PlanningProblem& problem, const RrtStarSettings& s
   ob::PlannerData data(space.si);
   planner->getPlannerData(data);
   result.counters.tree_size = data.numVertices();
-
   if (status == ob::PlannerStatus::EXACT_SOLUTION) {
-    result.path = space.ToPath(*pdef->getSolutionPath()->as<og::PathGeometric>());
-  } else {
-    result.history.clear();
+    consider(space.ToPath(*pdef->getSolutionPath()->as<og::PathGeometric>()));
   }
   FinishResult(problem, termination, iterations, ws, "no goal state joined the tree in time",
                &result);
@@ -67,8 +104,9 @@ RrtStarSettings ParseRrtStarSettings(const PlannerOptions& options) {
   OptionReader r(options, "rrtstar");
   s.range = r.Number("range", s.range, 0, 100);
   s.goal_bias = r.Number("goal_bias", s.goal_bias, 0, 1);
-  s.rewire_factor = r.Number("rewire_factor", s.rewire_factor, 1.0, 10);
+  s.rewire_factor = r.Number("rewire_factor", s.rewire_factor, 0.1, 1000);
   s.collision_resolution = r.Number("resolution", s.collision_resolution, 1e-4, 0.5);
+  s.cost_resolution = r.Number("cost_resolution", s.cost_resolution, 0, 10);
   s.ik.per_goal = r.Integer("ik_per_goal", s.ik.per_goal, 1, 100);
   s.ik.attempts = r.Integer("ik_attempts", s.ik.attempts, 1, 10000);
   r.Finish();

@@ -16,13 +16,19 @@ namespace jist {
 struct RrtStarSettings {
   double range = 1.0;                  ///< rad: longest extension; 0 = OMPL's default (0.2 x extent)
   double goal_bias = 0.05;             ///< probability of extending toward a goal state
-  double rewire_factor = 1.1;          ///< scales the k-nearest rewiring neighbourhood
+  /// k-nearest rewiring: k = rewire_factor e (1 + 1/d) log n, Karaman and Frazzoli's (2011)
+  /// constant. OMPL 1.5 multiplies it by 2^(d+1) (the corrected bound of Solovey et al.
+  /// 2020), 256 for 7 joints, which makes every node a neighbour at the tree sizes reached in
+  /// seconds and each iteration O(n) DISP evaluations; we divide that factor out.
+  double rewire_factor = 1.1;
   double collision_resolution = 0.02;  ///< rad: largest joint change between checked configurations
+  /// rad: the DISP objective's discretisation of a motion (0: end poses only); see DispObjective
+  double cost_resolution = 0.1;
   GoalIkSettings ik;                   ///< goal states: per_goal 2, attempts 8 per goal
 };
 
-/// Settings from `--set`: range, goal_bias, rewire_factor, resolution, ik_per_goal,
-/// ik_attempts.
+/// Settings from `--set`: range, goal_bias, rewire_factor, resolution, cost_resolution,
+/// ik_per_goal, ik_attempts.
 RrtStarSettings ParseRrtStarSettings(const PlannerOptions& options);
 
 /// Iterations: one per IK attempt, one per RRT* iteration.

@@ -3,7 +3,8 @@
 namespace jist {
 
 std::vector<PlannerInfo> BuiltinPlanners() {
-  return {JistPlannerInfo(), GraspRrtPlannerInfo(), IkBiRrtPlannerInfo(), RrtStarPlannerInfo()};
+  return {JistPlannerInfo(), GraspRrtPlannerInfo(), IkBiRrtPlannerInfo(), RrtStarPlannerInfo(),
+          ChompPlannerInfo()};
 }
 
 }  // namespace jist

@@ -41,7 +41,8 @@ class Search {
   void AppendInterpolation(const Eigen::Ref<const VecX>& a, const Eigen::Ref<const VecX>& b);
   double EdgeCostAndEnd(int from);
   bool EdgeFree(int from);
-  int GoalAt(const Transform& X_WT) const;
+  // The goal the node at (X_WT, q) reaches and can carry on from (its follow-up), or -1.
+  int GoalAt(const Transform& X_WT, const Eigen::Ref<const VecX>& q, PlanCounters& counters);
   void PushAction(int node, Kind kind, double h, int target);
   double Weight(int node) const;
   std::vector<VecX> PathTo(int node) const;
@@ -79,14 +80,18 @@ void Search::Failed(int node) {
   if (ws_.selection.weight(node) > 0) ws_.selection.Set(node, Weight(node));
 }
 
-int Search::GoalAt(const Transform& X_WT) const {
+int Search::GoalAt(const Transform& X_WT, const Eigen::Ref<const VecX>& q,
+                   PlanCounters& counters) {
+  bool at_pose = false;
   for (size_t g = 0; g < p_.goals.size(); ++g) {
     const Transform& G = p_.goals[g];
     if ((X_WT.translation() - G.translation()).norm() <= p_.goal_position_tolerance &&
         RotationAngle(X_WT.linear(), G.linear()) <= p_.goal_rotation_tolerance) {
-      return static_cast<int>(g);
+      at_pose = true;
+      if (FollowUpAt(p_, ws_.collision, VecX(q), static_cast<int>(g))) return static_cast<int>(g);
     }
   }
+  if (at_pose) ++counters.rejected_follow_up;
   return -1;
 }
 
@@ -319,7 +324,7 @@ PlanResult Search::Run() {
   StackHullPoints(p_.hull(), X_BW_ * end_X_WT_, end_hull_.data());
   f_ref_ = std::max(1e-3, ws_.heuristic.Value(end_hull_.data()));
   ws_.steer.clear();
-  const int root_goal = GoalAt(end_X_WT_);
+  const int root_goal = GoalAt(end_X_WT_, p_.q_start, result.counters);
   AddNode(-1, 0.0, root_goal);
   if (root_goal >= 0) {
     ws_.goal_nodes.push_back(0);
@@ -363,11 +368,16 @@ PlanResult Search::Run() {
       Failed(sel);
       continue;
     }
-    const int goal = GoalAt(end_X_WT_);
+    const int goal =
+        GoalAt(end_X_WT_, Eigen::Map<const VecX>(ws_.steer.data() + ws_.steer.size() - ws_.n, ws_.n),
+               result.counters);
     new_node = AddNode(sel, g, goal);
     if (goal >= 0) {
       ws_.goal_nodes.push_back(new_node);
-      if (g < best_cost_) {
+      const bool better = g < best_cost_;
+      if (better && !SolutionPathFree(p_, ws_.collision, PathTo(new_node))) {
+        ++result.counters.rejected_solutions;
+      } else if (better) {
         best_cost_ = g;
         best_node_ = new_node;
         result.history.push_back({term_.Elapsed(), g, iteration});

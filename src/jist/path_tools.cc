@@ -42,6 +42,35 @@ int ReachedGoal(const PlanningProblem& problem, Workspace& ws, const VecX& q) {
   return -1;
 }
 
+int AcceptedGoal(const PlanningProblem& problem, CollisionWorkspace& ws, const VecX& q) {
+  const Transform X = TcpPoseAt(*problem.robot, ws.kin, q);
+  for (size_t g = 0; g < problem.goals.size(); ++g) {
+    const Transform& G = problem.goals[g];
+    if ((X.translation() - G.translation()).norm() > problem.goal_position_tolerance ||
+        RotationAngle(X.linear(), G.linear()) > problem.goal_rotation_tolerance) {
+      continue;
+    }
+    if (FollowUpAt(problem, ws, q, static_cast<int>(g))) return static_cast<int>(g);
+  }
+  return -1;
+}
+
+bool SolutionPathFree(const PlanningProblem& problem, CollisionWorkspace& ws,
+                      const std::vector<VecX>& path) {
+  for (size_t i = 1; i < path.size(); ++i) {
+    if (!MotionFree(*problem.collision, ws, path[i - 1], path[i], problem.solution_resolution)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool FollowUpAt(const PlanningProblem& problem, CollisionWorkspace& ws, const VecX& q, int g) {
+  if (g < 0 || g >= static_cast<int>(problem.follow_ups.size())) return true;
+  return FollowUpFree(*problem.collision, ws, q, problem.follow_ups[g],
+                      problem.follow_up_ignore_body);
+}
+
 PlanStatus CheckProblem(const PlanningProblem& problem, CollisionWorkspace& ws,
                         std::string* message) {
   const RobotModel& robot = *problem.robot;

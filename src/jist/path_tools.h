@@ -20,6 +20,21 @@ double PathCost(const PlanningProblem& problem, Workspace& ws, const std::vector
 /// Requires nothing; computes FK in ws.
 int ReachedGoal(const PlanningProblem& problem, Workspace& ws, const VecX& q);
 
+/// The goal test of every planner: the index of a goal whose pose the TCP at q reaches and
+/// whose follow-up (problem.follow_ups: the approach and the lift of a pick) the arm can make
+/// from q without collision, or -1. The follow-up is checked only at a pose match, so the test
+/// costs one FK otherwise. Leaves ws.kin at some configuration of the follow-up.
+int AcceptedGoal(const PlanningProblem& problem, CollisionWorkspace& ws, const VecX& q);
+
+/// True when every segment of `path` is collision-free at problem.solution_resolution: the
+/// last check of a solution before a planner reports it.
+bool SolutionPathFree(const PlanningProblem& problem, CollisionWorkspace& ws,
+                      const std::vector<VecX>& path);
+
+/// True when the arm at q (already at goal g's pose) can make goal g's follow-up without
+/// collision, or the goal has none.
+bool FollowUpAt(const PlanningProblem& problem, CollisionWorkspace& ws, const VecX& q, int g);
+
 /// Checks a problem before planning: the status to return (kSolved means "fine, go on"):
 /// kInvalidInput for wrong sizes or non-finite numbers, kInvalidStart for a start outside the
 /// limits or in collision, kNoGoal for an empty goal set. `message` says which.

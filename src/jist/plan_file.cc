@@ -122,16 +122,7 @@ void WritePlanFile(const PlanFile& f, const std::string& path) {
     solutions.push_back({{"time", s.time}, {"cost", s.cost}, {"iteration", s.iteration}});
   }
   doc["solutions"] = solutions;
-  const PlanCounters& c = f.counters;
-  doc["counters"] = {{"iterations", c.iterations},
-                     {"configuration_checks", c.configuration_checks},
-                     {"gripper_checks", c.gripper_checks},
-                     {"motion_checks", c.motion_checks},
-                     {"tree_size", c.tree_size},
-                     {"astar_expansions", c.astar_expansions},
-                     {"time_astar", c.time_astar},
-                     {"time_tree", c.time_tree},
-                     {"time_total", c.time_total}};
+  doc["counters"] = PlanCountersJson(f.counters);
   std::ofstream out(path);
   if (!out) throw InputError(StrCat("--out: cannot write '", path, "'"));
   out << doc.dump(1) << "\n";
@@ -198,6 +189,23 @@ PlanFile ReadPlanFile(const std::string& path) {
     throw InputError(StrCat("plan file '", path, "': a field has the wrong type: ", e.what()));
   }
   return f;
+}
+
+nlohmann::json PlanCountersJson(const PlanCounters& c) {
+  return {{"iterations", c.iterations},
+          {"configuration_checks", c.configuration_checks},
+          {"gripper_checks", c.gripper_checks},
+          {"motion_checks", c.motion_checks},
+          {"tree_size", c.tree_size},
+          {"rejected_collision", c.rejected_collision},
+          {"rejected_bound", c.rejected_bound},
+          {"rejected_follow_up", c.rejected_follow_up},
+          {"rejected_solutions", c.rejected_solutions},
+          {"steer_failures", c.steer_failures},
+          {"astar_expansions", c.astar_expansions},
+          {"time_astar", c.time_astar},
+          {"time_tree", c.time_tree},
+          {"time_total", c.time_total}};
 }
 
 }  // namespace jist

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "jist/plan_result.h"
 #include "manipulation/problem.h"
 
@@ -41,5 +43,8 @@ void WritePlanFile(const PlanFile& plan, const std::string& path);
 
 /// Reads a plan file; throws InputError naming the field for a malformed one.
 PlanFile ReadPlanFile(const std::string& path);
+
+/// Every counter of a plan as a JSON object (the plan file's and `jist run --json`'s "counters").
+nlohmann::json PlanCountersJson(const PlanCounters& counters);
 
 }  // namespace jist

@@ -40,6 +40,8 @@ struct PlanCounters {
   uint64_t tree_size = 0;             ///< nodes of the search tree(s)
   uint64_t rejected_collision = 0;    ///< new edges rejected by the collision check
   uint64_t rejected_bound = 0;        ///< new edges rejected by branch and bound
+  uint64_t rejected_follow_up = 0;    ///< configurations at a goal pose whose follow-up collides
+  uint64_t rejected_solutions = 0;    ///< solutions that failed the fine check (SolutionPathFree)
   uint64_t steer_failures = 0;        ///< steering that produced no motion
   uint64_t astar_expansions = 0;      ///< JIST: vertices closed by the MSMO A*
   double time_astar = 0;              ///< seconds in the end-effector roadmap search

@@ -11,6 +11,8 @@ PlanningProblem MakePlanningProblem(const ManipulationProblem& problem) {
   p.q_start = problem.q_start;
   p.X_WB = problem.scene.X_WB;
   for (const GoalPose& goal : problem.goals) p.goals.push_back(goal.X_WG);
+  p.follow_ups = problem.follow_ups;
+  p.follow_up_ignore_body = problem.follow_up_ignore_body;
   return p;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "collision/collision_model.h"
+#include "collision/follow_up.h"
 #include "common/pose.h"
 #include "model/robot_model.h"
 
@@ -23,6 +24,14 @@ struct PlanningProblem {
   Transform X_WB = Transform::Identity(); ///< the robot base in the world (roadmap frame)
   /// The end-effector roadmap for JIST (base frame); may be null for other planners.
   std::shared_ptr<const EeRoadmap> roadmap;
+  /// Per goal (or empty), the motions the executor makes after it; a configuration at the
+  /// goal pose counts as a goal only when FollowUpFree (see AcceptedGoal).
+  std::vector<FollowUp> follow_ups;
+  int follow_up_ignore_body = -1;
+  /// rad: a solution is checked this finely (largest joint change between checked
+  /// configurations) before a planner reports it, as finely as ValidatePathWithMujoco checks:
+  /// edges are checked at the planners' coarser resolution, which can step over a graze.
+  double solution_resolution = 0.005;
   /// A goal counts as reached within these tolerances of its pose.
   double goal_position_tolerance = 0.002;  ///< m
   double goal_rotation_tolerance = 0.02;   ///< rad

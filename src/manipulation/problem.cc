@@ -188,7 +188,13 @@ std::optional<VecX> FeasibleGoalConfiguration(const ManipulationProblem& p,
     for (const GoalPose& goal : p.goals) {
       const VecX seed = attempt == 0 ? p.q_start : RandomConfiguration(*p.robot, rng);
       const auto q = SolveIk(*p.robot, cws.kin, goal.X_WG, seed, rng, ik);
-      if (q && ConfigurationFree(*p.collision, cws, *q)) return q;
+      if (!q || !ConfigurationFree(*p.collision, cws, *q)) continue;
+      const size_t g = &goal - p.goals.data();
+      if (g < p.follow_ups.size() &&
+          !FollowUpFree(*p.collision, cws, *q, p.follow_ups[g], p.follow_up_ignore_body)) {
+        continue;
+      }
+      return q;
     }
   }
   return std::nullopt;
@@ -213,6 +219,14 @@ ManipulationProblem MakeProblemOnce(const SceneRequest& request, Task task,
   const Vec3 anchor = FirstJointAnchor(*p.robot, cws.kin, p.q_start);
   p.goals = task == Task::kPick ? PickGoals(p, settings, cws, anchor, p.report)
                                 : PlaceGoals(p, settings, cws, anchor, p.report);
+  if (task == Task::kPick && settings.check_follow_up) {
+    p.follow_up_ignore_body = mj_name2id(p.robot->mj(), mjOBJ_BODY, "target");
+    for (const GoalPose& goal : p.goals) {
+      Transform lifted = goal.X_WG_final;
+      lifted.translation().z() += settings.follow_up_lift;
+      p.follow_ups.push_back({{goal.X_WG_final, lifted}});
+    }
+  }
   return p;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "collision/follow_up.h"
 #include "collision/collision_model.h"
 #include "manipulation/grasps.h"
 #include "scene/scene_builder.h"
@@ -47,6 +48,11 @@ struct ProblemSettings {
   /// solvable at the goal by construction); 0 keeps the first draw whatever it is.
   int max_redraws = 20;
   int feasibility_attempts = 16;     ///< IK starts per goal in that check
+  /// Pick: a goal configuration counts only when the arm can carry on from it without
+  /// collision: straight to the grasp (pregrasp_distance) and up `follow_up_lift`, as the
+  /// executor moves (see collision/follow_up.h). false: the paper's goal test (the pose only).
+  bool check_follow_up = true;
+  double follow_up_lift = 0.10;      ///< m: the executor's lift
 };
 
 struct ManipulationProblem {
@@ -57,6 +63,10 @@ struct ManipulationProblem {
   VecX start_qpos;              ///< full qpos (nq) of the keyframe "start"
   VecX q_start;                 ///< planning joints (n)
   std::vector<GoalPose> goals;
+  /// Per goal, the executor's motions after it (a pick: to the grasp, then the lift); empty
+  /// when ProblemSettings::check_follow_up is off or for a place.
+  std::vector<FollowUp> follow_ups;
+  int follow_up_ignore_body = -1;  ///< the target, which the follow-up reaches and carries
   GoalSetReport report;
   double reach = 0;             ///< largest TCP distance from the arm's first joint (m)
   // Place tasks: the held object and its pose in the TCP frame.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <tuple>
 
@@ -91,6 +92,7 @@ class Run {
         data_(mj_makeData(m_)),
         d_(data_.get()),
         controller_(robot_),
+        seal_(robot_, settings.suction_seal),
         kin_(robot_),
         n_(robot_.num_joints()),
         q_ref_(VecX::Zero(n_)),
@@ -143,6 +145,7 @@ class Run {
     controller_.Apply(d_, q_ref_, qd_ref_, qdd_ref_);
     ApplyGripper();
     if (observer_ != nullptr) observer_->OnControl(m_, d_, d_->time, phase_);
+    seal_.Apply(d_);
     mj_step2(m_, d_);
     if (pinned_) Pin();
     ++report_.steps;
@@ -160,7 +163,9 @@ class Run {
     qd_ref_.setZero();
     qdd_ref_.setZero();
     const double end = d_->time + seconds;
-    while (d_->time < end - 1e-9 && !unstable_) Step();
+    while (d_->time < end - 1e-9 && !unstable_) {
+      Step();
+    }
   }
   // Follows the trajectory, then waits for the arm to arrive at its end. False on a timeout.
   bool Follow(const JointTrajectory& traj) {
@@ -178,9 +183,15 @@ class Run {
     qdd_ref_.setZero();
     const double wait_end = d_->time + s_.arrival_timeout;
     bool arrived = false;
+    const Transform X_end = TcpPoseAt(robot_, kin_, q_ref_);
     while (!unstable_) {
       ArmNow();
-      arrived = (q_now_ - q_ref_).cwiseAbs().maxCoeff() <= s_.arrival_tolerance;
+      const Transform X_now = TcpNow();
+      arrival_tcp_error_ = (X_now.translation() - X_end.translation()).norm();
+      arrival_joint_error_ = (q_now_ - q_ref_).cwiseAbs().maxCoeff();
+      arrived = arrival_joint_error_ <= s_.arrival_tolerance ||
+                (arrival_tcp_error_ <= s_.arrival_tcp_tolerance &&
+                 RotationAngle(X_now.linear(), X_end.linear()) <= s_.arrival_tcp_rotation_tolerance);
       if (arrived || d_->time >= wait_end) break;
       Step();
     }
@@ -203,8 +214,11 @@ class Run {
         std::max(report_.joint_tracking_error, (q_now_ - q_ref_).cwiseAbs().maxCoeff());
     const Transform X_actual = TcpNow();
     const Transform X_ref = TcpPoseAt(robot_, kin_, q_ref_);
-    report_.tracking_error = std::max(
-        report_.tracking_error, (X_actual.translation() - X_ref.translation()).norm());
+    const double error = (X_actual.translation() - X_ref.translation()).norm();
+    report_.tracking_error = std::max(report_.tracking_error, error);
+    if (!report_.phases.empty()) {
+      report_.phases.back().tracking_error = std::max(report_.phases.back().tracking_error, error);
+    }
     report_.tracking_rotation_error = std::max(
         report_.tracking_rotation_error, RotationAngle(X_actual.linear(), X_ref.linear()));
     if (phase_ == Phase::kTransit && !planned_tcp_.empty() && report_.steps % 5 == 0) {
@@ -317,15 +331,16 @@ class Run {
     mju_copy(kin_.data->qpos, d_->qpos, m_->nq);  // the held joints as they are
     std::vector<VecX> line;
     std::string why;
-    if (!StraightLinePath(robot_, kin_, q_ref_, X_target, s_.cartesian_step, line, &why)) {
+    if (!StraightLinePath(robot_, kin_, q_ref_, X_target, s_.straight_line, line, &why)) {
       Fail(Failure::kUnreachable, StrCat(what, ": ", why));
       return false;
     }
     const JointTrajectory traj = TimeParameterise(line, robot_.max_velocity(),
                                                   robot_.max_acceleration(), s_.cartesian);
     if (!Follow(traj)) {
-      Fail(Failure::kTimeout, StrCat(what, ": the arm did not arrive within ",
-                                     s_.arrival_timeout, " s of the motion's end (", ArmContacts(), ")"));
+      Fail(Failure::kTimeout, StrCat(what, ": the arm did not arrive within ", s_.arrival_timeout,
+                                     " s of the motion's end (the TCP ", Mm(arrival_tcp_error_),
+                                     " mm off, ", ArmContacts(), ")"));
       return false;
     }
     return true;
@@ -352,8 +367,8 @@ class Run {
       ArmNow();
       Fail(Failure::kTimeout,
            StrCat("the arm did not reach the ", goal_name, " within ", s_.arrival_timeout,
-                  " s of the plan's end (", Deg((q_now_ - q_ref_).cwiseAbs().maxCoeff()),
-                  " deg off, ", ArmContacts(), ")"));
+                  " s of the plan's end (a joint ", Deg(arrival_joint_error_), " deg off, the TCP ",
+                  Mm(arrival_tcp_error_), " mm, ", ArmContacts(), ")"));
     }
     return arrived;
   }
@@ -410,6 +425,7 @@ class Run {
   MjDataPtr data_;
   mjData* d_;
   ArmController controller_;
+  SuctionSeal seal_;
   Workspace kin_;  // kinematics of references and straight lines
   int n_;
   VecX q_ref_, qd_ref_, qdd_ref_, q_now_;
@@ -417,6 +433,7 @@ class Run {
   double traj_t0_ = 0;
   bool tracking_ = false, pinned_ = false, closed_ = false, unstable_ = false;
   double preshape_ = 0;
+  double arrival_tcp_error_ = 0, arrival_joint_error_ = 0;
   double next_frame_ = 0;
   Phase phase_ = Phase::kSettle;
   int object_body_ = -1, object_qpos_ = -1, object_dof_ = -1;
@@ -470,7 +487,8 @@ ExecutionReport Run::Pick(const std::vector<VecX>& path, const GoalPose& goal) {
     ok = StraightLine(X_lift, "lift");
   }
   mj_forward(m_, d_);
-  const Transform X_TO_lifted = TcpNow().inverse() * ObjectNow();
+  // The grasp point: the TCP's position in the object frame once lifted.
+  const Transform X_OT_lifted = ObjectNow().inverse() * TcpNow();
   KeyFrame("lift");
   // Hold.
   Begin(Phase::kHold);
@@ -478,9 +496,10 @@ ExecutionReport Run::Pick(const std::vector<VecX>& path, const GoalPose& goal) {
   Begin(Phase::kDone);
   mj_forward(m_, d_);
   const Contacts end = Touching();
-  const Transform X_TO_held = TcpNow().inverse() * ObjectNow();
+  const Transform X_OT_held = ObjectNow().inverse() * TcpNow();
   report_.lift = ObjectNow().translation().z() - object_rest_.translation().z();
-  report_.slip = (X_TO_held.translation() - X_TO_lifted.translation()).norm();
+  report_.slip = (X_OT_held.translation() - X_OT_lifted.translation()).norm();
+  report_.hold_rotation = RotationAngle(X_OT_held.linear(), X_OT_lifted.linear());
   report_.in_hand = end.gripper_object;
   if (report_.lift < s_.min_lift) {
     if (!report_.in_hand) {
@@ -493,12 +512,13 @@ ExecutionReport Run::Pick(const std::vector<VecX>& path, const GoalPose& goal) {
   }
   if (report_.slip > s_.max_slip) {
     Fail(Failure::kSlipped, StrCat("the target slipped ", Mm(report_.slip),
-                                   " mm in the gripper while held"));
+                                   " mm against the gripper while held"));
   }
   if (!report_.in_hand) Fail(Failure::kDropped, "the target fell out of the gripper");
   if (report_.failure == Failure::kNone) {
     report_.reason = StrCat("picked: the target rose ", Cm(report_.lift),
-                            " cm and stayed in the gripper (", Mm(report_.slip), " mm slip)");
+                            " cm and stayed in the gripper (", Mm(report_.slip), " mm slip, ",
+                            Deg(report_.hold_rotation), " deg turn while held)");
   }
   Finish();
   return report_;
@@ -547,8 +567,14 @@ ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) 
     X_back.translation() -= X_back.linear().col(2) * s_.retreat_distance;
     ok = StraightLine(X_back, "retreat");
   }
+  // The object's speed is its mean over the last quarter of the rest: an instantaneous qvel
+  // of a box on soft contacts jitters by centimetres per second while it does not move.
   Begin(Phase::kRest);
-  Hold(s_.rest_time);
+  const double window = 0.25 * s_.rest_time;
+  Hold(s_.rest_time - window);
+  mj_kinematics(m_, d_);
+  const Vec3 p_before = ObjectNow().translation();
+  Hold(window);
   Begin(Phase::kDone);
   mj_forward(m_, d_);
   const Transform X_WO = ObjectNow();
@@ -558,8 +584,7 @@ ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) 
   const bool cylinder = p_.scene.target().shape.kind == ShapeKind::kCylinder;
   report_.place_rotation_error =
       cylinder ? report_.place_tilt : RotationAngle(X_WO.linear(), X_goal.linear());
-  const double* v = d_->qvel + object_dof_;
-  report_.object_speed = Vec3(v[0], v[1], v[2]).norm();
+  report_.object_speed = window > 0 ? (X_WO.translation() - p_before).norm() / window : 0;
   if (Touching().gripper_object) {
     Fail(Failure::kNotReleased, "the object is still in contact with the gripper after release");
   }

@@ -8,8 +8,8 @@
 // ReFlex hand takes the grasp's preshape; the TCP moves `approach_distance` along its approach
 // axis on a straight line (damped least squares on the TCP); the gripper closes (fingers, jaws,
 // or suction on); the TCP rises `lift_height` straight up and holds for `hold_time`. Verdict:
-// the target rose at least `min_lift` and stays in the gripper (in contact, moving less than
-// `max_slip` in the gripper's frame during the hold). How far each clutter object was pushed
+// the target rose at least `min_lift` and stays in the gripper (in contact, its grasp point
+// sliding less than `max_slip` from the TCP during the hold). How far each clutter object was pushed
 // is reported.
 // Place: the gripper closes on the object held in the start state (pinned to the hand while it
 // closes); the arm follows the plan to the pre-placement, lowers the object `lower_distance`,
@@ -25,6 +25,8 @@
 #include <vector>
 
 #include "manipulation/problem.h"
+#include "kinematics/straight_line.h"
+#include "sim/suction_seal.h"
 #include "sim/trajectory.h"
 
 namespace jist {
@@ -74,7 +76,8 @@ struct ExecutionSettings {
                            .acceleration_scale = 0.25,
                            .thinning_tolerance = 2e-4,
                            .blend_deviation = 2e-4};
-  double cartesian_step = 0.002;    ///< m between the straight line's IK waypoints
+  /// The straight-line TCP motions' inverse kinematics.
+  StraightLineSettings straight_line;
   double approach_distance = 0.02;  ///< pick: from the pre-grasp to the grasp (m)
   double lift_height = 0.10;        ///< pick (m)
   double hold_time = 2.0;           ///< pick (s)
@@ -86,12 +89,18 @@ struct ExecutionSettings {
   double release_time = 0.8;        ///< place: the gripper opens (s)
   double rest_time = 1.0;           ///< place: the object comes to rest (s)
   /// After a trajectory ends, the arm has this long to come within `arrival_tolerance` (rad,
-  /// largest joint error) of its end, else the step times out.
+  /// largest joint error) of its end, or its TCP within `arrival_tcp_tolerance` (m) and
+  /// `arrival_tcp_rotation_tolerance` (rad) of the end's, else the step times out.
+  /// The suction cup's seal: its bending stiffness, which MuJoCo's adhesion lacks (see
+  /// sim/suction_seal.h); max_moment = 0 turns it off.
+  SuctionSealSettings suction_seal;
   double arrival_timeout = 1.5;
   double arrival_tolerance = 0.01;
+  double arrival_tcp_tolerance = 0.002;
+  double arrival_tcp_rotation_tolerance = 1 * M_PI / 180;
   // Verdict thresholds.
   double min_lift = 0.08;                       ///< pick: the target rises at least this (m)
-  double max_slip = 0.01;                       ///< pick: largest motion in the hand while held (m)
+  double max_slip = 0.01;                       ///< pick: largest slip while held (m)
   double place_position_tolerance = 0.01;       ///< place (m)
   double place_rotation_tolerance = 5 * M_PI / 180;  ///< place (rad)
   /// A contact counts when its distance is below this (m): touching, or within a suction
@@ -103,6 +112,7 @@ struct ExecutionSettings {
 struct PhaseSpan {
   Phase phase;
   double start = 0, end = 0;
+  double tracking_error = 0;  ///< m: largest TCP distance from the reference in this phase
 };
 
 /// How far a clutter object moved from its rest pose (after the scene settled).
@@ -133,13 +143,16 @@ struct ExecutionReport {
 
   // Pick.
   double lift = 0;      ///< m: the target's rise above its rest height at the end
-  double slip = 0;      ///< m: its motion in the TCP frame during the hold
+  /// m: during the hold, how far the object's grasp point (the TCP's position in the object
+  /// frame at the end of the lift) moved away from the TCP: sliding, not turning about it.
+  double slip = 0;
+  double hold_rotation = 0;  ///< rad: how far the object turned in the gripper during the hold
   bool in_hand = false; ///< in contact with the gripper at the end
   // Place.
   double place_position_error = 0;  ///< m: object centre to the placement's
   double place_rotation_error = 0;  ///< rad: to the placement's orientation (cylinders: tilt)
   double place_tilt = 0;            ///< rad: the object's z from the world's z
-  double object_speed = 0;          ///< m/s at the end
+  double object_speed = 0;          ///< m/s: mean over the last quarter of the rest
 
   std::vector<ObjectMotion> clutter;
   double max_clutter_displacement = 0;  ///< m
@@ -172,14 +185,5 @@ class ExecutionObserver {
 ExecutionReport Execute(const ManipulationProblem& problem, const std::vector<VecX>& path,
                         int goal_index, const ExecutionSettings& settings = {},
                         ExecutionObserver* observer = nullptr);
-
-/// The joint waypoints (n each, `q_from` first) that move the TCP on a straight line from its
-/// pose at q_from to X_WT_target (position linear, orientation slerp), at most `step` metres
-/// (and 2 degrees) apart, each solved by damped least squares from the previous one. The
-/// other joints of ws.data->qpos are left as they are (set them to the scene's start first).
-/// Returns false with `why` when a waypoint cannot be reached within 0.5 mm and 0.3 degrees.
-bool StraightLinePath(const RobotModel& robot, Workspace& ws, const VecX& q_from,
-                      const Transform& X_WT_target, double step, std::vector<VecX>& path,
-                      std::string* why);
 
 }  // namespace jist

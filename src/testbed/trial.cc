@@ -7,6 +7,7 @@
 #include "common/check.h"
 #include "common/data_dir.h"
 #include "jist/ee_roadmap.h"
+#include "jist/plan_file.h"
 #include "testbed/recorder.h"
 
 namespace jist {
@@ -252,16 +253,7 @@ json TrialJson(const TrialResult& r) {
             {"goal_index", plan.goal_index},
             {"goals", r.problem.goals.size()},
             {"history", history},
-            {"counters",
-             {{"iterations", c.iterations},
-              {"configuration_checks", c.configuration_checks},
-              {"gripper_checks", c.gripper_checks},
-              {"motion_checks", c.motion_checks},
-              {"tree_size", c.tree_size},
-              {"astar_expansions", c.astar_expansions},
-              {"time_astar", c.time_astar},
-              {"time_tree", c.time_tree},
-              {"time_total", c.time_total}}}};
+            {"counters", PlanCountersJson(c)}};
   if (plan.solved() && plan.goal_index >= 0 &&
       plan.goal_index < static_cast<int>(r.problem.goals.size())) {
     const GoalPose& g = r.problem.goals[plan.goal_index];
@@ -283,7 +275,8 @@ json TrialJson(const TrialResult& r) {
     }
     json phases = json::array();
     for (const PhaseSpan& s : e.phases) {
-      phases.push_back({{"phase", PhaseName(s.phase)}, {"start", s.start}, {"end", s.end}});
+      phases.push_back({{"phase", PhaseName(s.phase)}, {"start", s.start}, {"end", s.end},
+                        {"tracking_error", s.tracking_error}});
     }
     json x = {{"success", e.success},
               {"failure", FailureName(e.failure)},
@@ -306,6 +299,7 @@ json TrialJson(const TrialResult& r) {
     if (e.task == Task::kPick) {
       x["lift"] = e.lift;
       x["slip"] = e.slip;
+      x["hold_rotation"] = e.hold_rotation;
       x["in_hand"] = e.in_hand;
     } else {
       x["place_position_error"] = e.place_position_error;

@@ -1,0 +1,30 @@
+// The motions an executor makes after the planner's goal: for a pick, the 2 cm approach from
+// the pre-grasp to the grasp and the lift. The paper's planners stop at the pre-grasp; a goal
+// configuration whose elbow meets the shelf on the approach, or whose wrist meets the bin's
+// ceiling on the lift, is a plan that cannot be executed. This check lets the planners count
+// only goal configurations the arm can carry on from.
+#pragma once
+
+#include <vector>
+
+#include "collision/collision_model.h"
+#include "kinematics/straight_line.h"
+
+namespace jist {
+
+/// What follows a goal: the TCP moves on straight lines through `poses` (world frame), each
+/// from the previous one, as kinematics/straight_line.h solves them.
+struct FollowUp {
+  std::vector<Transform> poses;
+};
+
+/// True when the TCP can move from its pose at q (n planning joints) through follow_up.poses on
+/// straight lines (StraightLinePath with `settings`), every waypoint within joint limits and
+/// touching nothing but `ignore_body` (the target: the gripper reaches it at the grasp and
+/// carries it on the lift; -1 ignores nothing). An empty follow-up is free. Leaves the
+/// kinematics of the last configuration it checked in ws.kin.
+bool FollowUpFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q,
+                  const FollowUp& follow_up, int ignore_body,
+                  const StraightLineSettings& settings = {});
+
+}  // namespace jist

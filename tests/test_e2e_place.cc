@@ -1,0 +1,63 @@
+// End to end, place: the SDA10F with the vacuum cup starts holding the target, follows the plan
+// to a pre-placement, lowers, releases, retreats; the object must rest upright within 1 cm and
+// 5 degrees of the placement. One place on each scene, with the public testbed API.
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "support/test_support.h"
+#include "testbed/trial.h"
+
+namespace jist {
+namespace {
+
+struct Case {
+  const char* scene;
+  uint64_t seed;
+};
+
+class PlaceWithTheVacuumCup : public testing::MujocoTest,
+                              public ::testing::WithParamInterface<Case> {};
+
+TEST_P(PlaceWithTheVacuumCup, TheObjectRestsUprightAtThePlacement) {
+  TrialRequest request;
+  request.robot = "sda10f";
+  request.gripper = "vacuum";
+  request.scene = GetParam().scene;
+  request.seed = GetParam().seed;
+  request.task = Task::kPlace;
+  request.iterations = 3000;
+  request.roadmap_vertices = 4000;
+  request.cache_dir = std::filesystem::path(JIST_BINARY_DIR) / "test_cache" / "e2e_place";
+  const TrialResult result = RunTrial(request);
+
+  ASSERT_TRUE(result.plan.solved()) << result.summary;
+  EXPECT_TRUE(result.validation.valid) << result.validation.reason;
+  ASSERT_TRUE(result.executed);
+  EXPECT_TRUE(result.success) << result.summary;
+  const ExecutionReport& e = result.execution;
+  EXPECT_EQ(e.task, Task::kPlace);
+  EXPECT_LE(e.place_position_error, 0.01);
+  EXPECT_LE(e.place_rotation_error, 5 * M_PI / 180);
+  EXPECT_LE(e.place_tilt, 5 * M_PI / 180);
+  EXPECT_LT(e.object_speed, 0.01) << "the object should be at rest";
+  EXPECT_LT(e.path_deviation, 0.01);
+  // The phases of a place, in order.
+  std::vector<Phase> phases;
+  for (const PhaseSpan& s : e.phases) phases.push_back(s.phase);
+  const std::vector<Phase> expected = {Phase::kSecure,  Phase::kTransit, Phase::kLower,
+                                       Phase::kRelease, Phase::kRetreat, Phase::kRest,
+                                       Phase::kDone};
+  EXPECT_EQ(phases, expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(EachScene, PlaceWithTheVacuumCup,
+                         ::testing::Values(Case{"table", 1}, Case{"shelf", 1}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return std::string(info.param.scene);
+                         });
+
+}  // namespace
+}  // namespace jist
