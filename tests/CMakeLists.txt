@@ -13,3 +13,9 @@ foreach(source ${test_sources})
   target_compile_definitions(${name} PRIVATE JIST_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
+
+# `jist bench` on a real single-node Slurm cluster (munge + slurmctld + slurmd on localhost):
+# a 3-shard array through tools/slurm/submit.sh, merged, must equal the unsharded run.
+add_test(NAME slurm_bench
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_bench_test.sh $<TARGET_FILE:jist> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_bench PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

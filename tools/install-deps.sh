@@ -21,6 +21,7 @@ packages=(
   googletest libgtest-dev libgmock-dev  # tests
   libbenchmark-dev         # micro-benchmarks
   python3 python3-matplotlib  # benchmark plots
+  slurm-wlm munge          # jist bench on a cluster; tests/slurm_bench_test.sh runs a one-node cluster
 )
 
 missing=()

@@ -55,12 +55,11 @@ std::vector<TrialKey> ShardTrials(const BenchSuite& suite, const Shard& shard) {
   JIST_DEMAND(shard.count >= 1 && shard.index >= 0 && shard.index < shard.count, "bad shard ",
               shard.index, "/", shard.count);
   std::vector<TrialKey> keys;
-  int64_t i = 0;
+  int64_t unit = 0;  // (setup, trial): one seed's problem, every planner on it
   for (int s = 0; s < static_cast<int>(suite.setups.size()); ++s) {
-    for (int t = 0; t < suite.trials; ++t) {
-      for (int p = 0; p < static_cast<int>(suite.planners.size()); ++p, ++i) {
-        if (i % shard.count == shard.index) keys.push_back({s, t, p});
-      }
+    for (int t = 0; t < suite.trials; ++t, ++unit) {
+      if (unit % shard.count != shard.index) continue;
+      for (int p = 0; p < static_cast<int>(suite.planners.size()); ++p) keys.push_back({s, t, p});
     }
   }
   return keys;
@@ -128,7 +127,17 @@ BenchRecords RunBenchmark(const BenchSuite& suite, const RunOptions& options) {
   run.cpu = CpuInfo();
   run.started = UtcNow();
   const int n = static_cast<int>(keys.size());
-  const int workers = std::max(1, std::min(ThreadCount(options.threads), n));
+  // Work units: the keys of one (setup, trial), consecutive in canonical order.
+  std::vector<int> unit_begin;
+  for (int i = 0; i < n; ++i) {
+    if (i == 0 || keys[i].setup_index != keys[i - 1].setup_index ||
+        keys[i].trial != keys[i - 1].trial) {
+      unit_begin.push_back(i);
+    }
+  }
+  const int units = static_cast<int>(unit_begin.size());
+  unit_begin.push_back(n);
+  const int workers = std::max(1, std::min(ThreadCount(options.threads), units));
   run.threads = workers;
   out.records.resize(keys.size());
   std::atomic<int> next{0};
@@ -147,18 +156,24 @@ BenchRecords RunBenchmark(const BenchSuite& suite, const RunOptions& options) {
   std::vector<std::thread> pool;
   for (int w = 0; w < workers; ++w) {
     pool.emplace_back([&] {
-      for (int i = next++; i < n && !cancel.load(); i = next++) {
+      for (int u = next++; u < units && !cancel.load(); u = next++) {
         try {
-          out.records[i] = RunTrial(context, keys[i].setup_index, keys[i].trial,
-                                    keys[i].planner_index);
+          const TrialKey& first = keys[unit_begin[u]];
+          const TrialProblem problem = MakeTrialProblem(
+              suite.setups[first.setup_index], suite.seed_base + uint64_t(first.trial));
+          for (int i = unit_begin[u]; i < unit_begin[u + 1] && !cancel.load(); ++i) {
+            out.records[i] = RunTrial(context, problem, keys[i].setup_index, keys[i].trial,
+                                      keys[i].planner_index);
+            std::lock_guard<std::mutex> lock(mutex);
+            ++done;
+            finished.notify_one();
+          }
         } catch (...) {
           std::lock_guard<std::mutex> lock(mutex);
           if (!error) error = std::current_exception();
           cancel = true;
+          finished.notify_one();
         }
-        std::lock_guard<std::mutex> lock(mutex);
-        ++done;
-        finished.notify_one();
       }
     });
   }

@@ -1,5 +1,6 @@
 // Runs a suite, or one shard of it: builds (or loads) JIST's roadmaps once per robot + end
-// effector in this process, then runs the shard's trials on a pool of worker threads, with a
+// effector in this process, then runs the shard's trials on a pool of worker threads, one
+// (setup, seed) at a time per worker (its problem built once for all planners), with a
 // progress line (trials done, ETA) on stderr.
 //
 //   BenchRecords records = RunBenchmark(BuiltinSuite("quick"), {.threads = 2});
@@ -33,8 +34,9 @@ struct TrialKey {
   int setup_index = 0, trial = 0, planner_index = 0;
 };
 
-/// The trials of a shard, in canonical order: trial i of the whole suite's canonical order
-/// belongs to shard (i mod count), so every shard gets a mix of setups and planners.
+/// The trials of a shard, in canonical order. The unit of work is one (setup, seed) with every
+/// planner on it (its problem is built once): unit u = setup * trials + trial belongs to shard
+/// (u mod count), so every shard gets a mix of setups and seeds.
 std::vector<TrialKey> ShardTrials(const BenchSuite& suite, const Shard& shard);
 
 /// Per setup, the roadmap its planners need (null where none needs one, or the setup has no

@@ -52,7 +52,30 @@ void RecordResult(const BenchSuite& suite, const PlanResult& result, TrialRecord
   for (double c : suite.checkpoints) r.checkpoint_costs.push_back(CostAt(r.history, suite.axis(), c));
 }
 
+TrialProblem MakeTrialProblem(const BenchSetup& setup, uint64_t seed) {
+  TrialProblem out;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    ProblemSettings settings;
+    settings.seed = seed;
+    out.problem = std::make_shared<const ManipulationProblem>(
+        MakeProblem(SetupScene(setup, seed), setup.task, settings));
+  } catch (const InputError& e) {
+    out.error = e.what();
+  }
+  out.time = SecondsSince(t0);
+  return out;
+}
+
 TrialRecord RunTrial(const TrialContext& context, int setup_index, int trial, int planner_index) {
+  const BenchSuite& suite = *context.suite;
+  const TrialProblem problem = MakeTrialProblem(suite.setups.at(setup_index),
+                                                suite.seed_base + static_cast<uint64_t>(trial));
+  return RunTrial(context, problem, setup_index, trial, planner_index);
+}
+
+TrialRecord RunTrial(const TrialContext& context, const TrialProblem& trial_problem,
+                     int setup_index, int trial, int planner_index) {
   const BenchSuite& suite = *context.suite;
   const BenchSetup& setup = suite.setups.at(setup_index);
   TrialRecord r;
@@ -70,19 +93,13 @@ TrialRecord RunTrial(const TrialContext& context, int setup_index, int trial, in
   r.checkpoint_costs.assign(suite.checkpoints.size(), std::numeric_limits<double>::infinity());
 
   // 1. The problem for this seed (the same for every planner).
-  const auto t0 = std::chrono::steady_clock::now();
-  ManipulationProblem problem;
-  try {
-    ProblemSettings settings;
-    settings.seed = r.seed;
-    problem = MakeProblem(SetupScene(setup, r.seed), setup.task, settings);
-  } catch (const InputError& e) {
+  r.time_problem = trial_problem.time;
+  if (trial_problem.problem == nullptr) {
     r.status = kProblemErrorStatus;
-    r.message = e.what();
-    r.time_problem = SecondsSince(t0);
+    r.message = trial_problem.error;
     return r;
   }
-  r.time_problem = SecondsSince(t0);
+  const ManipulationProblem& problem = *trial_problem.problem;
   r.goals = static_cast<int>(problem.goals.size());
   PlanningProblem planning = MakePlanningProblem(problem);
   const PlannerInfo& planner = FindPlanner(r.planner);
@@ -105,21 +122,23 @@ TrialRecord RunTrial(const TrialContext& context, int setup_index, int trial, in
   const PlanResult result = planner.solve(planning, options, termination, rng);
   RecordResult(suite, result, r);
 
-  // 3. Check the path: clearance at its waypoints, MuJoCo's own contacts along it.
-  if (result.solved()) {
+  // 3. Check the path: clearance at its waypoints, MuJoCo's own contacts along it; then run it.
+  if (result.solved() && !result.path.empty()) {
     const auto t1 = std::chrono::steady_clock::now();
     CollisionWorkspace ws(*planning.collision);
     double clearance = std::numeric_limits<double>::infinity();
     for (const VecX& q : result.path) {
       clearance = std::min(clearance, Clearance(*planning.collision, ws, q));
     }
-    r.clearance = result.path.empty() ? std::numeric_limits<double>::quiet_NaN() : clearance;
+    r.clearance = clearance;
     const PathValidation validation = ValidatePathWithMujoco(planning, result.path);
     r.valid = validation.valid;
     r.validation = validation.valid ? "" : validation.reason;
     r.time_validation = SecondsSince(t1);
-    if (context.execute) r.execution = context.execute(problem, planning, result);
+  } else if (result.solved()) {
+    r.validation = "the planner returned no waypoints";
   }
+  if (result.solved() && context.execute) r.execution = context.execute(problem, planning, result);
   return r;
 }
 

@@ -5,12 +5,13 @@
 //   result  = planner.solve(problem, settings, time limit + iteration cap, rng)
 //   record  = outcome, checkpoint costs, counters, clearance, MuJoCo validity, [execution]
 //
-// A trial creates its own problem and workspaces; what it shares (the suite, the roadmaps) is
-// immutable, so trials run on any thread in any order with the same outcome.
+// A trial creates its own workspaces; what it shares (the suite, the roadmaps, its seed's
+// problem) is immutable, so trials run on any thread in any order with the same outcome.
 #pragma once
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,21 @@ uint64_t PlannerSeed(uint64_t seed, const std::string& planner);
 /// The scene request of a setup for one clutter seed.
 SceneRequest SetupScene(const BenchSetup& setup, uint64_t seed);
 
-/// Runs one trial. A problem MakeProblem rejects (InputError) is recorded with status
-/// kProblemErrorStatus; an InputError from the planner (bad settings) propagates.
+/// The problem of one (setup, seed): built once and shared, read-only, by the trials of every
+/// planner on that seed (MakeProblem is deterministic per seed).
+struct TrialProblem {
+  std::shared_ptr<const ManipulationProblem> problem;  ///< null when MakeProblem rejected it
+  std::string error;  ///< MakeProblem's InputError message, when it did
+  double time = 0;    ///< s, measured
+};
+TrialProblem MakeTrialProblem(const BenchSetup& setup, uint64_t seed);
+
+/// Runs one trial on its seed's problem. A problem MakeProblem rejected is recorded with
+/// status kProblemErrorStatus (the planner does not run); an InputError from the planner (bad
+/// settings) propagates.
+TrialRecord RunTrial(const TrialContext& context, const TrialProblem& problem, int setup_index,
+                     int trial, int planner_index);
+/// The same, making the problem first.
 TrialRecord RunTrial(const TrialContext& context, int setup_index, int trial, int planner_index);
 
 /// Fills the record's outcome fields from a planner's result (checkpoint costs from its
