@@ -230,12 +230,17 @@ TEST_P(JistSolves, AValidPathWithinAnIterationCap) {
   }
   EXPECT_GT(r.counters.astar_expansions, 0u);
   EXPECT_GT(r.counters.configuration_checks, 0u);
+  // A pick's goal configuration can carry on: the approach and the lift are collision-free.
+  if (s.planning.follow_ups.empty()) return;
+  CollisionWorkspace cws(*s.planning.collision);
+  EXPECT_TRUE(FollowUpAt(s.planning, cws, r.path.back(), r.goal_index));
+  EXPECT_EQ(AcceptedGoal(s.planning, cws, r.path.back()), r.goal_index);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Robots, JistSolves,
     ::testing::Values(PlanCase{"iiwa14", "reflex", "table", 1}, PlanCase{"iiwa14", "parallel", "shelf", 2},
-                      PlanCase{"baxter", "parallel", "table", 1}, PlanCase{"baxter", "vacuum", "shelf", 2},
+                      PlanCase{"baxter", "parallel", "table", 1}, PlanCase{"baxter", "vacuum", "shelf", 3},
                       PlanCase{"sda10f", "reflex", "table", 3}, PlanCase{"sda10f", "vacuum", "shelf", 2}),
     [](const auto& info) {
       return info.param.robot + "_" + info.param.gripper + "_" + info.param.scene;

@@ -167,6 +167,7 @@ ordered_json SuiteToJson(const BenchSuite& s) {
   j["checkpoint_axis"] = CheckpointAxisName(s.axis());
   j["checkpoints"] = s.checkpoints;
   j["roadmap_vertices"] = s.roadmap_vertices;
+  j["follow_up"] = s.follow_up;
   j["planners"] = s.planners;
   ordered_json settings = ordered_json::object();
   for (const std::string& p : s.planners) {  // only the planners that run matter
@@ -199,6 +200,7 @@ BenchSuite SuiteFromJson(const json& j, const std::string& where) {
   s.seed_base = r.UInt("seed_base");
   s.time_limit = r.Real("time_limit", 0);
   s.iteration_limit = r.UInt("iteration_limit");
+  s.follow_up = j.contains("follow_up") && j["follow_up"].is_boolean() && j["follow_up"].get<bool>();
   for (const json& c : r.Array("checkpoints")) {
     if (!c.is_number()) r.Bad("checkpoints", "an array of numbers");
     s.checkpoints.push_back(c.get<double>());

@@ -160,7 +160,8 @@ BenchRecords RunBenchmark(const BenchSuite& suite, const RunOptions& options) {
         try {
           const TrialKey& first = keys[unit_begin[u]];
           const TrialProblem problem = MakeTrialProblem(
-              suite.setups[first.setup_index], suite.seed_base + uint64_t(first.trial));
+              suite.setups[first.setup_index], suite.seed_base + uint64_t(first.trial),
+              suite.follow_up);
           for (int i = unit_begin[u]; i < unit_begin[u + 1] && !cancel.load(); ++i) {
             out.records[i] = RunTrial(context, problem, keys[i].setup_index, keys[i].trial,
                                       keys[i].planner_index);

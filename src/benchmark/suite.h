@@ -46,6 +46,10 @@ struct BenchSuite {
   /// Where the best cost is read, on axis(): seconds or iterations, increasing.
   std::vector<double> checkpoints;
   int roadmap_vertices = 25000;     ///< |V_ee| of JIST's roadmap
+  /// The goal test: false, the paper's (the TCP at a pre-grasp pose); true, also the
+  /// executor's approach and lift collision-free from the goal configuration
+  /// (ProblemSettings::check_follow_up).
+  bool follow_up = false;
   std::vector<std::string> planners;  ///< registry names, in output order
   /// Settings per planner ("jist" -> {"kappa": "20"}); planners not run are ignored.
   std::map<std::string, PlannerOptions> planner_settings;

@@ -52,12 +52,13 @@ void RecordResult(const BenchSuite& suite, const PlanResult& result, TrialRecord
   for (double c : suite.checkpoints) r.checkpoint_costs.push_back(CostAt(r.history, suite.axis(), c));
 }
 
-TrialProblem MakeTrialProblem(const BenchSetup& setup, uint64_t seed) {
+TrialProblem MakeTrialProblem(const BenchSetup& setup, uint64_t seed, bool follow_up) {
   TrialProblem out;
   const auto t0 = std::chrono::steady_clock::now();
   try {
     ProblemSettings settings;
     settings.seed = seed;
+    settings.check_follow_up = follow_up;
     out.problem = std::make_shared<const ManipulationProblem>(
         MakeProblem(SetupScene(setup, seed), setup.task, settings));
   } catch (const InputError& e) {
@@ -69,8 +70,8 @@ TrialProblem MakeTrialProblem(const BenchSetup& setup, uint64_t seed) {
 
 TrialRecord RunTrial(const TrialContext& context, int setup_index, int trial, int planner_index) {
   const BenchSuite& suite = *context.suite;
-  const TrialProblem problem = MakeTrialProblem(suite.setups.at(setup_index),
-                                                suite.seed_base + static_cast<uint64_t>(trial));
+  const TrialProblem problem = MakeTrialProblem(
+      suite.setups.at(setup_index), suite.seed_base + static_cast<uint64_t>(trial), suite.follow_up);
   return RunTrial(context, problem, setup_index, trial, planner_index);
 }
 

@@ -52,7 +52,7 @@ struct TrialProblem {
   std::string error;  ///< MakeProblem's InputError message, when it did
   double time = 0;    ///< s, measured
 };
-TrialProblem MakeTrialProblem(const BenchSetup& setup, uint64_t seed);
+TrialProblem MakeTrialProblem(const BenchSetup& setup, uint64_t seed, bool follow_up);
 
 /// Runs one trial on its seed's problem. A problem MakeProblem rejected is recorded with
 /// status kProblemErrorStatus (the planner does not run); an InputError from the planner (bad

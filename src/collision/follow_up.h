@@ -23,8 +23,12 @@ struct FollowUp {
 /// touching nothing but `ignore_body` (the target: the gripper reaches it at the grasp and
 /// carries it on the lift; -1 ignores nothing). An empty follow-up is free. Leaves the
 /// kinematics of the last configuration it checked in ws.kin.
+/// The check's straight lines: waypoints 1 cm apart (the executor's are 2 mm apart for a
+/// smooth motion; a link moves about as far as the TCP between checks).
+inline constexpr StraightLineSettings kFollowUpLines{.step = 0.01};
+
 bool FollowUpFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q,
                   const FollowUp& follow_up, int ignore_body,
-                  const StraightLineSettings& settings = {});
+                  const StraightLineSettings& settings = kFollowUpLines);
 
 }  // namespace jist

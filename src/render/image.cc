@@ -117,4 +117,47 @@ void FlipRows(Image& image) {
   }
 }
 
+Image Downscale(const Image& image, int factor) {
+  if (factor < 1) throw InputError(StrCat("downscale: factor ", factor, ": must be at least 1"));
+  Image out(image.width / factor, image.height / factor);
+  const int area = factor * factor;
+  for (int y = 0; y < out.height; ++y) {
+    for (int x = 0; x < out.width; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        int sum = 0;
+        for (int dy = 0; dy < factor; ++dy) {
+          for (int dx = 0; dx < factor; ++dx) {
+            sum += image.pixel(x * factor + dx, y * factor + dy)[c];
+          }
+        }
+        out.pixel(x, y)[c] = static_cast<uint8_t>((sum + area / 2) / area);
+      }
+    }
+  }
+  return out;
+}
+
+Image Tile(const std::vector<Image>& images, int columns, int gap) {
+  if (images.empty()) throw InputError("tile: no images");
+  if (columns < 1) throw InputError(StrCat("tile: columns ", columns, ": must be at least 1"));
+  const int w = images[0].width, h = images[0].height;
+  for (size_t i = 1; i < images.size(); ++i) {
+    if (images[i].width != w || images[i].height != h) {
+      throw InputError(StrCat("tile: image ", i, " is ", images[i].width, " x ",
+                              images[i].height, ", the first is ", w, " x ", h));
+    }
+  }
+  const int n = static_cast<int>(images.size());
+  const int cols = std::min(columns, n);
+  const int rows = (n + cols - 1) / cols;
+  Image out(cols * w + (cols + 1) * gap, rows * h + (rows + 1) * gap, 32, 32, 32);
+  for (int i = 0; i < n; ++i) {
+    const int x0 = gap + (i % cols) * (w + gap), y0 = gap + (i / cols) * (h + gap);
+    for (int y = 0; y < h; ++y) {
+      std::copy_n(images[i].pixel(0, y), 3 * w, out.pixel(x0, y0 + y));
+    }
+  }
+  return out;
+}
+
 }  // namespace jist

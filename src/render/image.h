@@ -33,4 +33,12 @@ Image ReadPng(const std::string& path);
 /// Reverses the row order in place (OpenGL reads pixels bottom row first).
 void FlipRows(Image& image);
 
+/// The image shrunk by an integer factor, each pixel the mean of a factor x factor block
+/// (a thumbnail for contact sheets). Throws InputError for a factor < 1.
+Image Downscale(const Image& image, int factor);
+
+/// Images laid out left to right, top to bottom, `columns` per row, on a `gap`-pixel dark
+/// background. All must have the same size; throws InputError otherwise or when empty.
+Image Tile(const std::vector<Image>& images, int columns, int gap = 4);
+
 }  // namespace jist

@@ -36,6 +36,7 @@ struct BenchOptions {
   std::string out;
   bool no_plots = false;
   bool execute = false;
+  bool follow_up = false;
   bool quiet = false;
   bool list = false;
   bool prepare = false;
@@ -62,6 +63,7 @@ bench::BenchSuite MakeSuite(const BenchOptions& o, const CLI::App& cmd) {
   if (s.time_limit == 0 && s.iteration_limit == 0) {
     throw InputError("--time 0 with no --iterations: give a positive time or an iteration cap");
   }
+  if (o.follow_up) s.follow_up = true;
   if (cmd.count("--checkpoints") > 0) {
     s.checkpoints = o.checkpoints;
   } else if (budget_changed) {
@@ -189,6 +191,10 @@ void RegisterBench(CLI::App& app) {
   cmd->add_flag("--no-plots", o->no_plots, "Skip the plots (no Python needed)");
   cmd->add_flag("--execute", o->execute,
                 "Execute every solved path on MuJoCo physics and record the verdict");
+  cmd->add_flag("--follow-up", o->follow_up,
+                "Goal test of the executor: a goal configuration counts only when the approach "
+                "and the lift from it are collision-free (default: the paper's, the pre-grasp "
+                "pose)");
   cmd->add_flag("--quiet", o->quiet, "No progress on stderr");
   cmd->add_flag("--list", o->list, "Print the suite (setups, planners, budget) and exit");
   cmd->add_flag("--prepare", o->prepare,

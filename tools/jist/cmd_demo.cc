@@ -1,3 +1,5 @@
+// jist demo: the README's main command. The paper's shelf pick with the KUKA iiwa 14 and the
+// ReFlex hand, planned by JIST, executed in MuJoCo physics, rendered to an MP4 and key frames.
 #include <cstdio>
 #include <filesystem>
 
@@ -8,36 +10,100 @@
 #include "model/robot_model.h"
 #include "render/image.h"
 #include "render/renderer.h"
+#include "testbed/trial.h"
 
 namespace jist::cli {
+namespace {
+
+struct DemoOptions {
+  std::string out_dir = "renders";
+  uint64_t seed = 1;
+  double time = 2;
+  int roadmap_vertices = 25000;
+  std::string cache_dir;
+  bool models = false;
+};
+
+// Every robot + end effector at its home pose, on one contact sheet.
+void RenderModelSheet(const std::string& path) {
+  std::vector<Image> thumbnails;
+  for (const CatalogEntry& r : RobotCatalog()) {
+    for (const CatalogEntry& g : GripperCatalog()) {
+      CompositionRequest request;
+      request.robot = r.id;
+      request.gripper = g.id;
+      const RobotModelPtr model = RobotModel::FromComposition(Compose(request));
+      MjDataPtr d(mj_makeData(model->mj()));
+      mj_resetDataKeyframe(model->mj(), d.get(), mj_name2id(model->mj(), mjOBJ_KEY, "home"));
+      mj_forward(model->mj(), d.get());
+      Renderer renderer(model->mj(), 480, 360);
+      renderer.FrameModel(d.get());
+      thumbnails.push_back(Downscale(renderer.Render(d.get()), 2));
+      std::fprintf(stderr, "\rrendering the models: %zu of %zu", thumbnails.size(),
+                   RobotCatalog().size() * GripperCatalog().size());
+    }
+  }
+  std::fprintf(stderr, "\n");
+  WritePng(Tile(thumbnails, static_cast<int>(GripperCatalog().size())), path);
+  std::vector<std::string> rows, columns;
+  for (const CatalogEntry& r : RobotCatalog()) rows.push_back(r.id);
+  for (const CatalogEntry& g : GripperCatalog()) columns.push_back(g.id);
+  std::printf("wrote %s (rows: %s; columns: %s)\n", path.c_str(), JoinNames(rows).c_str(),
+              JoinNames(columns).c_str());
+}
+
+}  // namespace
 
 void RegisterDemo(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
-      "demo", "The main job: render every robot + end effector model to renders/");
-  auto out_dir = std::make_shared<std::string>("renders");
-  cmd->add_option("--out-dir", *out_dir, "Where the PNGs go")->capture_default_str();
-  cmd->callback([out_dir] {
-    std::filesystem::create_directories(*out_dir);
-    const auto robots = RobotCatalog();
-    const auto grippers = GripperCatalog();
-    int done = 0;
-    const int total = static_cast<int>(robots.size() * grippers.size());
-    for (const CatalogEntry& r : robots) {
-      for (const CatalogEntry& g : grippers) {
-        CompositionRequest request;
-        request.robot = r.id;
-        request.gripper = g.id;
-        const RobotModelPtr model = RobotModel::FromComposition(Compose(request));
-        MjDataPtr d(mj_makeData(model->mj()));
-        mj_resetDataKeyframe(model->mj(), d.get(), mj_name2id(model->mj(), mjOBJ_KEY, "home"));
-        mj_forward(model->mj(), d.get());
-        Renderer renderer(model->mj(), 480, 360);
-        renderer.FrameModel(d.get());
-        const std::string path = StrCat(*out_dir, "/", r.id, "_", g.id, ".png");
-        WritePng(renderer.Render(d.get()), path);
-        std::printf("[%d/%d] %s\n", ++done, total, path.c_str());
-      }
+      "demo", "The main job: a shelf pick with the iiwa14 and the ReFlex hand, planned by JIST, "
+              "executed in MuJoCo, rendered to renders/demo.mp4 and key frames");
+  cmd->footer(
+      "Builds (or loads from the cache) JIST's end-effector roadmap, draws the shelf scene of\n"
+      "--seed, plans for --time seconds, executes the plan in MuJoCo physics (approach, close,\n"
+      "lift 10 cm, hold 2 s) and writes, in --out-dir: demo.mp4 (H.264, 30 fps), demo/NN_*.png\n"
+      "(start, pre-grasp, grasp, lift, end), demo.png (the key frames on one small sheet) and\n"
+      "demo.json (every figure of the run). Exit status 0 when the target was picked.");
+  auto o = std::make_shared<DemoOptions>();
+  cmd->add_option("--out-dir", o->out_dir, "Where the video and the images go")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Clutter seed of the shelf scene")->capture_default_str();
+  cmd->add_option("--time", o->time, "Planning time in seconds (JIST is anytime)")
+      ->capture_default_str();
+  cmd->add_option("--roadmap-vertices", o->roadmap_vertices, "Size of JIST's roadmap R_ee")
+      ->capture_default_str();
+  cmd->add_option("--cache-dir", o->cache_dir,
+                  "Where roadmaps are cached (default $JIST_CACHE_DIR or ~/.cache/jist)");
+  cmd->add_flag("--models", o->models,
+                "Also render every robot + end effector at its home pose to models.png");
+  cmd->callback([o] {
+    if (!(o->time > 0)) throw InputError(StrCat("--time ", o->time, ": must be positive"));
+    std::filesystem::create_directories(o->out_dir);
+    TrialRequest r;
+    r.robot = "iiwa14";
+    r.gripper = "reflex";
+    r.scene = "shelf";
+    r.seed = o->seed;
+    r.task = Task::kPick;
+    r.planning_time = o->time;
+    r.roadmap_vertices = o->roadmap_vertices;
+    r.cache_dir = o->cache_dir;
+    r.verbose = true;
+    r.video = o->out_dir + "/demo.mp4";
+    r.frames_dir = o->out_dir + "/demo";
+    const TrialResult result = RunTrial(r);
+    PrintTrialSummary(result);
+    WriteTrialJson(result, o->out_dir + "/demo.json");
+    std::printf("wrote %s/demo.json\n", o->out_dir.c_str());
+    if (!result.key_frames.empty()) {
+      std::vector<Image> thumbnails;
+      for (const std::string& f : result.key_frames) thumbnails.push_back(Downscale(ReadPng(f), 2));
+      const std::string sheet = o->out_dir + "/demo.png";
+      WritePng(Tile(thumbnails, 3), sheet);
+      std::printf("wrote %s\n", sheet.c_str());
     }
+    if (o->models) RenderModelSheet(o->out_dir + "/models.png");
+    if (!result.success) throw PlanNotSolved();
   });
 }
 

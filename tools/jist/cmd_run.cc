@@ -45,10 +45,13 @@ CameraSpec ParseCamera(const std::string& text, const CameraSpec& base) {
   return camera;
 }
 
-void PrintSummary(const TrialResult& r) {
+}  // namespace
+
+void PrintTrialSummary(const TrialResult& r) {
   const ManipulationProblem& p = r.problem;
-  std::printf("%s + %s (arm %s) at the %s, seed %llu, %s: %zu goals\n",
-              p.robot->robot_id().c_str(), p.robot->gripper_id().c_str(), p.robot->arm().c_str(),
+  const std::string arm = p.robot->arm() == "arm" ? "" : " (" + p.robot->arm() + " arm)";
+  std::printf("%s + %s%s at the %s, seed %llu, %s: %zu goals\n",
+              p.robot->robot_id().c_str(), p.robot->gripper_id().c_str(), arm.c_str(),
               p.scene.spec.id.c_str(), static_cast<unsigned long long>(r.request.seed),
               TaskName(p.task), p.goals.size());
   const PlanResult& plan = r.plan;
@@ -89,7 +92,6 @@ void PrintSummary(const TrialResult& r) {
   std::printf("%s\n", r.summary.c_str());
 }
 
-}  // namespace
 
 void RegisterRun(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
@@ -160,7 +162,7 @@ void RegisterRun(CLI::App& app) {
     result.plan = PlanTrial(result.problem, result.request, rng, &result.timings,
                             &result.validation);
     ExecuteTrial(result);
-    PrintSummary(result);
+    PrintTrialSummary(result);
     if (!json_path->empty()) {
       WriteTrialJson(result, *json_path);
       std::printf("wrote %s\n", json_path->c_str());

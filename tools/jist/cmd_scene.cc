@@ -46,9 +46,10 @@ void RegisterScene(CLI::App& app) {
     if (!file) throw InputError(StrCat("--out: cannot write '", *out, "'"));
     file << scene.composed.xml;
     const SceneObject& t = scene.target();
-    std::printf("wrote %s: %s + %s (arm %s) at the %s, seed %llu\n", out->c_str(),
+    const std::string arm = scene.composed.arm == "arm" ? "" : " (" + scene.composed.arm + " arm)";
+    std::printf("wrote %s: %s + %s%s at the %s, seed %llu\n", out->c_str(),
                 scene.composed.robot_id.c_str(), scene.composed.gripper_id.c_str(),
-                scene.composed.arm.c_str(), scene.spec.id.c_str(),
+                arm.c_str(), scene.spec.id.c_str(),
                 static_cast<unsigned long long>(request->seed));
     std::printf("  target: %s %.0f x %.0f x %.0f mm at (%.3f, %.3f, %.3f)\n", t.label.c_str(),
                 2000 * t.shape.half_size.x(), 2000 * t.shape.half_size.y(),

@@ -8,6 +8,7 @@
 #include "jist/planning_problem.h"
 #include "manipulation/problem.h"
 #include "scene/scene_builder.h"
+#include "testbed/trial.h"
 
 namespace jist::cli {
 
@@ -46,5 +47,8 @@ PlanResult RunPlanner(const ManipulationProblem& problem, const PlanningOptions&
 
 /// Thrown by a command whose job did not succeed (exit status 1, message already printed).
 struct PlanNotSolved {};
+
+/// The human summary of a trial: scene, plan, execution, renders, verdict (cmd_run.cc).
+void PrintTrialSummary(const TrialResult& result);
 
 }  // namespace jist::cli

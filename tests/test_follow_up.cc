@@ -1,0 +1,87 @@
+// The follow-up check: a pick's goal configuration counts only when the executor's approach
+// (2 cm to the grasp) and lift (10 cm up) from it are collision-free for the arm.
+#include <gtest/gtest.h>
+
+#include "collision/follow_up.h"
+#include "jist/path_tools.h"
+#include "jist/planning_problem.h"
+#include "manipulation/problem.h"
+#include "support/test_support.h"
+
+namespace jist {
+namespace {
+
+class FollowUpTest : public testing::MujocoTest {
+ protected:
+  static ManipulationProblem ShelfPick(bool check_follow_up) {
+    SceneRequest request;
+    request.robot = "iiwa14";
+    request.gripper = "reflex";
+    request.scene = "shelf";
+    request.seed = 1;
+    ProblemSettings settings;
+    settings.check_follow_up = check_follow_up;
+    return MakeProblem(request, Task::kPick, settings);
+  }
+};
+
+TEST_F(FollowUpTest, EveryPickGoalHasTheApproachAndTheLift) {
+  const ManipulationProblem p = ShelfPick(true);
+  ASSERT_FALSE(p.goals.empty());
+  ASSERT_EQ(p.follow_ups.size(), p.goals.size());
+  EXPECT_GE(p.follow_up_ignore_body, 0);
+  for (size_t g = 0; g < p.goals.size(); ++g) {
+    ASSERT_EQ(p.follow_ups[g].poses.size(), 2u);
+    const Transform& grasp = p.follow_ups[g].poses[0];
+    const Transform& lifted = p.follow_ups[g].poses[1];
+    EXPECT_LT((grasp.translation() - p.goals[g].X_WG_final.translation()).norm(), 1e-12);
+    EXPECT_NEAR(lifted.translation().z() - grasp.translation().z(), 0.10, 1e-12);
+    EXPECT_NEAR((p.goals[g].X_WG.translation() - grasp.translation()).norm(), 0.02, 1e-9);
+  }
+  // Off: the paper's goal test, no follow-ups.
+  EXPECT_TRUE(ShelfPick(false).follow_ups.empty());
+}
+
+TEST_F(FollowUpTest, TheFeasibleGoalPassesAndImpossibleMotionsFail) {
+  const ManipulationProblem p = ShelfPick(true);
+  ASSERT_EQ(p.q_feasible_goal.size(), p.robot->num_joints()) << "no feasible goal was found";
+  const PlanningProblem planning = MakePlanningProblem(p);
+  CollisionWorkspace ws(*p.collision);
+  // The solvability check's configuration is a goal whose follow-up is free.
+  const int g = AcceptedGoal(planning, ws, p.q_feasible_goal);
+  ASSERT_GE(g, 0);
+  EXPECT_TRUE(FollowUpAt(planning, ws, p.q_feasible_goal, g));
+  // A lift of 40 cm goes through the ceiling of a 30 cm bin.
+  FollowUp through_ceiling = p.follow_ups[g];
+  through_ceiling.poses[1].translation().z() += 0.30;
+  EXPECT_FALSE(
+      FollowUpFree(*p.collision, ws, p.q_feasible_goal, through_ceiling, p.follow_up_ignore_body));
+  // An approach 40 cm deeper goes through the back of the shelf (the target is ignored, the
+  // shelf is not).
+  FollowUp through_back;
+  Transform deep = p.follow_ups[g].poses[0];
+  deep.translation() += 0.40 * deep.linear().col(2);
+  through_back.poses.push_back(deep);
+  EXPECT_FALSE(
+      FollowUpFree(*p.collision, ws, p.q_feasible_goal, through_back, p.follow_up_ignore_body));
+  // Nothing to follow is free.
+  EXPECT_TRUE(FollowUpFree(*p.collision, ws, p.q_feasible_goal, FollowUp{}, -1));
+}
+
+TEST_F(FollowUpTest, AGoalPoseWithABlockedFollowUpIsNotAGoal) {
+  const ManipulationProblem p = ShelfPick(true);
+  ASSERT_EQ(p.q_feasible_goal.size(), p.robot->num_joints());
+  PlanningProblem planning = MakePlanningProblem(p);
+  CollisionWorkspace ws(*p.collision);
+  const int g = AcceptedGoal(planning, ws, p.q_feasible_goal);
+  ASSERT_GE(g, 0);
+  Workspace kin(*p.robot);
+  EXPECT_EQ(ReachedGoal(planning, kin, p.q_feasible_goal), g);
+  // Every lift through the ceiling: the pose still matches, the goal test no longer does.
+  for (FollowUp& f : planning.follow_ups) f.poses[1].translation().z() += 0.30;
+  EXPECT_EQ(AcceptedGoal(planning, ws, p.q_feasible_goal), -1);
+  EXPECT_GE(ReachedGoal(planning, kin, p.q_feasible_goal), 0);
+}
+
+}  // namespace
+}  // namespace jist
