@@ -117,6 +117,7 @@ ordered_json Summarize(const BenchRecords& b) {
   j["checkpoint_axis"] = CheckpointAxisName(s.axis());
   j["checkpoints"] = s.checkpoints;
   j["roadmap_vertices"] = s.roadmap_vertices;
+  j["follow_up"] = s.follow_up;
   j["planners"] = s.planners;
   j["records"] = b.records.size();
   j["deterministic_digest"] = DeterministicDigest(b.records);

@@ -238,13 +238,7 @@ std::vector<VecX> Chomp::Path() const {
 
 PlanResult Chomp::Run() {
   PlanResult result;
-  std::string message;
-  const PlanStatus check = CheckProblem(p_, ws_, &message);
-  if (check != PlanStatus::kSolved) {
-    result.status = check;
-    result.message = message;
-    return result;
-  }
+  if (!ProblemUsable(p_, ws_, &result)) return result;
   Prepare();
   GoalIkSolver ik(p_, ws_, s_.ik, rng_);
   double best = kInf;

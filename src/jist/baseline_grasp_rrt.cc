@@ -144,13 +144,7 @@ std::vector<VecX> GraspRrt::PathTo(int node) const {
 
 PlanResult GraspRrt::Run() {
   PlanResult result;
-  std::string message;
-  const PlanStatus check = CheckProblem(p_, ws_, &message);
-  if (check != PlanStatus::kSolved) {
-    result.status = check;
-    result.message = message;
-    return result;
-  }
+  if (!ProblemUsable(p_, ws_, &result)) return result;
   // The root.
   AddNode(-1, p_.q_start, nullptr, 0);
   uint64_t iteration = 0;

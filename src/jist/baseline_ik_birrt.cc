@@ -13,13 +13,7 @@ PlanResult SolveIkBiRrt(const PlanningProblem& problem, const IkBiRrtSettings& s
                         const Termination& termination, Rng& rng) {
   PlanResult result;
   CollisionWorkspace ws(*problem.collision);
-  std::string message;
-  const PlanStatus check = CheckProblem(problem, ws, &message);
-  if (check != PlanStatus::kSolved) {
-    result.status = check;
-    result.message = message;
-    return result;
-  }
+  if (!ProblemUsable(problem, ws, &result)) return result;
   QuietOmplLogging();
   uint64_t iterations = 0;
 

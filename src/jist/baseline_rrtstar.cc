@@ -34,13 +34,7 @@ PlanResult SolveRrtStar(const PlanningProblem& problem, const RrtStarSettings& s
                         const Termination& termination, Rng& rng) {
   PlanResult result;
   CollisionWorkspace ws(*problem.collision);
-  std::string message;
-  const PlanStatus check = CheckProblem(problem, ws, &message);
-  if (check != PlanStatus::kSolved) {
-    result.status = check;
-    result.message = message;
-    return result;
-  }
+  if (!ProblemUsable(problem, ws, &result)) return result;
   QuietOmplLogging();
   uint64_t iterations = 0;
 

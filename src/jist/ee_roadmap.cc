@@ -8,6 +8,8 @@
 #include <fstream>
 #include <mutex>
 
+#include <unistd.h>
+
 #include "collision/checks.h"
 #include "common/check.h"
 #include "common/hash.h"
@@ -217,7 +219,9 @@ std::shared_ptr<const EeRoadmap> EeRoadmap::Build(
 
 void EeRoadmap::Save(const std::filesystem::path& path) const {
   std::filesystem::create_directories(path.parent_path());
-  const std::filesystem::path partial = path.string() + ".partial";
+  // A name of its own per process: two processes building the same roadmap (parallel tests,
+  // cluster jobs) must not write into one file; the last rename wins, both files are whole.
+  const std::filesystem::path partial = StrCat(path.string(), ".partial.", getpid());
   {
     std::ofstream out(partial, std::ios::binary);
     if (!out) throw InputError(StrCat("cannot write the roadmap cache '", partial.string(), "'"));

@@ -299,13 +299,7 @@ PlanResult Search::Run() {
   using Clock = std::chrono::steady_clock;
   PlanResult result;
   const auto t0 = Clock::now();
-  std::string message;
-  const PlanStatus check = CheckProblem(p_, ws_.collision, &message);
-  if (check != PlanStatus::kSolved) {
-    result.status = check;
-    result.message = message;
-    return result;
-  }
+  if (!ProblemUsable(p_, ws_.collision, &result)) return result;
 
   // 1. The heuristic: MSMO A* over R_ee from the goals toward the start.
   ws_.Clear();

@@ -55,6 +55,15 @@ int AcceptedGoal(const PlanningProblem& problem, CollisionWorkspace& ws, const V
   return -1;
 }
 
+bool ProblemUsable(const PlanningProblem& problem, CollisionWorkspace& ws, PlanResult* result) {
+  std::string message;
+  const PlanStatus check = CheckProblem(problem, ws, &message);
+  if (check == PlanStatus::kSolved) return true;
+  result->status = check;
+  result->message = message;
+  return false;
+}
+
 bool SolutionPathFree(const PlanningProblem& problem, CollisionWorkspace& ws,
                       const std::vector<VecX>& path) {
   for (size_t i = 1; i < path.size(); ++i) {

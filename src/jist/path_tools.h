@@ -41,6 +41,10 @@ bool FollowUpAt(const PlanningProblem& problem, CollisionWorkspace& ws, const Ve
 PlanStatus CheckProblem(const PlanningProblem& problem, CollisionWorkspace& ws,
                         std::string* message);
 
+/// CheckProblem for a planner's entry: false, with the result's status and message set, when
+/// the problem cannot be planned.
+bool ProblemUsable(const PlanningProblem& problem, CollisionWorkspace& ws, PlanResult* result);
+
 /// The verdict of an independent check of a path, at a finer resolution than planners use,
 /// with MuJoCo's own contacts (not FCL): every waypoint within the joint limits, no moving geom
 /// (arm, end effector, held object) penetrating anything, the end within 1 cm and 5 degrees

@@ -24,9 +24,12 @@ struct DemoOptions {
   bool models = false;
 };
 
-// Every robot + end effector at its home pose, on one contact sheet.
-void RenderModelSheet(const std::string& path) {
-  std::vector<Image> thumbnails;
+// Every robot + end effector at its home pose: one small PNG each (rendered at twice the size
+// and shrunk, which smooths the edges).
+void RenderModels(const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const size_t total = RobotCatalog().size() * GripperCatalog().size();
+  size_t done = 0;
   for (const CatalogEntry& r : RobotCatalog()) {
     for (const CatalogEntry& g : GripperCatalog()) {
       CompositionRequest request;
@@ -36,20 +39,13 @@ void RenderModelSheet(const std::string& path) {
       MjDataPtr d(mj_makeData(model->mj()));
       mj_resetDataKeyframe(model->mj(), d.get(), mj_name2id(model->mj(), mjOBJ_KEY, "home"));
       mj_forward(model->mj(), d.get());
-      Renderer renderer(model->mj(), 480, 360);
+      Renderer renderer(model->mj(), 640, 480);
       renderer.FrameModel(d.get());
-      thumbnails.push_back(Downscale(renderer.Render(d.get()), 2));
-      std::fprintf(stderr, "\rrendering the models: %zu of %zu", thumbnails.size(),
-                   RobotCatalog().size() * GripperCatalog().size());
+      const std::string path = StrCat(dir, "/", r.id, "_", g.id, ".png");
+      WritePng(Downscale(renderer.Render(d.get()), 2), path);
+      std::printf("[%zu/%zu] wrote %s\n", ++done, total, path.c_str());
     }
   }
-  std::fprintf(stderr, "\n");
-  WritePng(Tile(thumbnails, static_cast<int>(GripperCatalog().size())), path);
-  std::vector<std::string> rows, columns;
-  for (const CatalogEntry& r : RobotCatalog()) rows.push_back(r.id);
-  for (const CatalogEntry& g : GripperCatalog()) columns.push_back(g.id);
-  std::printf("wrote %s (rows: %s; columns: %s)\n", path.c_str(), JoinNames(rows).c_str(),
-              JoinNames(columns).c_str());
 }
 
 }  // namespace
@@ -75,7 +71,8 @@ void RegisterDemo(CLI::App& app) {
   cmd->add_option("--cache-dir", o->cache_dir,
                   "Where roadmaps are cached (default $JIST_CACHE_DIR or ~/.cache/jist)");
   cmd->add_flag("--models", o->models,
-                "Also render every robot + end effector at its home pose to models.png");
+                "Also render every robot + end effector at its home pose to "
+                "models/ROBOT_GRIPPER.png");
   cmd->callback([o] {
     if (!(o->time > 0)) throw InputError(StrCat("--time ", o->time, ": must be positive"));
     std::filesystem::create_directories(o->out_dir);
@@ -102,7 +99,7 @@ void RegisterDemo(CLI::App& app) {
       WritePng(Tile(thumbnails, 3), sheet);
       std::printf("wrote %s\n", sheet.c_str());
     }
-    if (o->models) RenderModelSheet(o->out_dir + "/models.png");
+    if (o->models) RenderModels(o->out_dir + "/models");
     if (!result.success) throw PlanNotSolved();
   });
 }

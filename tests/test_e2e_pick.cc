@@ -1,6 +1,6 @@
-// End to end on the shelf for the paper's combinations (iiwa14 + ReFlex, Baxter + parallel jaws,
-// SDA10F + ReFlex, SDA10F + vacuum): scene, JIST plan, execution in
-// MuJoCo physics, verdict. Written with the public testbed API (testbed/trial.h), the way a
+// End to end: on the table every robot with every end effector, on the shelf the paper's
+// combinations (iiwa14 + ReFlex, Baxter + parallel jaws, SDA10F + ReFlex, SDA10F + vacuum):
+// scene, JIST plan, execution in MuJoCo physics, verdict. Written with the public testbed API (testbed/trial.h), the way a
 // user writes their own end-to-end tests. Fixed seeds, iteration caps, small roadmaps.
 #include <filesystem>
 #include <string>
@@ -14,29 +14,30 @@ namespace jist {
 namespace {
 
 struct Case {
+  const char* scene;
   const char* robot;
   const char* gripper;
   uint64_t seed;
 };
 
 std::string Name(const ::testing::TestParamInfo<Case>& info) {
-  return std::string(info.param.robot) + "_" + info.param.gripper + "_seed" +
+  return std::string(info.param.scene) + "_" + info.param.robot + "_" + info.param.gripper + "_seed" +
          std::to_string(info.param.seed);
 }
 
-class PickOnTheShelf : public testing::MujocoTest, public ::testing::WithParamInterface<Case> {};
+class Pick : public testing::MujocoTest, public ::testing::WithParamInterface<Case> {};
 
-TEST_P(PickOnTheShelf, PlansExecutesAndLiftsTheTarget) {
+TEST_P(Pick, PlansExecutesAndLiftsTheTarget) {
   const Case& c = GetParam();
   TrialRequest request;
   request.robot = c.robot;
   request.gripper = c.gripper;
-  request.scene = "shelf";
+  request.scene = c.scene;
   request.seed = c.seed;
   request.task = Task::kPick;
   request.iterations = 3000;
   request.roadmap_vertices = 4000;
-  request.cache_dir = std::filesystem::path(JIST_BINARY_DIR) / "test_cache" / "e2e_pick_shelf";
+  request.cache_dir = std::filesystem::path(JIST_BINARY_DIR) / "test_cache" / "e2e_pick";
   const TrialResult result = RunTrial(request);
 
   ASSERT_TRUE(result.plan.solved()) << result.summary;
@@ -61,10 +62,23 @@ TEST_P(PickOnTheShelf, PlansExecutesAndLiftsTheTarget) {
   EXPECT_TRUE(result.key_frames.empty());
 }
 
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.robot << "+" << c.gripper << "@" << c.scene << "#" << c.seed;
+}
+
 INSTANTIATE_TEST_SUITE_P(
-    PaperCombinations, PickOnTheShelf,
-    ::testing::Values(Case{"iiwa14", "reflex", 6}, Case{"baxter", "parallel", 1},
-                      Case{"sda10f", "reflex", 5}, Case{"sda10f", "vacuum", 2}),
+    EveryRobotAndGripperOnTheTable, Pick,
+    ::testing::Values(Case{"table", "iiwa14", "reflex", 1}, Case{"table", "iiwa14", "parallel", 1},
+                      Case{"table", "iiwa14", "vacuum", 1}, Case{"table", "baxter", "reflex", 1},
+                      Case{"table", "baxter", "parallel", 1}, Case{"table", "baxter", "vacuum", 1},
+                      Case{"table", "sda10f", "reflex", 1}, Case{"table", "sda10f", "parallel", 1},
+                      Case{"table", "sda10f", "vacuum", 1}),
+    Name);
+
+INSTANTIATE_TEST_SUITE_P(
+    PaperCombinationsOnTheShelf, Pick,
+    ::testing::Values(Case{"shelf", "iiwa14", "reflex", 6}, Case{"shelf", "baxter", "parallel", 1},
+                      Case{"shelf", "sda10f", "reflex", 5}, Case{"shelf", "sda10f", "vacuum", 2}),
     Name);
 
 }  // namespace
