@@ -24,8 +24,8 @@ struct DemoOptions {
   bool models = false;
 };
 
-// Every robot + end effector at its home pose: one small PNG each (rendered at twice the size
-// and shrunk, which smooths the edges).
+// Every robot + end effector at its home pose: one small PNG each (240 x 180: they are
+// committed, and the README shows all nine).
 void RenderModels(const std::string& dir) {
   std::filesystem::create_directories(dir);
   const size_t total = RobotCatalog().size() * GripperCatalog().size();
@@ -39,10 +39,10 @@ void RenderModels(const std::string& dir) {
       MjDataPtr d(mj_makeData(model->mj()));
       mj_resetDataKeyframe(model->mj(), d.get(), mj_name2id(model->mj(), mjOBJ_KEY, "home"));
       mj_forward(model->mj(), d.get());
-      Renderer renderer(model->mj(), 640, 480);
+      Renderer renderer(model->mj(), 240, 180);
       renderer.FrameModel(d.get());
       const std::string path = StrCat(dir, "/", r.id, "_", g.id, ".png");
-      WritePng(Downscale(renderer.Render(d.get()), 2), path);
+      WritePng(renderer.Render(d.get()), path);
       std::printf("[%zu/%zu] wrote %s\n", ++done, total, path.c_str());
     }
   }
