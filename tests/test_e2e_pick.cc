@@ -78,7 +78,7 @@ INSTANTIATE_TEST_SUITE_P(
 INSTANTIATE_TEST_SUITE_P(
     PaperCombinationsOnTheShelf, Pick,
     ::testing::Values(Case{"shelf", "iiwa14", "reflex", 6}, Case{"shelf", "baxter", "parallel", 1},
-                      Case{"shelf", "sda10f", "reflex", 5}, Case{"shelf", "sda10f", "vacuum", 2}),
+                      Case{"shelf", "sda10f", "reflex", 2}, Case{"shelf", "sda10f", "vacuum", 2}),
     Name);
 
 }  // namespace

@@ -337,6 +337,8 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   }
   EXPECT_THROW(ParseJistSettings({{"kappa", "-3"}}), InputError);
   EXPECT_THROW(ParseJistSettings({{"resolution", "fast"}}), InputError);
+  EXPECT_EQ(ParseJistSettings({{"truncate_after", "-1"}}).truncate_after, -1);
+  EXPECT_THROW(ParseJistSettings({{"truncate_after", "-2"}}), InputError);
 }
 
 TEST_F(Jist, PlanFilesRoundTrip) {

@@ -40,7 +40,8 @@ class Search {
   bool Steer(int from, const Action& action);
   void AppendInterpolation(const Eigen::Ref<const VecX>& a, const Eigen::Ref<const VecX>& b);
   double EdgeCostAndEnd(int from);
-  bool EdgeFree(int from);
+  // How many of the edge's waypoints, from its start, are reached without collision.
+  int FreePrefix(int from);
   // The goal the node at (X_WT, q) reaches and can carry on from (its follow-up), or -1.
   int GoalAt(const Transform& X_WT, const Eigen::Ref<const VecX>& q, PlanCounters& counters);
   void PushAction(int node, Kind kind, double h, int target);
@@ -264,7 +265,7 @@ double Search::EdgeCostAndEnd(int from) {
   return cost;
 }
 
-bool Search::EdgeFree(int from) {
+int Search::FreePrefix(int from) {
   const int n = ws_.n;
   const int count = static_cast<int>(ws_.steer.size()) / n;
   const double* previous = ws_.q.data() + static_cast<size_t>(from) * n;
@@ -272,11 +273,11 @@ bool Search::EdgeFree(int from) {
     const double* next = ws_.steer.data() + static_cast<size_t>(i) * n;
     if (!MotionFree(*p_.collision, ws_.collision, Eigen::Map<const VecX>(previous, n),
                     Eigen::Map<const VecX>(next, n), s_.collision_resolution)) {
-      return false;
+      return i;
     }
     previous = next;
   }
-  return true;
+  return count;
 }
 
 std::vector<VecX> Search::PathTo(int node) const {
@@ -351,16 +352,22 @@ PlanResult Search::Run() {
       Failed(sel);
       continue;
     }
-    const double g = ws_.g[sel] + EdgeCostAndEnd(sel);
+    double g = ws_.g[sel] + EdgeCostAndEnd(sel);
     if (s_.branch_and_bound && g >= best_cost_) {
       ++result.counters.rejected_bound;
       Failed(sel);
       continue;
     }
-    if (!EdgeFree(sel)) {
+    const int waypoints = static_cast<int>(ws_.steer.size()) / ws_.n;
+    const int free = FreePrefix(sel);
+    if (free < waypoints) {
       ++result.counters.rejected_collision;
       Failed(sel);
-      continue;
+      if (s_.truncate_after < 0 || ws_.failures[sel] <= s_.truncate_after || free == 0) continue;
+      // A node whose edges keep colliding keeps the collision-free part of this one: the
+      // tree creeps along the obstacle instead of retrying edges that cannot pass it.
+      ws_.steer.resize(static_cast<size_t>(free) * ws_.n);
+      g = ws_.g[sel] + EdgeCostAndEnd(sel);
     }
     const int goal =
         GoalAt(end_X_WT_, Eigen::Map<const VecX>(ws_.steer.data() + ws_.steer.size() - ws_.n, ws_.n),
@@ -461,6 +468,7 @@ JistSettings ParseJistSettings(const PlannerOptions& options) {
   s.failure_decay = r.Number("failure_decay", s.failure_decay, 0, 10);
   s.steering.limit_avoidance = r.Number("limit_avoidance", s.steering.limit_avoidance, 0, 10);
   s.branch_and_bound = r.Flag("bab", s.branch_and_bound);
+  s.truncate_after = r.Integer("truncate_after", s.truncate_after, -1, 1000000);
   r.Finish();
   return s;
 }
@@ -472,7 +480,7 @@ PlannerInfo JistPlannerInfo() {
       "Jacobian Informed Search Tree (Kimmel et al. 2018): MSMO A* over the end-effector "
       "roadmap guides a Jacobian-steered anytime tree. Settings: kappa=0 (2 ceil(log|V_ee|)), "
       "resolution=0.02, steer_steps=40, joint_step=0.05, selection_power=3, "
-      "uniform_selection=0.1, failure_decay=0, limit_avoidance=0.05, bab=true";
+      "uniform_selection=0.1, failure_decay=0, limit_avoidance=0.05, truncate_after=3, bab=true";
   info.needs_roadmap = true;
   info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
                   const Termination& termination, Rng& rng) {

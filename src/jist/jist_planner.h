@@ -48,11 +48,16 @@ struct JistSettings {
   /// joint limit, a wall) gives way to others, and never reaches probability zero.
   double failure_decay = 0.0;
   bool branch_and_bound = true;
+  /// A node whose expansions failed more than this many times keeps the collision-free
+  /// part of an edge that collides part-way (RRT's extend) instead of dropping the edge (the
+  /// paper's connect); -1: never.
+  int truncate_after = 3;
   EeHeuristicSettings heuristic;
 };
 
 /// Parses `--set name=value` overrides (kappa, resolution, steer_steps, joint_step,
-/// selection_power, uniform_selection, bab); throws InputError for unknown names.
+/// selection_power, uniform_selection, failure_decay, limit_avoidance, truncate_after, bab);
+/// throws InputError for unknown names.
 JistSettings ParseJistSettings(const PlannerOptions& options);
 
 /// What one JIST search keeps between iterations: the tree, its actions, the heuristic.
