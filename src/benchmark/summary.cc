@@ -110,15 +110,12 @@ ordered_json Summarize(const BenchRecords& b) {
   j["format"] = kSummaryFormat;
   j["suite"] = s.name;
   j["fingerprint"] = b.fingerprint;
-  j["trials"] = s.trials;
-  j["seed_base"] = s.seed_base;
-  j["time_limit"] = s.time_limit;
-  j["iteration_limit"] = s.iteration_limit;
-  j["checkpoint_axis"] = CheckpointAxisName(s.axis());
-  j["checkpoints"] = s.checkpoints;
-  j["roadmap_vertices"] = s.roadmap_vertices;
-  j["follow_up"] = s.follow_up;
-  j["planners"] = s.planners;
+  // The suite's own fields, as records.json writes them.
+  const ordered_json suite = SuiteToJson(s);
+  for (const char* key : {"trials", "seed_base", "time_limit", "iteration_limit", "checkpoint_axis",
+                          "checkpoints", "roadmap_vertices", "follow_up", "planners"}) {
+    j[key] = suite.at(key);
+  }
   j["records"] = b.records.size();
   j["deterministic_digest"] = DeterministicDigest(b.records);
   std::vector<std::vector<std::vector<const TrialRecord*>>> groups(

@@ -320,6 +320,21 @@ void JointTrajectory::Geometry(double s, Eigen::Ref<VecX> q, Eigen::Ref<VecX> dq
   ddq = -(p.b * c + p.c * sn) / p.radius;
 }
 
+JointTrajectory::PathState JointTrajectory::PathAt(double t) const {
+  t = std::max(t, 0.0);
+  const int k = static_cast<int>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
+  const int cell = std::clamp(k, 0, static_cast<int>(t_.size()) - 2);
+  const double ds = s_[cell + 1] - s_[cell];
+  // Constant path acceleration within a cell: sdot^2 is linear in s.
+  const double a = (sdot_[cell + 1] * sdot_[cell + 1] - sdot_[cell] * sdot_[cell]) / (2 * ds);
+  const double tau = t - t_[cell];
+  PathState p;
+  p.s = std::min(s_[cell] + sdot_[cell] * tau + 0.5 * a * tau * tau, s_[cell + 1]);
+  p.sd = std::max(0.0, sdot_[cell] + a * tau);
+  p.sdd = a;
+  return p;
+}
+
 void JointTrajectory::Sample(double t, Eigen::Ref<VecX> q, Eigen::Ref<VecX> qd,
                              Eigen::Ref<VecX> qdd) const {
   JIST_DEMAND(q.size() == dof_ && qd.size() == dof_ && qdd.size() == dof_,
@@ -336,18 +351,11 @@ void JointTrajectory::Sample(double t, Eigen::Ref<VecX> q, Eigen::Ref<VecX> qd,
     qdd.setZero();
     return;
   }
-  t = std::max(t, 0.0);
-  const int k = static_cast<int>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
-  const int cell = std::clamp(k, 0, static_cast<int>(t_.size()) - 2);
-  const double ds = s_[cell + 1] - s_[cell];
-  const double a = (sdot_[cell + 1] * sdot_[cell + 1] - sdot_[cell] * sdot_[cell]) / (2 * ds);
-  const double tau = t - t_[cell];
-  const double s = std::min(s_[cell] + sdot_[cell] * tau + 0.5 * a * tau * tau, s_[cell + 1]);
-  const double sd = std::max(0.0, sdot_[cell] + a * tau);
+  const PathState p = PathAt(t);
   // q and qdd hold q(s) and q''(s) here; qd holds q'(s).
-  Geometry(s, q, qd, qdd);
-  qdd = qd * a + qdd * (sd * sd);
-  qd *= sd;
+  Geometry(p.s, q, qd, qdd);
+  qdd = qd * p.sdd + qdd * (p.sd * p.sd);
+  qd *= p.sd;
 }
 
 void JointTrajectory::Position(double t, Eigen::Ref<VecX> q) const {
@@ -355,13 +363,7 @@ void JointTrajectory::Position(double t, Eigen::Ref<VecX> q) const {
     q = end_;
     return;
   }
-  t = std::max(t, 0.0);
-  const int k = static_cast<int>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
-  const int cell = std::clamp(k, 0, static_cast<int>(t_.size()) - 2);
-  const double ds = s_[cell + 1] - s_[cell];
-  const double a = (sdot_[cell + 1] * sdot_[cell + 1] - sdot_[cell] * sdot_[cell]) / (2 * ds);
-  const double tau = t - t_[cell];
-  const double s = std::min(s_[cell] + sdot_[cell] * tau + 0.5 * a * tau * tau, s_[cell + 1]);
+  const double s = PathAt(t).s;
   const Piece& p = pieces_[PieceAt(s)];
   const double u = std::clamp(s - p.s0, 0.0, p.length);
   if (!p.arc) {

@@ -75,6 +75,11 @@ class JointTrajectory {
   // Path position, tangent q'(s) and curvature vector q''(s) at path length s.
   void Geometry(double s, Eigen::Ref<VecX> q, Eigen::Ref<VecX> dq, Eigen::Ref<VecX> ddq) const;
   int PieceAt(double s) const;
+  // Arc length, its rate and its acceleration at time t (inside the time grid).
+  struct PathState {
+    double s = 0, sd = 0, sdd = 0;
+  };
+  PathState PathAt(double t) const;
 
   int dof_ = 0;
   std::vector<Piece> pieces_;
