@@ -47,14 +47,14 @@ struct TestProblem {
 };
 
 TestProblem MakeSetup(const std::string& robot, const std::string& gripper, const std::string& scene,
-                uint64_t seed, Task task = Task::kPick) {
+                uint64_t seed, Task task = Task::kPick, const ProblemSettings& settings = {}) {
   SceneRequest r;
   r.robot = robot;
   r.gripper = gripper;
   r.scene = scene;
   r.seed = seed;
   TestProblem s;
-  s.manipulation = MakeProblem(r, task);
+  s.manipulation = MakeProblem(r, task, settings);
   s.planning = MakePlanningProblem(s.manipulation);
   s.planning.roadmap = Roadmap(robot, gripper);
   return s;
@@ -248,6 +248,54 @@ INSTANTIATE_TEST_SUITE_P(
 
 class Jist : public testing::MujocoTest {};
 
+// Every iteration on the goal forest (RRT-Connect between the tree and IK goal
+// configurations): the grafted branches form a valid path that ends at a goal posture IK found.
+TEST_F(Jist, TheGoalForestAloneGraftsAValidPath) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "table", 1);
+  JistSettings settings;
+  settings.ik_goal_bias = 1.0;
+  JistWorkspace ws(s.planning);
+  Rng rng(1);
+  const PlanResult r = SolveJist(s.planning, settings, Termination::AfterIterations(4000), ws, rng);
+  ASSERT_TRUE(r.solved()) << r.message;
+  EXPECT_GT(r.counters.ik_goals, 0u);
+  EXPECT_GE(r.counters.ik_attempts, r.counters.ik_goals);
+  EXPECT_LE(r.counters.ik_goals, static_cast<uint64_t>(settings.ik_goal_pool));
+  EXPECT_EQ((r.path.front() - s.planning.q_start).norm(), 0.0);
+  Workspace kin(*s.planning.robot);
+  EXPECT_EQ(ReachedGoal(s.planning, kin, r.path.back()), r.goal_index);
+  EXPECT_NEAR(r.cost, PathCost(s.planning, kin, r.path), 0.02 * r.cost);
+  const PathValidation v = ValidatePathWithMujoco(s.planning, r.path);
+  EXPECT_TRUE(v.valid) << v.reason;
+}
+
+// The SDA10F reaches this table pick's goal poses (the paper's goal test, without the
+// follow-up) only in another arm posture than the one Jacobian steering keeps from the start
+// (a joint ends at its limit millimetres short): the paper's JIST (ik_goal_bias = 0) does not
+// solve it, the goal forest does.
+TEST_F(Jist, TheGoalForestBringsTheArmPostureSteeringCannotReach) {
+  ProblemSettings paper_goal_test;
+  paper_goal_test.check_follow_up = false;
+  paper_goal_test.seed = 7;
+  TestProblem s = MakeSetup("sda10f", "vacuum", "table", 7, Task::kPick, paper_goal_test);
+  auto solve = [&](double bias) {
+    JistSettings settings;
+    settings.ik_goal_bias = bias;
+    JistWorkspace ws(s.planning);
+    Rng rng(7);
+    Termination termination = Termination::AfterIterations(15000);
+    termination.SetStopAtFirstSolution(true);
+    return SolveJist(s.planning, settings, termination, ws, rng);
+  };
+  const PlanResult paper = solve(0.0);
+  EXPECT_FALSE(paper.solved());
+  EXPECT_EQ(paper.counters.ik_attempts, 0u);
+  const PlanResult forest = solve(0.2);
+  ASSERT_TRUE(forest.solved()) << forest.message;
+  const PathValidation v = ValidatePathWithMujoco(s.planning, forest.path);
+  EXPECT_TRUE(v.valid) << v.reason;
+}
+
 TEST_F(Jist, TheSameSeedGivesTheSamePath) {
   TestProblem s = MakeSetup("iiwa14", "parallel", "table", 4);
   auto solve = [&](uint64_t seed) {
@@ -339,6 +387,9 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_THROW(ParseJistSettings({{"resolution", "fast"}}), InputError);
   EXPECT_EQ(ParseJistSettings({{"truncate_after", "-1"}}).truncate_after, -1);
   EXPECT_THROW(ParseJistSettings({{"truncate_after", "-2"}}), InputError);
+  EXPECT_EQ(ParseJistSettings({{"ik_goal_bias", "0"}}).ik_goal_bias, 0.0);
+  EXPECT_THROW(ParseJistSettings({{"ik_goal_bias", "1.5"}}), InputError);
+  EXPECT_THROW(ParseJistSettings({{"ik_goal_pool", "0"}}), InputError);
 }
 
 TEST_F(Jist, PlanFilesRoundTrip) {

@@ -10,6 +10,7 @@
 #include "jist/path_tools.h"
 #include "kinematics/disp.h"
 #include "kinematics/forward.h"
+#include "planning/kdtree.h"
 
 namespace jist {
 namespace {
@@ -26,7 +27,8 @@ class Search {
   Search(const PlanningProblem& problem, const JistSettings& settings,
          const Termination& termination, JistWorkspace& ws, Rng& rng)
       : p_(problem), s_(settings), term_(termination), ws_(ws), rng_(rng),
-        robot_(*problem.robot), X_BW_(problem.X_WB.inverse()) {}
+        robot_(*problem.robot), X_BW_(problem.X_WB.inverse()), forest_(ws.n),
+        tree_index_(ws.n) {}
 
   PlanResult Run();
 
@@ -47,6 +49,20 @@ class Search {
   void PushAction(int node, Kind kind, double h, int target);
   double Weight(int node) const;
   std::vector<VecX> PathTo(int node) const;
+  // Adds the node at the end of ws_.steer (edge cost g from sel) and records a solution when
+  // it reaches a goal; returns the node. Sets *stop when the search should end.
+  int AddEdgeNode(int sel, double g, PlanResult& result, uint64_t iteration, bool* stop);
+  // One try of IK at a random goal pose from a random configuration; a collision-free result
+  // whose follow-up is free becomes a root of the goal forest.
+  void TryIkGoal(PlanCounters& counters);
+  // One step of RRT-Connect between the tree and the IK goal forest; returns the last node
+  // added to the tree or -1.
+  int ExtendTowardIkGoal(PlanResult& result, uint64_t iteration, bool* stop);
+  // Extends the forest's nearest node toward a random configuration by up to forest_step;
+  // the new forest node or -1.
+  int GrowForest();
+  int NearestTreeNode(const Eigen::Ref<const VecX>& q);
+  void RandomConfigurationInto(VecX& q);
 
   const PlanningProblem& p_;
   const JistSettings& s_;
@@ -66,6 +82,14 @@ class Search {
   // Marks for GreedyEdges (no duplicate targets), stamped per call.
   std::vector<uint32_t> mark_;
   uint32_t stamp_ = 0;
+  // A forest in joint space rooted at goal configurations found by IK (other arm postures at
+  // the goals than the tree's): n values and a parent per node, roots first-come.
+  KdTree<EuclideanMetric> forest_{1};
+  std::vector<int> forest_parent_;
+  int forest_roots_ = 0;
+  Eigen::Map<const VecX> ForestQ(int f) const { return {forest_.point(f), ws_.n}; }
+  // The tree's configurations for nearest-node queries, brought up to date when queried.
+  KdTree<EuclideanMetric> tree_index_{1};
 };
 
 double Search::Weight(int node) const {
@@ -296,6 +320,104 @@ std::vector<VecX> Search::PathTo(int node) const {
   return path;
 }
 
+int Search::AddEdgeNode(int sel, double g, PlanResult& result, uint64_t iteration, bool* stop) {
+  const int goal =
+      GoalAt(end_X_WT_, Eigen::Map<const VecX>(ws_.steer.data() + ws_.steer.size() - ws_.n, ws_.n),
+             result.counters);
+  const int node = AddNode(sel, g, goal);
+  if (goal < 0) return node;
+  ws_.goal_nodes.push_back(node);
+  if (!(g < best_cost_)) return node;
+  if (!SolutionPathFree(p_, ws_.collision, PathTo(node))) {
+    ++result.counters.rejected_solutions;
+    return node;
+  }
+  best_cost_ = g;
+  best_node_ = node;
+  result.history.push_back({term_.Elapsed(), g, iteration});
+  *stop = term_.stop_at_first_solution();
+  return node;
+}
+
+void Search::RandomConfigurationInto(VecX& q) {
+  for (int i = 0; i < ws_.n; ++i) q[i] = rng_.Uniform(robot_.lower()[i], robot_.upper()[i]);
+}
+
+void Search::TryIkGoal(PlanCounters& counters) {
+  const int goal = static_cast<int>(rng_.UniformIndex(p_.goals.size()));
+  RandomConfigurationInto(ws_.q_c);
+  ++counters.ik_attempts;
+  if (SteerToPose(robot_, ws_.collision.kin, p_.goals[goal], s_.ik.steering, ws_.q_c).status !=
+      SteerStatus::kReached) {
+    return;
+  }
+  if (!ConfigurationFree(*p_.collision, ws_.collision, ws_.q_c) ||
+      !FollowUpAt(p_, ws_.collision, ws_.q_c, goal)) {
+    return;
+  }
+  forest_.Insert(ws_.q_c.data());
+  forest_parent_.push_back(-1);
+  ++forest_roots_;
+  ++counters.ik_goals;
+}
+
+int Search::NearestTreeNode(const Eigen::Ref<const VecX>& q) {
+  for (int v = tree_index_.size(); v < ws_.size(); ++v) tree_index_.Insert(ws_.Q(v).data());
+  return tree_index_.NearestOne(q.data());
+}
+
+int Search::GrowForest() {
+  RandomConfigurationInto(ws_.q_c);
+  double d = 0;
+  const int nearest = forest_.NearestOne(ws_.q_c.data(), &d);
+  const Eigen::Map<const VecX> q_near = ForestQ(nearest);
+  if (d > s_.forest_step) ws_.q_c = q_near + (ws_.q_c - q_near) * (s_.forest_step / d);
+  if (!MotionFree(*p_.collision, ws_.collision, q_near, ws_.q_c, s_.collision_resolution)) {
+    return -1;
+  }
+  forest_parent_.push_back(nearest);
+  return forest_.Insert(ws_.q_c.data());
+}
+
+int Search::ExtendTowardIkGoal(PlanResult& result, uint64_t iteration, bool* stop) {
+  const int n = ws_.n;
+  if (forest_roots_ < s_.ik_goal_pool) TryIkGoal(result.counters);
+  if (forest_parent_.empty()) return -1;
+  // RRT-Connect between the tree and the forest rooted at the IK goals: the forest grows one
+  // step toward a random configuration, then the tree's nearest node tries to reach the new
+  // forest node in a straight line; on success the forest branch is grafted onto the tree.
+  int f = GrowForest();
+  if (f < 0) f = static_cast<int>(rng_.UniformIndex(forest_parent_.size()));
+  int from = NearestTreeNode(ForestQ(f));
+  if (s_.branch_and_bound && ws_.g[from] >= best_cost_) return -1;
+  ws_.steer.clear();
+  AppendInterpolation(ws_.Q(from), ForestQ(f));
+  if (ws_.steer.empty()) return -1;
+  const int waypoints = static_cast<int>(ws_.steer.size()) / n;
+  const int free = FreePrefix(from);
+  if (free < waypoints) {
+    ++result.counters.rejected_collision;
+    if (free == 0) return -1;
+    ws_.steer.resize(static_cast<size_t>(free) * n);
+    const double g = ws_.g[from] + EdgeCostAndEnd(from);
+    if (s_.branch_and_bound && g >= best_cost_) return -1;
+    return AddEdgeNode(from, g, result, iteration, stop);
+  }
+  // Connected: the tree follows the forest branch from f down to its root, an IK goal.
+  int node = -1;
+  for (int v = f; v >= 0 && !*stop; v = forest_parent_[v]) {
+    if (node >= 0) {
+      ws_.steer.clear();
+      AppendInterpolation(ws_.Q(from), ForestQ(v));
+    }
+    const double g = ws_.g[from] + EdgeCostAndEnd(from);
+    if (s_.branch_and_bound && g >= best_cost_) break;
+    node = AddEdgeNode(from, g, result, iteration, stop);
+    from = node;
+  }
+  return node;
+}
+
 PlanResult Search::Run() {
   using Clock = std::chrono::steady_clock;
   PlanResult result;
@@ -340,6 +462,15 @@ PlanResult Search::Run() {
       sel = Select();
     }
     new_node = -1;
+    if (s_.ik_goal_bias > 0 && rng_.Bernoulli(s_.ik_goal_bias)) {
+      bool stop = false;
+      ExtendTowardIkGoal(result, iteration, &stop);
+      if (stop) {
+        ++iteration;
+        break;
+      }
+      continue;
+    }
     if (ws_.candidates[sel] == Candidates::kNone) {
       GreedyEdges(sel);
     } else if (ws_.candidates[sel] == Candidates::kExhausted) {
@@ -369,24 +500,11 @@ PlanResult Search::Run() {
       ws_.steer.resize(static_cast<size_t>(free) * ws_.n);
       g = ws_.g[sel] + EdgeCostAndEnd(sel);
     }
-    const int goal =
-        GoalAt(end_X_WT_, Eigen::Map<const VecX>(ws_.steer.data() + ws_.steer.size() - ws_.n, ws_.n),
-               result.counters);
-    new_node = AddNode(sel, g, goal);
-    if (goal >= 0) {
-      ws_.goal_nodes.push_back(new_node);
-      const bool better = g < best_cost_;
-      if (better && !SolutionPathFree(p_, ws_.collision, PathTo(new_node))) {
-        ++result.counters.rejected_solutions;
-      } else if (better) {
-        best_cost_ = g;
-        best_node_ = new_node;
-        result.history.push_back({term_.Elapsed(), g, iteration});
-        if (term_.stop_at_first_solution()) {
-          ++iteration;
-          break;
-        }
-      }
+    bool stop = false;
+    new_node = AddEdgeNode(sel, g, result, iteration, &stop);
+    if (stop) {
+      ++iteration;
+      break;
     }
   }
 
@@ -469,6 +587,9 @@ JistSettings ParseJistSettings(const PlannerOptions& options) {
   s.steering.limit_avoidance = r.Number("limit_avoidance", s.steering.limit_avoidance, 0, 10);
   s.branch_and_bound = r.Flag("bab", s.branch_and_bound);
   s.truncate_after = r.Integer("truncate_after", s.truncate_after, -1, 1000000);
+  s.ik_goal_bias = r.Number("ik_goal_bias", s.ik_goal_bias, 0, 1);
+  s.ik_goal_pool = r.Integer("ik_goal_pool", s.ik_goal_pool, 1, 10000);
+  s.forest_step = r.Number("forest_step", s.forest_step, 1e-3, 100);
   r.Finish();
   return s;
 }
@@ -480,7 +601,9 @@ PlannerInfo JistPlannerInfo() {
       "Jacobian Informed Search Tree (Kimmel et al. 2018): MSMO A* over the end-effector "
       "roadmap guides a Jacobian-steered anytime tree. Settings: kappa=0 (2 ceil(log|V_ee|)), "
       "resolution=0.02, steer_steps=40, joint_step=0.05, selection_power=3, "
-      "uniform_selection=0.1, failure_decay=0, limit_avoidance=0.05, truncate_after=3, bab=true";
+      "uniform_selection=0.1, failure_decay=0, limit_avoidance=0.05, truncate_after=3, bab=true, "
+      "ik_goal_bias=0.2 (share of iterations spent on RRT-Connect with a forest rooted at IK "
+      "goal configurations; 0 is the paper's JIST), ik_goal_pool=8, forest_step=1.0";
   info.needs_roadmap = true;
   info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
                   const Termination& termination, Rng& rng) {

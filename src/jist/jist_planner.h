@@ -11,6 +11,13 @@
 // configuration. A new node must beat the best solution's cost (branch and bound) and its
 // edge must be collision-free. Every goal configuration found is kept; the search goes on
 // after the first solution, recording each improvement (anytime).
+//
+// Beyond the paper (ik_goal_bias > 0): a fraction of iterations instead runs one step of
+// RRT-Connect between the tree and a forest in joint space rooted at goal configurations
+// found by IK from random starts. The tree's Jacobian steering keeps the arm posture it
+// starts with; where that posture cannot reach a goal (a joint at its limit, the elbow against
+// a shelf board), the forest brings the other postures, and a connection grafts the forest
+// branch onto the tree, which then optimises it like any other.
 #pragma once
 
 #include <vector>
@@ -52,11 +59,18 @@ struct JistSettings {
   /// part of an edge that collides part-way (RRT's extend) instead of dropping the edge (the
   /// paper's connect); -1: never.
   int truncate_after = 3;
+  /// Probability per iteration of growing toward a goal configuration found by IK instead:
+  /// the tree's nearest node (joint space) extends toward it as far as it is collision-free.
+  double ik_goal_bias = 0.2;
+  int ik_goal_pool = 8;      ///< IK goal configurations kept (one IK try per biased iteration)
+  double forest_step = 1.0;  ///< largest joint-space step (rad, Euclidean) of the goal forest
+  IkSettings ik{.restarts = 0};
   EeHeuristicSettings heuristic;
 };
 
 /// Parses `--set name=value` overrides (kappa, resolution, steer_steps, joint_step,
-/// selection_power, uniform_selection, failure_decay, limit_avoidance, truncate_after, bab);
+/// selection_power, uniform_selection, failure_decay, limit_avoidance, truncate_after, bab,
+/// ik_goal_bias, ik_goal_pool, forest_step);
 /// throws InputError for unknown names.
 JistSettings ParseJistSettings(const PlannerOptions& options);
 

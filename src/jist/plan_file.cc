@@ -203,6 +203,8 @@ nlohmann::json PlanCountersJson(const PlanCounters& c) {
           {"rejected_solutions", c.rejected_solutions},
           {"steer_failures", c.steer_failures},
           {"astar_expansions", c.astar_expansions},
+          {"ik_attempts", c.ik_attempts},
+          {"ik_goals", c.ik_goals},
           {"time_astar", c.time_astar},
           {"time_tree", c.time_tree},
           {"time_total", c.time_total}};

@@ -44,6 +44,8 @@ struct PlanCounters {
   uint64_t rejected_solutions = 0;    ///< solutions that failed the fine check (SolutionPathFree)
   uint64_t steer_failures = 0;        ///< steering that produced no motion
   uint64_t astar_expansions = 0;      ///< JIST: vertices closed by the MSMO A*
+  uint64_t ik_attempts = 0;           ///< JIST: IK tries for goal configurations
+  uint64_t ik_goals = 0;              ///< JIST: collision-free IK goal configurations found
   double time_astar = 0;              ///< seconds in the end-effector roadmap search
   double time_tree = 0;               ///< seconds growing the arm's tree
   double time_total = 0;
