@@ -1,47 +1,43 @@
 #!/usr/bin/python3
-"""Markdown tables of a `jist bench` output (records.json): per setup, the first planner's
-success rate and median time to the first solution, and per other planner its success rate
-and the first planner's cost relative to it, at chosen checkpoints.
+"""Markdown tables of `jist bench` outputs (records.json), for the README.
 
-  tools/bench_table.py OUT/records.json [MORE/records.json ...] [--at 1,5]
+  tools/bench_table.py OUT/records.json [MORE/records.json ...] [--at 1,5,30] [--trials N]
 
-Several runs with the same checkpoints and seeds combine: a later file's records replace an
-earlier file's for the same setup and planner (e.g. a JIST-only rerun next to the baselines).
+Two tables, one row per setup:
+  success: each planner's success rate at each --at checkpoint ("a / b / c"), and the first
+           planner's median time to its first solution (unsolved trials count as never);
+  cost:    the first planner's cost relative to each other planner at each checkpoint: the
+           mean over the trials both solved by then of cost(first) / cost(other), with how
+           many trials that is; below 1 means the first planner's paths are cheaper.
 
-Cost ratio: mean over the trials both planners solved by that checkpoint of
-cost(first planner) / cost(other); below 1 means the first planner's paths are cheaper.
+Several runs combine: a later file's records replace an earlier file's for the same setup and
+planner (e.g. a JIST-only rerun next to the baselines). Runs may have different checkpoint
+lists; each --at value must be a checkpoint of every run, and records are read at it by value.
+--trials N keeps trials 0..N-1 only (to compare planners on the same seeds).
 """
 import argparse
 import json
+import math
 import statistics
 import sys
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("records", nargs="+")
-    ap.add_argument("--at", default="1,5", help="checkpoints to report (values of the suite's checkpoints)")
-    args = ap.parse_args()
-    runs = []
-    for path in args.records:
+def load(paths, at, trials):
+    planners, setups, by = [], [], {}
+    axis = None
+    for path in paths:
         with open(path) as f:
-            runs.append(json.load(f))
-    suite = runs[0]["suite"]
-    checkpoints = suite["checkpoints"]
-    for path, run in zip(args.records, runs):
-        if run["suite"]["checkpoints"] != checkpoints:
-            sys.exit(f"{path}: checkpoints {run['suite']['checkpoints']} differ from {checkpoints}")
-    at = [float(x) for x in args.at.split(",")]
-    for a in at:
-        if a not in checkpoints:
-            sys.exit(f"--at {a}: not a checkpoint of this run (checkpoints: {checkpoints})")
-    index = [checkpoints.index(a) for a in at]
-    planners = []
-    by = {}
-    setups = []
-    for run in runs:
+            run = json.load(f)
+        checkpoints = run["suite"]["checkpoints"]
+        axis = axis or run["suite"].get("checkpoint_axis", "time")
+        missing = [a for a in at if a not in checkpoints]
+        if missing:
+            sys.exit(f"{path}: --at {missing} not among its checkpoints {checkpoints}")
+        index = [checkpoints.index(a) for a in at]
         replaced = set()
         for r in run["records"]:
+            if trials is not None and r["trial"] >= trials:
+                continue
             key = (r["setup"], r["planner"])
             if key not in replaced:
                 by[key] = {}
@@ -50,34 +46,61 @@ def main():
                 setups.append(r["setup"])
             if r["planner"] not in planners:
                 planners.append(r["planner"])
-            by[key][r["trial"]] = r
+            costs = [r["checkpoint_costs"][i] for i in index]
+            first = r.get("time_to_first")
+            by[key][r["trial"]] = {
+                "costs": costs,
+                "first": first if first is not None and first >= 0 else math.inf,
+            }
+    return planners, setups, by, axis
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("records", nargs="+")
+    ap.add_argument("--at", default="1,5", help="checkpoints to report (values of every run's checkpoints)")
+    ap.add_argument("--trials", type=int, default=None, help="keep trials 0..N-1 only")
+    args = ap.parse_args()
+    at = [float(x) for x in args.at.split(",")]
+    planners, setups, by, axis = load(args.records, at, args.trials)
+    unit = "s" if axis == "time" else " it"
+    times = " / ".join(f"{a:g}{unit}" for a in at)
     first = planners[0]
-    unit = "s" if suite.get("checkpoint_axis", "time") == "time" else " it"
-    head = ["setup"] + [f"{first} @{a:g}{unit}" for a in at] + [f"{first} median first"]
-    for p in planners[1:]:
-        head += [f"{p} @{a:g}{unit}" for a in at] + [f"cost ratio @{at[-1]:g}{unit}"]
+
+    head = ["setup"] + [f"{p} @ {times}" for p in planners] + [f"{first} median first"]
+    print("| " + " | ".join(head) + " |")
+    print("|" + "---|" * len(head))
+    for s in setups:
+        row = [s]
+        for p in planners:
+            trials = by.get((s, p), {})
+            if not trials:
+                row.append("-")
+                continue
+            rates = [sum(1 for t in trials.values() if t["costs"][i] is not None) / len(trials)
+                     for i in range(len(at))]
+            row.append(" / ".join(f"{100 * x:.0f}%" for x in rates) + f" (of {len(trials)})")
+        firsts = [t["first"] for t in by.get((s, first), {}).values()]
+        median = statistics.median(firsts) if firsts else math.inf
+        row.append(f"{median * 1000:.0f} ms" if math.isfinite(median) else "never")
+        print("| " + " | ".join(row) + " |")
+
+    print()
+    head = ["setup"] + [f"{first} / {p} @ {times}" for p in planners[1:]]
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
     for s in setups:
         mine = by.get((s, first), {})
-        n = len(mine)
         row = [s]
-        for i in index:
-            ok = sum(1 for r in mine.values() if r["checkpoint_costs"][i] is not None)
-            row.append(f"{100 * ok / n:.0f}%")
-        firsts = [r["time_to_first"] for r in mine.values() if r.get("time_to_first") is not None]
-        row.append(f"{statistics.median(firsts) * 1000:.0f} ms" if firsts else "-")
         for p in planners[1:]:
             theirs = by.get((s, p), {})
-            for i in index:
-                ok = sum(1 for r in theirs.values() if r["checkpoint_costs"][i] is not None)
-                row.append(f"{100 * ok / max(1, len(theirs)):.0f}%")
-            i = index[-1]
-            ratios = [mine[t]["checkpoint_costs"][i] / theirs[t]["checkpoint_costs"][i]
-                      for t in mine if t in theirs
-                      and mine[t]["checkpoint_costs"][i] is not None
-                      and theirs[t]["checkpoint_costs"][i] is not None]
-            row.append(f"{statistics.mean(ratios):.2f} ({len(ratios)})" if ratios else "-")
+            cells = []
+            for i in range(len(at)):
+                ratios = [mine[t]["costs"][i] / theirs[t]["costs"][i] for t in mine
+                          if t in theirs and mine[t]["costs"][i] is not None
+                          and theirs[t]["costs"][i] is not None]
+                cells.append(f"{statistics.mean(ratios):.2f} ({len(ratios)})" if ratios else "-")
+            row.append(" / ".join(cells))
         print("| " + " | ".join(row) + " |")
 
 
