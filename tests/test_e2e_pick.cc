@@ -2,11 +2,11 @@
 // combinations (iiwa14 + ReFlex, Baxter + parallel jaws, SDA10F + ReFlex, SDA10F + vacuum):
 // scene, JIST plan, execution in MuJoCo physics, verdict. Written with the public testbed API (testbed/trial.h), the way a
 // user writes their own end-to-end tests. Fixed seeds, iteration caps, small roadmaps.
-#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "support/e2e_request.h"
 #include "support/test_support.h"
 #include "testbed/trial.h"
 
@@ -29,16 +29,8 @@ class Pick : public testing::MujocoTest, public ::testing::WithParamInterface<Ca
 
 TEST_P(Pick, PlansExecutesAndLiftsTheTarget) {
   const Case& c = GetParam();
-  TrialRequest request;
-  request.robot = c.robot;
-  request.gripper = c.gripper;
-  request.scene = c.scene;
-  request.seed = c.seed;
-  request.task = Task::kPick;
-  request.iterations = 3000;
-  request.roadmap_vertices = 4000;
-  request.cache_dir = std::filesystem::path(JIST_BINARY_DIR) / "test_cache" / "e2e_pick";
-  const TrialResult result = RunTrial(request);
+  const TrialResult result = RunTrial(
+      testing::EndToEndRequest(c.robot, c.gripper, c.scene, c.seed, Task::kPick, "e2e_pick"));
 
   ASSERT_TRUE(result.plan.solved()) << result.summary;
   EXPECT_TRUE(result.validation.valid) << result.validation.reason;

@@ -2,11 +2,11 @@
 // to a pre-placement, lowers, releases, retreats; the object must rest upright within 1 cm and
 // 5 degrees of the placement. One place on each scene, with the public testbed API.
 #include <cmath>
-#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "support/e2e_request.h"
 #include "support/test_support.h"
 #include "testbed/trial.h"
 
@@ -22,16 +22,8 @@ class PlaceWithTheVacuumCup : public testing::MujocoTest,
                               public ::testing::WithParamInterface<Case> {};
 
 TEST_P(PlaceWithTheVacuumCup, TheObjectRestsUprightAtThePlacement) {
-  TrialRequest request;
-  request.robot = "sda10f";
-  request.gripper = "vacuum";
-  request.scene = GetParam().scene;
-  request.seed = GetParam().seed;
-  request.task = Task::kPlace;
-  request.iterations = 3000;
-  request.roadmap_vertices = 4000;
-  request.cache_dir = std::filesystem::path(JIST_BINARY_DIR) / "test_cache" / "e2e_place";
-  const TrialResult result = RunTrial(request);
+  const TrialResult result = RunTrial(testing::EndToEndRequest(
+      "sda10f", "vacuum", GetParam().scene, GetParam().seed, Task::kPlace, "e2e_place"));
 
   ASSERT_TRUE(result.plan.solved()) << result.summary;
   EXPECT_TRUE(result.validation.valid) << result.validation.reason;

@@ -9,6 +9,7 @@
 
 #include "collision/checks.h"
 #include "common/check.h"
+#include "support/e2e_request.h"
 #include "support/test_support.h"
 #include "testbed/trial.h"
 
@@ -16,15 +17,7 @@ namespace jist {
 namespace {
 
 TrialRequest Request(const char* robot, const char* gripper, uint64_t seed) {
-  TrialRequest request;
-  request.robot = robot;
-  request.gripper = gripper;
-  request.scene = "table";
-  request.seed = seed;
-  request.iterations = 3000;
-  request.roadmap_vertices = 4000;
-  request.cache_dir = std::filesystem::path(JIST_BINARY_DIR) / "test_cache" / "e2e_verdict";
-  return request;
+  return testing::EndToEndRequest(robot, gripper, "table", seed, Task::kPick, "e2e_verdict");
 }
 
 // Opens the gripper (suction off) 0.3 s into the lift, and notes how high the target was then.
