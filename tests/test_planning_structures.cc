@@ -115,8 +115,27 @@ TEST(MsmoAStar, TheClosedListHoldsExactCostsToGoAndStopsAtTheTarget) {
     EXPECT_DOUBLE_EQ(ws.g2[v], v);
   }
   EXPECT_FALSE(ws.closed[6]);
-  // Collisions are evaluated only for edges that could improve a vertex.
-  EXPECT_LE(g.collision_evaluations, 6);
+  // Lazy checks: only the edge by which each vertex after the start was closed (0-1, 1-2,
+  // 2-3, 3-4), not 2-5, whose vertex never reached the top of the queue.
+  EXPECT_EQ(g.collision_evaluations, 4);
+}
+
+TEST(MsmoAStar, ACheaperCollidingCandidateDoesNotHideAFreeOne) {
+  // Vertex 3 is reached cheaply via 1 (g2 = 2, one colliding pose) and dearer via 2 (g2 = 3,
+  // free); the free one must win, and the target 4 hangs off 3.
+  ToyGraph g(5);
+  g.Add(0, 1, 1);
+  g.Add(0, 2, 1);
+  g.Add(1, 3, 1, 1);
+  g.Add(2, 3, 2);
+  g.Add(3, 4, 1);
+  AStarWorkspace ws;
+  const AStarResult r = MsmoAStar(g, {0}, 4, ws);
+  ASSERT_TRUE(r.reached);
+  EXPECT_EQ(r.target_f1, 0);
+  EXPECT_DOUBLE_EQ(r.target_g2, 4.0);
+  EXPECT_EQ(ws.parent[4], 3);
+  EXPECT_EQ(ws.parent[3], 2);
 }
 
 TEST(MsmoAStar, AnUnreachableTargetExhaustsTheComponent) {

@@ -6,8 +6,13 @@
 // among those. Its closed list and g2 values are JIST's heuristic (a discrete navigation
 // function toward the start vertices).
 //
-// The graph is read through a small interface so edge collisions are evaluated lazily, once,
-// when the search first relaxes an edge:
+// The graph is read through a small interface so edge collisions are evaluated lazily (as in
+// lazy A*): relaxing an edge queues its far vertex with the optimistic key "no new collisions",
+// and the edge is checked only when that entry reaches the top of the queue. A free edge then
+// closes the vertex at once (nothing in the queue can beat it, and checks only add); a
+// colliding one re-enters the queue with its true key. In a roadmap of degree ~20 this checks
+// about one edge per closed vertex instead of every edge leaving it, and closes the same
+// vertices with the same costs (up to ties).
 //   int num_vertices() const;
 //   template <class F> void ForEachEdge(int u, F&& f) const;   // f(int v, int edge)
 //   double EdgeCost(int u, int v, int edge);                     // >= 0
@@ -24,16 +29,20 @@ namespace jist {
 
 /// Per-vertex search state, reused between searches (no allocation once sized).
 struct AStarWorkspace {
+  // g2, f1 and parent are exact for closed vertices; for the others they hold the best
+  // candidate whose edges have all been checked.
   std::vector<double> g2;       ///< cost from the nearest start along the found path
   std::vector<int> f1;          ///< colliding poses along it
   std::vector<int> parent;      ///< predecessor toward the starts (-1 at a start)
   std::vector<uint8_t> closed;  ///< 1 once expanded
   std::vector<int> closed_order;  ///< vertices in the order they were closed
   struct Entry {
-    int f1;
+    int f1;  ///< exact, or optimistic (the parent's) while `edge` is unchecked
     double f2;
     double g2;
     int v;
+    int parent;
+    int edge;  ///< the unchecked edge from parent to v; -1 once checked
   };
   std::vector<Entry> heap;
 
@@ -70,15 +79,19 @@ AStarResult MsmoAStar(Graph& graph, const std::vector<int>& sources, int target,
                       AStarWorkspace& ws,
                       uint64_t max_expansions = std::numeric_limits<uint64_t>::max()) {
   ws.Reset(graph.num_vertices());
-  auto push = [&](int f1, double g2, int v) {
-    ws.heap.push_back({f1, g2 + graph.Heuristic(v), g2, v});
+  auto push = [&](int f1, double g2, int v, int parent, int edge) {
+    ws.heap.push_back({f1, g2 + graph.Heuristic(v), g2, v, parent, edge});
     std::push_heap(ws.heap.begin(), ws.heap.end(), internal::Worse);
+  };
+  // (f1, g2) improves on v's best checked candidate.
+  auto improves = [&](int f1, double g2, int v) {
+    return f1 < ws.f1[v] || (f1 == ws.f1[v] && g2 < ws.g2[v]);
   };
   for (int s : sources) {
     if (ws.f1[s] == 0 && ws.g2[s] == 0) continue;  // repeated source
     ws.g2[s] = 0;
     ws.f1[s] = 0;
-    push(0, 0.0, s);
+    push(0, 0.0, s, -1, -1);
   }
   AStarResult result;
   while (!ws.heap.empty() && result.expansions < max_expansions) {
@@ -86,7 +99,26 @@ AStarResult MsmoAStar(Graph& graph, const std::vector<int>& sources, int target,
     const AStarWorkspace::Entry e = ws.heap.back();
     ws.heap.pop_back();
     const int u = e.v;
-    if (ws.closed[u] || e.f1 != ws.f1[u] || e.g2 != ws.g2[u]) continue;  // stale entry
+    if (ws.closed[u]) continue;
+    if (e.edge >= 0) {
+      const int collisions = graph.EdgeCollisions(e.parent, u, e.edge);
+      if (collisions > 0) {
+        const int f1 = e.f1 + collisions;
+        if (improves(f1, e.g2, u)) {
+          ws.f1[u] = f1;
+          ws.g2[u] = e.g2;
+          ws.parent[u] = e.parent;
+          push(f1, e.g2, u, e.parent, -1);
+        }
+        continue;
+      }
+      // Free: its optimistic key was exact and is the least in the queue.
+      ws.f1[u] = e.f1;
+      ws.g2[u] = e.g2;
+      ws.parent[u] = e.parent;
+    } else if (e.f1 != ws.f1[u] || e.g2 != ws.g2[u]) {
+      continue;  // stale: a better checked candidate was queued since
+    }
     ws.closed[u] = 1;
     ws.closed_order.push_back(u);
     ++result.expansions;
@@ -99,15 +131,9 @@ AStarResult MsmoAStar(Graph& graph, const std::vector<int>& sources, int target,
     graph.ForEachEdge(u, [&](int v, int edge) {
       if (ws.closed[v]) return;
       const double g2 = ws.g2[u] + graph.EdgeCost(u, v, edge);
-      // Collisions are only evaluated for an edge that could improve v.
-      if (ws.f1[u] > ws.f1[v] || (ws.f1[u] == ws.f1[v] && g2 >= ws.g2[v])) return;
-      const int f1 = ws.f1[u] + graph.EdgeCollisions(u, v, edge);
-      if (f1 < ws.f1[v] || (f1 == ws.f1[v] && g2 < ws.g2[v])) {
-        ws.f1[v] = f1;
-        ws.g2[v] = g2;
-        ws.parent[v] = u;
-        push(f1, g2, v);
-      }
+      // Checks only add collisions, so a candidate no better than v's best checked one
+      // with none added can be dropped unchecked.
+      if (improves(ws.f1[u], g2, v)) push(ws.f1[u], g2, v, u, edge);
     });
   }
   return result;
