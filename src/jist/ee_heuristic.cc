@@ -29,7 +29,7 @@ class EeHeuristic::Graph {
   }
 
   double EdgeCost(int, int, int edge) const {
-    return edge < E_ ? h_.roadmap_->edge_cost(edge) : h_.links_[edge - E_].cost;
+    return edge < E_ ? h_.roadmap_->edge_cost(edge) : h_.LinkCost(edge - E_);
   }
 
   // Colliding poses along the edge from u to v: its interpolated poses after u, v included.
@@ -51,9 +51,7 @@ class EeHeuristic::Graph {
   }
 
  private:
-  Transform Pose(int v) const {
-    return v < h_.V_ ? h_.roadmap_->pose(v) : h_.extra_pose_[v - h_.V_];
-  }
+  Transform Pose(int v) const { return h_.pose(v); }
 
   EeHeuristic& h_;
   const PlanningProblem& problem_;
@@ -63,6 +61,26 @@ class EeHeuristic::Graph {
 
 const double* EeHeuristic::hull(int v) const {
   return v < V_ ? roadmap_->hull(v) : extra_hull_.data() + static_cast<size_t>(v - V_) * dim_;
+}
+
+Transform EeHeuristic::pose(int v) const {
+  return v < V_ ? roadmap_->pose(v) : extra_pose_[v - V_];
+}
+
+double EeHeuristic::LinkCost(int l) {
+  Link& link = links_[l];
+  if (link.cost >= 0) return link.cost;
+  const Transform Xa = pose(link.from), Xb = pose(link.to);
+  double cost = 0;
+  Transform previous = Xa;
+  for (int s = 1; s <= link.steps; ++s) {
+    const Transform X = Interpolate(Xa, Xb, double(s) / link.steps);
+    cost += Disp(hull_T_, previous, X);
+    previous = X;
+  }
+  link.cost = cost;
+  links_[l ^ 1].cost = cost;  // links come in pairs, one per direction
+  return cost;
 }
 
 Transform EeHeuristic::pose_world(int v) const {
@@ -78,6 +96,7 @@ void EeHeuristic::Compute(const PlanningProblem& problem, CollisionWorkspace& ws
   G_ = static_cast<int>(problem.goals.size());
   dim_ = roadmap_->dim();
   const Eigen::Matrix3Xd& hull_T = problem.hull();
+  hull_T_ = hull_T;
   JIST_DEMAND(3 * hull_T.cols() == dim_, "the roadmap was built for another end effector");
   const Transform X_BW = X_WB_.inverse();
 
@@ -109,22 +128,16 @@ void EeHeuristic::Compute(const PlanningProblem& problem, CollisionWorkspace& ws
   std::vector<int> ids(k);
   std::vector<double> dists(k);
   const double resolution = roadmap_->settings().pose_resolution;
+  // Costs are summed along the interpolated poses when the search first asks (LinkCost): of
+  // the ~10 links per extra vertex it reads few, and summing them all took as long as the
+  // search on tables with a hundred goals.
   auto link = [&](int a, int b) {
-    const Transform Xa = a < V_ ? roadmap_->pose(a) : extra_pose_[a - V_];
-    const Transform Xb = b < V_ ? roadmap_->pose(b) : extra_pose_[b - V_];
     const double direct = DispStacked(hull(a), hull(b), dim_ / 3);
     const int steps = std::max(1, static_cast<int>(std::ceil(direct / resolution)));
-    double cost = 0;
-    Transform previous = Xa;
-    for (int s = 1; s <= steps; ++s) {
-      const Transform X = Interpolate(Xa, Xb, double(s) / steps);
-      cost += Disp(hull_T, previous, X);
-      previous = X;
-    }
     out_links_[a].push_back(static_cast<int>(links_.size()));
-    links_.push_back({a, b, cost, steps});
+    links_.push_back({a, b, -1.0, steps});
     out_links_[b].push_back(static_cast<int>(links_.size()));
-    links_.push_back({b, a, cost, steps});
+    links_.push_back({b, a, -1.0, steps});
   };
   for (int i = 0; i < extras; ++i) {
     const int v = V_ + i;

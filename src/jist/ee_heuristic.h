@@ -78,12 +78,16 @@ class EeHeuristic {
   // An edge joining a goal or the start to the roadmap (both directions are stored).
   struct Link {
     int from, to;
-    double cost;  // DISP summed along its poses
+    double cost;  // DISP summed along its poses; < 0 until LinkCost computes it
     int steps;
   };
   class Graph;
 
+  Transform pose(int v) const;  // base frame
+  double LinkCost(int l);
+
   const EeRoadmap* roadmap_ = nullptr;
+  Eigen::Matrix3Xd hull_T_;  // the problem's hull points, TCP frame
   Transform X_WB_ = Transform::Identity();
   int V_ = 0, G_ = 0, dim_ = 0;
   std::vector<double> extra_hull_;                // (G + 1) * dim: goals, then the start
