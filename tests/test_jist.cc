@@ -254,6 +254,7 @@ TEST_F(Jist, TheGoalForestAloneGraftsAValidPath) {
   TestProblem s = MakeSetup("iiwa14", "reflex", "table", 1);
   JistSettings settings;
   settings.ik_goal_bias = 1.0;
+  settings.direct_connect = false;
   JistWorkspace ws(s.planning);
   Rng rng(1);
   const PlanResult r = SolveJist(s.planning, settings, Termination::AfterIterations(4000), ws, rng);
@@ -262,6 +263,38 @@ TEST_F(Jist, TheGoalForestAloneGraftsAValidPath) {
   EXPECT_GE(r.counters.ik_attempts, r.counters.ik_goals);
   EXPECT_LE(r.counters.ik_goals, static_cast<uint64_t>(settings.ik_goal_pool));
   EXPECT_EQ((r.path.front() - s.planning.q_start).norm(), 0.0);
+  Workspace kin(*s.planning.robot);
+  EXPECT_EQ(ReachedGoal(s.planning, kin, r.path.back()), r.goal_index);
+  EXPECT_NEAR(r.cost, PathCost(s.planning, kin, r.path), 0.02 * r.cost);
+  const PathValidation v = ValidatePathWithMujoco(s.planning, r.path);
+  EXPECT_TRUE(v.valid) << v.reason;
+}
+
+// The direct sweep (every IK iteration, first solution): on the open table a goal posture IK
+// finds from the start is reached by one straight, collision-free joint-space edge from the
+// root, a valid path ending at the goal it reports.
+TEST_F(Jist, TheDirectSweepConnectsTheRootToAnIkGoalInAStraightLine) {
+  ProblemSettings paper_goal_test;
+  paper_goal_test.check_follow_up = false;
+  paper_goal_test.seed = 1;
+  TestProblem s = MakeSetup("sda10f", "vacuum", "table", 1, Task::kPlace, paper_goal_test);
+  JistSettings settings;
+  settings.ik_goal_bias = 1.0;
+  JistWorkspace ws(s.planning);
+  Rng rng(1);
+  Termination termination = Termination::AfterIterations(200);
+  termination.SetStopAtFirstSolution(true);
+  const PlanResult r = SolveJist(s.planning, settings, termination, ws, rng);
+  ASSERT_TRUE(r.solved()) << r.message;
+  EXPECT_EQ(r.counters.ik_goals, 0u);  // no forest root was needed
+  EXPECT_EQ(r.counters.tree_size, 2u);  // the root and the goal
+  const VecX& a = s.planning.q_start;
+  const VecX d = r.path.back() - a;
+  ASSERT_GT(d.norm(), 0.1);
+  for (const VecX& q : r.path) {
+    const double t = (q - a).dot(d) / d.squaredNorm();
+    EXPECT_LT((q - (a + t * d)).norm(), 1e-9);
+  }
   Workspace kin(*s.planning.robot);
   EXPECT_EQ(ReachedGoal(s.planning, kin, r.path.back()), r.goal_index);
   EXPECT_NEAR(r.cost, PathCost(s.planning, kin, r.path), 0.02 * r.cost);
@@ -388,6 +421,8 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_EQ(ParseJistSettings({{"truncate_after", "-1"}}).truncate_after, -1);
   EXPECT_THROW(ParseJistSettings({{"truncate_after", "-2"}}), InputError);
   EXPECT_EQ(ParseJistSettings({{"ik_goal_bias", "0"}}).ik_goal_bias, 0.0);
+  EXPECT_FALSE(ParseJistSettings({{"direct_connect", "false"}}).direct_connect);
+  EXPECT_THROW(ParseJistSettings({{"direct_connect", "maybe"}}), InputError);
   EXPECT_THROW(ParseJistSettings({{"ik_goal_bias", "1.5"}}), InputError);
   EXPECT_THROW(ParseJistSettings({{"ik_goal_pool", "0"}}), InputError);
 }

@@ -61,6 +61,9 @@ class Search {
   // Extends the forest's nearest node toward a random configuration by up to forest_step;
   // the new forest node or -1.
   int GrowForest();
+  // The next goal of the direct sweep: IK from the start, then a straight edge from the root;
+  // returns the node added or -1.
+  int ConnectDirect(PlanResult& result, uint64_t iteration, bool* stop);
   int NearestTreeNode(const Eigen::Ref<const VecX>& q);
   void RandomConfigurationInto(VecX& q);
 
@@ -90,6 +93,10 @@ class Search {
   Eigen::Map<const VecX> ForestQ(int f) const { return {forest_.point(f), ws_.n}; }
   // The tree's configurations for nearest-node queries, brought up to date when queried.
   KdTree<EuclideanMetric> tree_index_{1};
+  // The direct sweep: goal indices nearest (DISP from the start) first, and the next one.
+  std::vector<int> direct_order_;
+  size_t direct_next_ = 0;
+  uint64_t forest_iterations_ = 0;
 };
 
 double Search::Weight(int node) const {
@@ -361,6 +368,28 @@ void Search::TryIkGoal(PlanCounters& counters) {
   ++counters.ik_goals;
 }
 
+int Search::ConnectDirect(PlanResult& result, uint64_t iteration, bool* stop) {
+  const int goal = direct_order_[direct_next_++];
+  ws_.q_c = p_.q_start;
+  ++result.counters.ik_attempts;
+  if (SteerToPose(robot_, ws_.collision.kin, p_.goals[goal], s_.ik.steering, ws_.q_c).status !=
+      SteerStatus::kReached) {
+    return -1;
+  }
+  ws_.steer.clear();
+  AppendInterpolation(p_.q_start, ws_.q_c);
+  if (ws_.steer.empty()) return -1;
+  // The cost first: in clutter most straight edges collide, but most are also dearer than the
+  // best solution once there is one.
+  const double g = EdgeCostAndEnd(0);
+  if (s_.branch_and_bound && g >= best_cost_) return -1;
+  if (FreePrefix(0) < static_cast<int>(ws_.steer.size()) / ws_.n) {
+    ++result.counters.rejected_collision;
+    return -1;
+  }
+  return AddEdgeNode(0, g, result, iteration, stop);
+}
+
 int Search::NearestTreeNode(const Eigen::Ref<const VecX>& q) {
   for (int v = tree_index_.size(); v < ws_.size(); ++v) tree_index_.Insert(ws_.Q(v).data());
   return tree_index_.NearestOne(q.data());
@@ -450,6 +479,18 @@ PlanResult Search::Run() {
     result.history.push_back({term_.Elapsed(), 0.0, 0});
   }
 
+  if (s_.direct_connect) {
+    const Eigen::Matrix3Xd& hull = p_.hull();
+    const Transform X_start = TcpPoseAt(robot_, ws_.collision.kin, p_.q_start);
+    std::vector<std::pair<double, int>> by_distance;
+    for (size_t g = 0; g < p_.goals.size(); ++g) {
+      by_distance.emplace_back(Disp(hull, X_start, p_.goals[g]), static_cast<int>(g));
+    }
+    std::sort(by_distance.begin(), by_distance.end());
+    direct_order_.clear();
+    for (const auto& [d, g] : by_distance) direct_order_.push_back(g);
+  }
+
   uint64_t iteration = 0;
   int new_node = -1;
   for (; !term_.Done(iteration); ++iteration) {
@@ -464,7 +505,11 @@ PlanResult Search::Run() {
     new_node = -1;
     if (s_.ik_goal_bias > 0 && rng_.Bernoulli(s_.ik_goal_bias)) {
       bool stop = false;
-      ExtendTowardIkGoal(result, iteration, &stop);
+      if (direct_next_ < direct_order_.size() && forest_iterations_++ % 2 == 0) {
+        ConnectDirect(result, iteration, &stop);
+      } else {
+        ExtendTowardIkGoal(result, iteration, &stop);
+      }
       if (stop) {
         ++iteration;
         break;
@@ -590,6 +635,7 @@ JistSettings ParseJistSettings(const PlannerOptions& options) {
   s.ik_goal_bias = r.Number("ik_goal_bias", s.ik_goal_bias, 0, 1);
   s.ik_goal_pool = r.Integer("ik_goal_pool", s.ik_goal_pool, 1, 10000);
   s.forest_step = r.Number("forest_step", s.forest_step, 1e-3, 100);
+  s.direct_connect = r.Flag("direct_connect", s.direct_connect);
   r.Finish();
   return s;
 }
@@ -603,7 +649,8 @@ PlannerInfo JistPlannerInfo() {
       "resolution=0.02, steer_steps=40, joint_step=0.05, selection_power=3, "
       "uniform_selection=0.1, failure_decay=0, limit_avoidance=0.05, truncate_after=3, bab=true, "
       "ik_goal_bias=0.2 (share of iterations spent on RRT-Connect with a forest rooted at IK "
-      "goal configurations; 0 is the paper's JIST), ik_goal_pool=8, forest_step=1.0";
+      "goal configurations, after a sweep of straight edges from the start to IK goals; 0 is the "
+      "paper's JIST), ik_goal_pool=8, forest_step=1.0, direct_connect=true (that sweep)";
   info.needs_roadmap = true;
   info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
                   const Termination& termination, Rng& rng) {

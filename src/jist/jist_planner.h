@@ -18,6 +18,12 @@
 // starts with; where that posture cannot reach a goal (a joint at its limit, the elbow against
 // a shelf board), the forest brings the other postures, and a connection grafts the forest
 // branch onto the tree, which then optimises it like any other.
+// Half of those iterations first sweep the goals once, nearest (DISP from the start) first:
+// IK seeded at the start configuration, and the straight joint-space segment from the root
+// to it becomes an edge of the tree when it is collision-free and beats the best solution.
+// In open scenes this is the cheapest way to a goal, the one RRT* converges to; the tree's
+// Jacobian steering reaches the goal pose it aims for, not the goal that is cheapest to
+// reach in joint space.
 #pragma once
 
 #include <vector>
@@ -64,13 +70,14 @@ struct JistSettings {
   double ik_goal_bias = 0.2;
   int ik_goal_pool = 8;      ///< IK goal configurations kept (one IK try per biased iteration)
   double forest_step = 1.0;  ///< largest joint-space step (rad, Euclidean) of the goal forest
+  bool direct_connect = true;  ///< sweep the goals with straight edges from the root first
   IkSettings ik{.restarts = 0};
   EeHeuristicSettings heuristic;
 };
 
 /// Parses `--set name=value` overrides (kappa, resolution, steer_steps, joint_step,
 /// selection_power, uniform_selection, failure_decay, limit_avoidance, truncate_after, bab,
-/// ik_goal_bias, ik_goal_pool, forest_step);
+/// ik_goal_bias, ik_goal_pool, forest_step, direct_connect);
 /// throws InputError for unknown names.
 JistSettings ParseJistSettings(const PlannerOptions& options);
 
