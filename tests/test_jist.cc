@@ -203,7 +203,11 @@ TEST_P(JistSolves, AValidPathWithinAnIterationCap) {
   ASSERT_FALSE(s.planning.goals.empty());
   JistWorkspace ws(s.planning);
   Rng rng(c.seed);
-  const PlanResult r = SolveJist(s.planning, JistSettings{}, Termination::AfterIterations(6000), ws, rng);
+  // Without shortcuts, so that every improvement is a path of the tree (branch and bound
+  // prunes against those; ShortcutsLowerTheCostAndLeaveTheTreeAsItWas covers the rest).
+  JistSettings settings;
+  settings.shortcut.attempts = 0;
+  const PlanResult r = SolveJist(s.planning, settings, Termination::AfterIterations(6000), ws, rng);
   ASSERT_EQ(r.status, PlanStatus::kSolved) << r.message;
   // Starts at the start, ends at a goal, valid under MuJoCo's own contacts at 5 mrad.
   EXPECT_EQ((r.path.front() - s.planning.q_start).norm(), 0.0);
@@ -268,6 +272,42 @@ TEST_F(Jist, TheGoalForestAloneGraftsAValidPath) {
   EXPECT_NEAR(r.cost, PathCost(s.planning, kin, r.path), 0.02 * r.cost);
   const PathValidation v = ValidatePathWithMujoco(s.planning, r.path);
   EXPECT_TRUE(v.valid) << v.reason;
+}
+
+// Shortcuts are reported, not grown from: the tree (its own random stream untouched) is the
+// same with and without them, and the reported path is no dearer, here clearly cheaper, and
+// still valid and ending at the same kind of goal.
+TEST_F(Jist, ShortcutsLowerTheCostAndLeaveTheTreeAsItWas) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 1);
+  auto solve = [&](int attempts) {
+    JistSettings settings;
+    settings.shortcut.attempts = attempts;
+    JistWorkspace ws(s.planning);
+    Rng rng(1);
+    return SolveJist(s.planning, settings, Termination::AfterIterations(6000), ws, rng);
+  };
+  const PlanResult plain = solve(0);
+  const PlanResult shortcut = solve(100);
+  ASSERT_TRUE(plain.solved()) << plain.message;
+  ASSERT_TRUE(shortcut.solved()) << shortcut.message;
+  EXPECT_EQ(shortcut.counters.tree_size, plain.counters.tree_size);
+  EXPECT_EQ(shortcut.counters.iterations, plain.counters.iterations);
+  EXPECT_EQ(plain.counters.shortcuts, 0u);
+  EXPECT_GT(shortcut.counters.shortcuts, 0u);
+  EXPECT_LT(shortcut.cost, 0.97 * plain.cost);
+  EXPECT_LT(shortcut.path.size(), plain.path.size());
+  for (size_t i = 1; i < shortcut.history.size(); ++i) {
+    EXPECT_LT(shortcut.history[i].cost, shortcut.history[i - 1].cost);
+  }
+  EXPECT_DOUBLE_EQ(shortcut.history.back().cost, shortcut.cost);
+  Workspace kin(*s.planning.robot);
+  EXPECT_EQ((shortcut.path.front() - s.planning.q_start).norm(), 0.0);
+  EXPECT_EQ(ReachedGoal(s.planning, kin, shortcut.path.back()), shortcut.goal_index);
+  EXPECT_NEAR(shortcut.cost, PathCost(s.planning, kin, shortcut.path), 1e-9);
+  const PathValidation v = ValidatePathWithMujoco(s.planning, shortcut.path);
+  EXPECT_TRUE(v.valid) << v.reason;
+  CollisionWorkspace cws(*s.planning.collision);
+  EXPECT_EQ(AcceptedGoal(s.planning, cws, shortcut.path.back()), shortcut.goal_index);
 }
 
 // The direct sweep (every IK iteration, first solution): on the open table a goal posture IK
@@ -423,6 +463,8 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_EQ(ParseJistSettings({{"ik_goal_bias", "0"}}).ik_goal_bias, 0.0);
   EXPECT_FALSE(ParseJistSettings({{"direct_connect", "false"}}).direct_connect);
   EXPECT_THROW(ParseJistSettings({{"direct_connect", "maybe"}}), InputError);
+  EXPECT_EQ(ParseJistSettings({{"shortcut", "0"}}).shortcut.attempts, 0);
+  EXPECT_THROW(ParseJistSettings({{"shortcut", "-1"}}), InputError);
   EXPECT_THROW(ParseJistSettings({{"ik_goal_bias", "1.5"}}), InputError);
   EXPECT_THROW(ParseJistSettings({{"ik_goal_pool", "0"}}), InputError);
 }

@@ -7,6 +7,7 @@
 
 #include "collision/checks.h"
 #include "common/check.h"
+#include "jist/path_shortcut.h"
 #include "jist/path_tools.h"
 #include "kinematics/disp.h"
 #include "kinematics/forward.h"
@@ -27,8 +28,8 @@ class Search {
   Search(const PlanningProblem& problem, const JistSettings& settings,
          const Termination& termination, JistWorkspace& ws, Rng& rng)
       : p_(problem), s_(settings), term_(termination), ws_(ws), rng_(rng),
-        robot_(*problem.robot), X_BW_(problem.X_WB.inverse()), forest_(ws.n),
-        tree_index_(ws.n) {}
+        robot_(*problem.robot), X_BW_(problem.X_WB.inverse()), shortcut_rng_(rng.Next()),
+        forest_(ws.n), tree_index_(ws.n) {}
 
   PlanResult Run();
 
@@ -76,8 +77,15 @@ class Search {
   const Transform X_BW_;
   int kappa_ = 1;
   double f_ref_ = 1;
-  double best_cost_ = kInf;
+  double best_cost_ = kInf;  // the tree's: branch and bound prunes against it
   int best_node_ = -1;
+  // The best path so far: the tree's path to a goal, or its shortcut, whichever is cheaper.
+  std::vector<VecX> best_path_, candidate_;
+  double reported_cost_ = kInf;
+  int reported_goal_ = -1;
+  ShortcutWorkspace shortcut_;
+  // Its own stream, so the tree grows the same with or without shortcuts.
+  Rng shortcut_rng_;
   uint64_t iteration_ = 0;
   // The end of the edge being tried: its hull points (base frame) and TCP pose.
   std::vector<double> end_hull_, prev_hull_;
@@ -341,8 +349,27 @@ int Search::AddEdgeNode(int sel, double g, PlanResult& result, uint64_t iteratio
   }
   best_cost_ = g;
   best_node_ = node;
-  result.history.push_back({term_.Elapsed(), g, iteration});
   *stop = term_.stop_at_first_solution();
+  if (g < reported_cost_) {
+    best_path_ = PathTo(node);
+    reported_cost_ = g;
+    reported_goal_ = goal;
+    result.history.push_back({term_.Elapsed(), g, iteration});
+  }
+  // The tree goes on from its own path; the shortcut one is only reported. Not for a first
+  // solution that ends the search: that one is wanted as soon as it is found.
+  if (s_.shortcut.attempts > 0 && !*stop) {
+    candidate_ = PathTo(node);
+    const double c = ShortcutPath(p_, ws_.collision, s_.shortcut, shortcut_rng_, candidate_, shortcut_,
+                                  [this] { return term_.TimeUp() || term_.Cancelled(); });
+    ++result.counters.shortcuts;
+    if (c < reported_cost_) {
+      std::swap(best_path_, candidate_);
+      reported_cost_ = c;
+      reported_goal_ = goal;
+      result.history.push_back({term_.Elapsed(), c, iteration});
+    }
+  }
   return node;
 }
 
@@ -476,6 +503,9 @@ PlanResult Search::Run() {
     ws_.goal_nodes.push_back(0);
     best_cost_ = 0;
     best_node_ = 0;
+    best_path_ = {p_.q_start};
+    reported_cost_ = 0;
+    reported_goal_ = root_goal;
     result.history.push_back({term_.Elapsed(), 0.0, 0});
   }
 
@@ -564,9 +594,9 @@ PlanResult Search::Run() {
   result.counters.motion_checks = ws_.collision.counters.motions;
   if (best_node_ >= 0) {
     result.status = PlanStatus::kSolved;
-    result.path = PathTo(best_node_);
-    result.cost = best_cost_;
-    result.goal_index = ws_.goal_of_node[best_node_];
+    result.path = best_path_;
+    result.cost = reported_cost_;
+    result.goal_index = reported_goal_;
     result.time_to_first = result.history.front().time;
   } else if (term_.Cancelled()) {
     result.status = PlanStatus::kCancelled;
@@ -636,6 +666,7 @@ JistSettings ParseJistSettings(const PlannerOptions& options) {
   s.ik_goal_pool = r.Integer("ik_goal_pool", s.ik_goal_pool, 1, 10000);
   s.forest_step = r.Number("forest_step", s.forest_step, 1e-3, 100);
   s.direct_connect = r.Flag("direct_connect", s.direct_connect);
+  s.shortcut.attempts = r.Integer("shortcut", s.shortcut.attempts, 0, 1000000);
   r.Finish();
   return s;
 }
@@ -650,7 +681,8 @@ PlannerInfo JistPlannerInfo() {
       "uniform_selection=0.1, failure_decay=0, limit_avoidance=0.05, truncate_after=3, bab=true, "
       "ik_goal_bias=0.2 (share of iterations spent on RRT-Connect with a forest rooted at IK "
       "goal configurations, after a sweep of straight edges from the start to IK goals; 0 is the "
-      "paper's JIST), ik_goal_pool=8, forest_step=1.0, direct_connect=true (that sweep)";
+      "paper's JIST), ik_goal_pool=8, forest_step=1.0, direct_connect=true (that sweep), "
+      "shortcut=100 (shortcut attempts on each new solution; 0: none, as in the paper)";
   info.needs_roadmap = true;
   info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
                   const Termination& termination, Rng& rng) {

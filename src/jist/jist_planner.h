@@ -31,6 +31,7 @@
 #include "collision/collision_model.h"
 #include "common/rng.h"
 #include "jist/ee_heuristic.h"
+#include "jist/path_shortcut.h"
 #include "jist/plan_result.h"
 #include "jist/planner_registry.h"
 #include "jist/planning_problem.h"
@@ -71,13 +72,17 @@ struct JistSettings {
   int ik_goal_pool = 8;      ///< IK goal configurations kept (one IK try per biased iteration)
   double forest_step = 1.0;  ///< largest joint-space step (rad, Euclidean) of the goal forest
   bool direct_connect = true;  ///< sweep the goals with straight edges from the root first
+  /// Each new solution of the tree is also shortcut (random waypoint pairs joined straight
+  /// when cheaper and free) and reported when that beats the best; the tree and its branch and
+  /// bound go on with their own costs. attempts = 0: the paper's plain tree path.
+  ShortcutSettings shortcut;
   IkSettings ik{.restarts = 0};
   EeHeuristicSettings heuristic;
 };
 
 /// Parses `--set name=value` overrides (kappa, resolution, steer_steps, joint_step,
 /// selection_power, uniform_selection, failure_decay, limit_avoidance, truncate_after, bab,
-/// ik_goal_bias, ik_goal_pool, forest_step, direct_connect);
+/// ik_goal_bias, ik_goal_pool, forest_step, direct_connect, shortcut);
 /// throws InputError for unknown names.
 JistSettings ParseJistSettings(const PlannerOptions& options);
 

@@ -205,6 +205,7 @@ nlohmann::json PlanCountersJson(const PlanCounters& c) {
           {"astar_expansions", c.astar_expansions},
           {"ik_attempts", c.ik_attempts},
           {"ik_goals", c.ik_goals},
+          {"shortcuts", c.shortcuts},
           {"time_astar", c.time_astar},
           {"time_tree", c.time_tree},
           {"time_total", c.time_total}};

@@ -46,6 +46,7 @@ struct PlanCounters {
   uint64_t astar_expansions = 0;      ///< JIST: vertices closed by the MSMO A*
   uint64_t ik_attempts = 0;           ///< JIST: IK tries for goal configurations
   uint64_t ik_goals = 0;              ///< JIST: collision-free IK goal configurations found
+  uint64_t shortcuts = 0;             ///< JIST: solutions shortcut (ShortcutPath runs)
   double time_astar = 0;              ///< seconds in the end-effector roadmap search
   double time_tree = 0;               ///< seconds growing the arm's tree
   double time_total = 0;

@@ -128,9 +128,14 @@ void RegisterPlan(CLI::App& app) {
                 static_cast<unsigned long long>(c.astar_expansions), c.time_astar, c.time_tree,
                 static_cast<unsigned long long>(c.configuration_checks));
     if (c.ik_attempts > 0) {
-      std::printf("  %llu IK goal configurations from %llu IK tries (the goal forest)\n",
-                  static_cast<unsigned long long>(c.ik_goals),
-                  static_cast<unsigned long long>(c.ik_attempts));
+      std::printf("  %llu IK tries (direct edges from the start, goal forest), %llu goal "
+                  "configurations in the forest\n",
+                  static_cast<unsigned long long>(c.ik_attempts),
+                  static_cast<unsigned long long>(c.ik_goals));
+    }
+    if (c.shortcuts > 0) {
+      std::printf("  %llu solutions of the tree shortcut\n",
+                  static_cast<unsigned long long>(c.shortcuts));
     }
     if (c.rejected_follow_up > 0) {
       std::printf("  %llu configurations at a goal pose rejected: the approach or the lift from "
