@@ -360,8 +360,9 @@ int Search::AddEdgeNode(int sel, double g, PlanResult& result, uint64_t iteratio
   // solution that ends the search: that one is wanted as soon as it is found.
   if (s_.shortcut.attempts > 0 && !*stop) {
     candidate_ = PathTo(node);
-    const double c = ShortcutPath(p_, ws_.collision, s_.shortcut, shortcut_rng_, candidate_, shortcut_,
-                                  [this] { return term_.TimeUp() || term_.Cancelled(); });
+    const double c =
+        ShortcutPath(p_, ws_.collision, s_.shortcut, shortcut_rng_, candidate_, shortcut_,
+                     [this] { return term_.TimeUp() || term_.Cancelled(); });
     ++result.counters.shortcuts;
     if (c < reported_cost_) {
       std::swap(best_path_, candidate_);

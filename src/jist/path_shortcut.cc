@@ -4,26 +4,8 @@
 #include <cmath>
 
 #include "collision/checks.h"
-#include "kinematics/disp.h"
-#include "kinematics/forward.h"
 
 namespace jist {
-
-double SegmentCost(const PlanningProblem& problem, Workspace& kin, const VecX& a, const VecX& b,
-                   double resolution, VecX& scratch) {
-  const Eigen::Matrix3Xd& hull = problem.hull();
-  const int steps =
-      std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / resolution)));
-  Transform previous = TcpPoseAt(*problem.robot, kin, a);
-  double cost = 0;
-  for (int s = 1; s <= steps; ++s) {
-    scratch = a + (b - a) * (double(s) / steps);
-    const Transform X = TcpPoseAt(*problem.robot, kin, scratch);
-    cost += Disp(hull, previous, X);
-    previous = X;
-  }
-  return cost;
-}
 
 namespace internal {
 
@@ -49,7 +31,9 @@ bool TryShortcut(const PlanningProblem& problem, CollisionWorkspace& ws,
       SegmentCost(problem, ws.kin, path[i], path[j], settings.cost_resolution, scratch.q);
   if (!(straight < current - 1e-9)) return false;
   // Most segments that collide do so at the coarse resolution already.
-  if (!MotionFree(*problem.collision, ws, path[i], path[j], settings.check_resolution)) return false;
+  if (!MotionFree(*problem.collision, ws, path[i], path[j], settings.check_resolution)) {
+    return false;
+  }
   if (!MotionFree(*problem.collision, ws, path[i], path[j], problem.solution_resolution)) {
     return false;
   }

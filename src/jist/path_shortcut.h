@@ -12,6 +12,7 @@
 
 #include "collision/collision_model.h"
 #include "common/rng.h"
+#include "jist/path_tools.h"
 #include "jist/planning_problem.h"
 
 namespace jist {
@@ -34,10 +35,6 @@ template <class Stop>
 double ShortcutPath(const PlanningProblem& problem, CollisionWorkspace& ws,
                     const ShortcutSettings& settings, Rng& rng, std::vector<VecX>& path,
                     ShortcutWorkspace& scratch, Stop&& stop);
-
-/// DISP cost of the straight segment a -> b at `resolution` (rad per joint step).
-double SegmentCost(const PlanningProblem& problem, Workspace& kin, const VecX& a, const VecX& b,
-                   double resolution, VecX& scratch);
 
 namespace internal {
 void Cumulate(const PlanningProblem& problem, Workspace& kin, const std::vector<VecX>& path,

@@ -13,19 +13,26 @@ namespace jist {
 
 double PathCost(const PlanningProblem& problem, Workspace& ws, const std::vector<VecX>& path,
                 double resolution) {
-  if (path.size() < 2) return 0.0;
-  const Eigen::Matrix3Xd& hull = problem.hull();
-  Transform previous = TcpPoseAt(*problem.robot, ws, path.front());
+  VecX scratch;
   double cost = 0;
   for (size_t i = 1; i < path.size(); ++i) {
-    const VecX& a = path[i - 1];
-    const VecX& b = path[i];
-    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / resolution)));
-    for (int s = 1; s <= steps; ++s) {
-      const Transform X = TcpPoseAt(*problem.robot, ws, a + (b - a) * (double(s) / steps));
-      cost += Disp(hull, previous, X);
-      previous = X;
-    }
+    cost += SegmentCost(problem, ws, path[i - 1], path[i], resolution, scratch);
+  }
+  return cost;
+}
+
+double SegmentCost(const PlanningProblem& problem, Workspace& kin, const VecX& a, const VecX& b,
+                   double resolution, VecX& scratch) {
+  const Eigen::Matrix3Xd& hull = problem.hull();
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / resolution)));
+  Transform previous = TcpPoseAt(*problem.robot, kin, a);
+  double cost = 0;
+  for (int s = 1; s <= steps; ++s) {
+    scratch = a + (b - a) * (double(s) / steps);
+    const Transform X = TcpPoseAt(*problem.robot, kin, scratch);
+    cost += Disp(hull, previous, X);
+    previous = X;
   }
   return cost;
 }

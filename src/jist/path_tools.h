@@ -16,6 +16,11 @@ namespace jist {
 double PathCost(const PlanningProblem& problem, Workspace& ws, const std::vector<VecX>& path,
                 double resolution = 0.02);
 
+/// DISP cost of the straight segment a -> b, discretised as in PathCost; `scratch` holds the
+/// intermediate configurations (no allocation once sized).
+double SegmentCost(const PlanningProblem& problem, Workspace& kin, const VecX& a, const VecX& b,
+                   double resolution, VecX& scratch);
+
 /// The index of a goal whose pose the TCP at q reaches within the problem's tolerances, or -1.
 /// Requires nothing; computes FK in ws.
 int ReachedGoal(const PlanningProblem& problem, Workspace& ws, const VecX& q);
