@@ -34,7 +34,9 @@ TEST_P(PlaceWithTheVacuumCup, TheObjectRestsUprightAtThePlacement) {
   EXPECT_LE(e.place_position_error, 0.01);
   EXPECT_LE(e.place_rotation_error, 5 * M_PI / 180);
   EXPECT_LE(e.place_tilt, 5 * M_PI / 180);
-  EXPECT_LT(e.object_speed, 0.01) << "the object should be at rest";
+  // At rest: the rest phase lasts until the object's mean speed is below settle_speed (the
+  // shelf's cylinder, let go with a degree of tilt, rocks upright for about 3 s).
+  EXPECT_LE(e.object_speed, ExecutionSettings{}.settle_speed) << "the object should be at rest";
   EXPECT_LT(e.path_deviation, 0.01);
   // The phases of a place, in order.
   std::vector<Phase> phases;

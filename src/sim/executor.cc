@@ -572,9 +572,20 @@ ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) 
   Begin(Phase::kRest);
   const double window = 0.25 * s_.rest_time;
   Hold(s_.rest_time - window);
-  mj_kinematics(m_, d_);
-  const Vec3 p_before = ObjectNow().translation();
-  Hold(window);
+  double rested = s_.rest_time - window;
+  for (;;) {
+    mj_kinematics(m_, d_);
+    const Vec3 p_before = ObjectNow().translation();
+    Hold(window);
+    rested += window;
+    mj_kinematics(m_, d_);
+    report_.object_speed =
+        window > 0 ? (ObjectNow().translation() - p_before).norm() / window : 0;
+    if (window <= 0 || report_.object_speed <= s_.settle_speed ||
+        rested + window > s_.max_rest_time + 1e-9 || unstable_) {
+      break;
+    }
+  }
   Begin(Phase::kDone);
   mj_forward(m_, d_);
   const Transform X_WO = ObjectNow();
@@ -584,7 +595,6 @@ ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) 
   const bool cylinder = p_.scene.target().shape.kind == ShapeKind::kCylinder;
   report_.place_rotation_error =
       cylinder ? report_.place_tilt : RotationAngle(X_WO.linear(), X_goal.linear());
-  report_.object_speed = window > 0 ? (X_WO.translation() - p_before).norm() / window : 0;
   if (Touching().gripper_object) {
     Fail(Failure::kNotReleased, "the object is still in contact with the gripper after release");
   }

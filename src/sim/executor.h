@@ -87,7 +87,12 @@ struct ExecutionSettings {
   double preshape_time = 0.6;       ///< pick: the ReFlex preshape turns (s)
   double close_time = 1.2;          ///< the gripper closes (s)
   double release_time = 0.8;        ///< place: the gripper opens (s)
-  double rest_time = 1.0;           ///< place: the object comes to rest (s)
+  double rest_time = 1.0;           ///< place: the object comes to rest (s), at least
+  /// Place: the rest goes on, a quarter of rest_time at a time, while the object's mean speed
+  /// over the last quarter is above settle_speed (m/s), up to max_rest_time (s): a cylinder
+  /// let go with a degree of tilt rocks back upright over a few seconds.
+  double settle_speed = 0.005;
+  double max_rest_time = 4.0;
   /// After a trajectory ends, the arm has this long to come within `arrival_tolerance` (rad,
   /// largest joint error) of its end, or its TCP within `arrival_tcp_tolerance` (m) and
   /// `arrival_tcp_rotation_tolerance` (rad) of the end's, else the step times out.
