@@ -8,6 +8,7 @@
 #include "collision/checks.h"
 #include "kinematics/forward.h"
 #include "kinematics/steering.h"
+#include "bench_setup.h"
 #include "scene/scene_builder.h"
 
 namespace jist {
@@ -21,34 +22,29 @@ struct Setup {
   std::vector<Transform> tcp_poses;  // end-effector poses around the target
 };
 
-const Setup& SetupFor(const std::string& robot_id) {
-  static std::map<std::string, std::unique_ptr<Setup>> cache;
-  auto& slot = cache[robot_id];
-  if (slot) return *slot;
-  slot = std::make_unique<Setup>();
-  SceneRequest request;
-  request.robot = robot_id;
-  request.gripper = "reflex";
-  request.scene = "shelf";
-  const Scene scene = BuildScene(request);
-  slot->robot = RobotModel::FromComposition(scene.composed);
+void MakeSetup(const std::string& robot_id, Setup& s) {
+  const Scene scene = BuildScene(bench::ShelfWithReflex(robot_id));
+  s.robot = RobotModel::FromComposition(scene.composed);
   CollisionSetup setup;
-  setup.reference_qpos = slot->robot->KeyframeQpos("start");
-  slot->collision = std::make_unique<CollisionModel>(slot->robot, setup);
+  setup.reference_qpos = s.robot->KeyframeQpos("start");
+  s.collision = std::make_unique<CollisionModel>(s.robot, setup);
   Rng rng(1);
-  const VecX start = slot->robot->ArmConfiguration(setup.reference_qpos);
+  const VecX start = s.robot->ArmConfiguration(setup.reference_qpos);
   for (int i = 0; i < 1024; ++i) {
-    slot->configurations.push_back(RandomConfiguration(*slot->robot, rng));
+    s.configurations.push_back(RandomConfiguration(*s.robot, rng));
     VecX q = start;
     for (int j = 0; j < q.size(); ++j) q[j] += rng.Uniform(-0.15, 0.15);
-    slot->near_start.push_back(q);
+    s.near_start.push_back(q);
     const Vec3 p = scene.target().X_WO.translation() +
                    Vec3(rng.Uniform(-0.3, 0.05), rng.Uniform(-0.1, 0.1), rng.Uniform(-0.05, 0.1));
-    slot->tcp_poses.push_back(MakeTransform(
+    s.tcp_poses.push_back(MakeTransform(
         p, Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY())) *
                Quat(Eigen::AngleAxisd(rng.Uniform(-0.3, 0.3), Vec3::UnitX()))));
   }
-  return *slot;
+}
+
+const Setup& SetupFor(const std::string& robot_id) {
+  return bench::OncePerRobot<Setup>(robot_id, MakeSetup);
 }
 
 void BM_ConfigurationCheck(benchmark::State& state, const std::string& robot) {
