@@ -60,6 +60,17 @@ TestProblem MakeSetup(const std::string& robot, const std::string& gripper, cons
   return s;
 }
 
+// A solution as every planner must return it: from the start to the goal it names, costing
+// what PathCost says (within cost_tolerance), valid under MuJoCo's own contacts at 5 mrad.
+void ExpectValidSolution(const TestProblem& s, const PlanResult& r, double cost_tolerance) {
+  EXPECT_EQ((r.path.front() - s.planning.q_start).norm(), 0.0);
+  Workspace kin(*s.planning.robot);
+  EXPECT_EQ(ReachedGoal(s.planning, kin, r.path.back()), r.goal_index);
+  EXPECT_NEAR(r.cost, PathCost(s.planning, kin, r.path), cost_tolerance);
+  const PathValidation v = ValidatePathWithMujoco(s.planning, r.path);
+  EXPECT_TRUE(v.valid) << v.reason;
+}
+
 class Roadmaps : public testing::MujocoTest {};
 
 TEST_F(Roadmaps, TheBuildIsDeterministicAcrossThreadCounts) {
@@ -266,12 +277,7 @@ TEST_F(Jist, TheGoalForestAloneGraftsAValidPath) {
   EXPECT_GT(r.counters.ik_goals, 0u);
   EXPECT_GE(r.counters.ik_attempts, r.counters.ik_goals);
   EXPECT_LE(r.counters.ik_goals, static_cast<uint64_t>(settings.ik_goal_pool));
-  EXPECT_EQ((r.path.front() - s.planning.q_start).norm(), 0.0);
-  Workspace kin(*s.planning.robot);
-  EXPECT_EQ(ReachedGoal(s.planning, kin, r.path.back()), r.goal_index);
-  EXPECT_NEAR(r.cost, PathCost(s.planning, kin, r.path), 0.02 * r.cost);
-  const PathValidation v = ValidatePathWithMujoco(s.planning, r.path);
-  EXPECT_TRUE(v.valid) << v.reason;
+  ExpectValidSolution(s, r, 0.02 * r.cost);
 }
 
 // Shortcuts are reported, not grown from: the tree (its own random stream untouched) is the
@@ -300,12 +306,7 @@ TEST_F(Jist, ShortcutsLowerTheCostAndLeaveTheTreeAsItWas) {
     EXPECT_LT(shortcut.history[i].cost, shortcut.history[i - 1].cost);
   }
   EXPECT_DOUBLE_EQ(shortcut.history.back().cost, shortcut.cost);
-  Workspace kin(*s.planning.robot);
-  EXPECT_EQ((shortcut.path.front() - s.planning.q_start).norm(), 0.0);
-  EXPECT_EQ(ReachedGoal(s.planning, kin, shortcut.path.back()), shortcut.goal_index);
-  EXPECT_NEAR(shortcut.cost, PathCost(s.planning, kin, shortcut.path), 1e-9);
-  const PathValidation v = ValidatePathWithMujoco(s.planning, shortcut.path);
-  EXPECT_TRUE(v.valid) << v.reason;
+  ExpectValidSolution(s, shortcut, 1e-9);
   CollisionWorkspace cws(*s.planning.collision);
   EXPECT_EQ(AcceptedGoal(s.planning, cws, shortcut.path.back()), shortcut.goal_index);
 }
@@ -335,11 +336,7 @@ TEST_F(Jist, TheDirectSweepConnectsTheRootToAnIkGoalInAStraightLine) {
     const double t = (q - a).dot(d) / d.squaredNorm();
     EXPECT_LT((q - (a + t * d)).norm(), 1e-9);
   }
-  Workspace kin(*s.planning.robot);
-  EXPECT_EQ(ReachedGoal(s.planning, kin, r.path.back()), r.goal_index);
-  EXPECT_NEAR(r.cost, PathCost(s.planning, kin, r.path), 0.02 * r.cost);
-  const PathValidation v = ValidatePathWithMujoco(s.planning, r.path);
-  EXPECT_TRUE(v.valid) << v.reason;
+  ExpectValidSolution(s, r, 0.02 * r.cost);
 }
 
 // The SDA10F reaches this table pick's goal poses (the paper's goal test, without the
