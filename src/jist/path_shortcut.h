@@ -29,13 +29,6 @@ struct ShortcutWorkspace {
   VecX q;
 };
 
-/// Shortens `path` in place; returns its DISP cost afterwards (PathCost at cost_resolution).
-/// Stops early when stop() returns true (checked before each attempt).
-template <class Stop>
-double ShortcutPath(const PlanningProblem& problem, CollisionWorkspace& ws,
-                    const ShortcutSettings& settings, Rng& rng, std::vector<VecX>& path,
-                    ShortcutWorkspace& scratch, Stop&& stop);
-
 namespace internal {
 void Cumulate(const PlanningProblem& problem, Workspace& kin, const std::vector<VecX>& path,
               double resolution, ShortcutWorkspace& scratch);
@@ -45,6 +38,8 @@ bool TryShortcut(const PlanningProblem& problem, CollisionWorkspace& ws,
                  ShortcutWorkspace& scratch);
 }  // namespace internal
 
+/// Shortens `path` in place; returns its DISP cost afterwards (PathCost at cost_resolution).
+/// Stops early when stop() returns true (checked before each attempt).
 template <class Stop>
 double ShortcutPath(const PlanningProblem& problem, CollisionWorkspace& ws,
                     const ShortcutSettings& settings, Rng& rng, std::vector<VecX>& path,
