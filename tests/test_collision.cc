@@ -274,6 +274,105 @@ TEST_F(Attached, HeldObjectMovesWithTheGripperAndIsChecked) {
   EXPECT_TRUE(GripperPoseFree(*p.model, bare_ws, MakeTransform(Vec3(0.5, 0, 1), Quat::Identity())));
 }
 
+// The separating-axis test is exact for boxes: it separates exactly the pairs FCL finds
+// apart (beyond a hair), and never a pair that touches.
+TEST(BoxSeparation, AgreesWithFclOnRandomBoxPairs) {
+  Rng rng(17);
+  int separated = 0, touching = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    LocalBox a, b;
+    a.half = Vec3(rng.Uniform(0.01, 0.2), rng.Uniform(0.01, 0.2), rng.Uniform(0.01, 0.2));
+    b.half = Vec3(rng.Uniform(0.01, 0.2), rng.Uniform(0.01, 0.2), rng.Uniform(0.01, 0.2));
+    a.centre = Vec3(rng.Uniform(-0.05, 0.05), 0, 0);
+    a.bounded = b.bounded = true;
+    auto pose = [&rng] {
+      fcl::Transform3d X = fcl::Transform3d::Identity();
+      X.linear() = Quat(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1),
+                        rng.Uniform(-1, 1)).normalized().toRotationMatrix();
+      X.translation() = Vec3(rng.Uniform(-0.4, 0.4), rng.Uniform(-0.4, 0.4), rng.Uniform(-0.4, 0.4));
+      return X;
+    };
+    const fcl::Transform3d X_a = pose(), X_b = pose();
+    const fcl::Boxd box_a(2 * a.half), box_b(2 * b.half);
+    fcl::Transform3d X_box_a = X_a;
+    X_box_a.translation() = X_a * a.centre;
+    fcl::DistanceRequestd request;
+    fcl::DistanceResultd result;
+    const double d = fcl::distance(&box_a, X_box_a, &box_b, X_b, request, result);
+    const bool sep = BoxesSeparated(a, X_a, b, X_b);
+    if (d <= 0) {
+      EXPECT_FALSE(sep) << "trial " << trial << ": touching boxes separated";
+    } else if (d > 1e-6) {
+      EXPECT_TRUE(sep) << "trial " << trial << ": boxes " << d << " m apart not separated";
+    }
+    separated += sep;
+    touching += d <= 0;
+  }
+  EXPECT_GT(separated, 2000);
+  EXPECT_GT(touching, 2000);
+  LocalBox plane;  // unbounded: never separated
+  EXPECT_FALSE(BoxesSeparated(plane, fcl::Transform3d::Identity(), plane, fcl::Transform3d::Identity()));
+}
+
+class BroadPhase : public testing::MujocoTest {
+ protected:
+  void SetUp() override {
+    SceneRequest request;
+    request.robot = "iiwa14";
+    request.gripper = "reflex";
+    request.scene = "shelf";
+    scene_ = BuildScene(request);
+    robot_ = RobotModel::FromComposition(scene_.composed);
+    CollisionSetup setup;
+    setup.reference_qpos = robot_->KeyframeQpos("start");
+    model_ = std::make_unique<CollisionModel>(robot_, setup);
+  }
+  Scene scene_;
+  RobotModelPtr robot_;
+  std::unique_ptr<CollisionModel> model_;
+};
+
+// A plane is a half-space, not a box: the bounding-sphere test against it passes a sphere near
+// or below its surface, and only those. The plane is tilted 30 degrees about y through
+// (0.5, 0, 1); the probe sphere (radius 0.05) rides at z = 1, so its centre is 0.5 (x - 0.5)
+// above the plane.
+TEST_F(Distances, ATiltedPlaneIsAHalfSpace) {
+  Probe p = MakeProbe(R"(<geom type="sphere" size="0.05"/>)",
+                      R"(<geom type="plane" size="1 1 0.1" pos="0.5 0 1" euler="0 0.5235987755982988 0"/>)");
+  CollisionWorkspace ws(*p.model);
+  ASSERT_EQ(p.model->statics().size(), 1u);
+  EXPECT_NEAR(p.model->static_halfspaces()[0][0], 0.5, 1e-9);
+  VecX q(1);
+  for (double x : {-0.9, 0.0, 0.55, 0.59}) {
+    q << x;
+    EXPECT_FALSE(ConfigurationFree(*p.model, ws, q)) << "x = " << x;
+  }
+  for (double x : {0.61, 0.7, 0.95}) {
+    q << x;
+    EXPECT_TRUE(ConfigurationFree(*p.model, ws, q)) << "x = " << x;
+  }
+}
+
+// The ReFlex fingers do not move while the arm plans: their pairs with the palm and with each
+// other are judged once (free at the open hand), the arm's pairs stay.
+TEST_F(BroadPhase, RigidPairsOfTheOpenHandAreResolvedOnce) {
+  const mjModel* m = robot_->mj();
+  const auto& moving = model_->moving();
+  int filtered = 0;
+  for (size_t i = 0; i < moving.size(); ++i) {
+    for (size_t j = i + 1; j < moving.size(); ++j) {
+      filtered += !CollisionModel::MujocoFilters(m, moving[i].mj_geom, moving[j].mj_geom);
+    }
+  }
+  EXPECT_GE(model_->rigid_free_pairs(), 6);
+  EXPECT_EQ(static_cast<int>(model_->self_pairs().size()) + model_->rigid_free_pairs(), filtered);
+  for (const auto& [i, j] : model_->self_pairs()) {
+    const bool both_in_hand = robot_->BodyIsGripper(m->geom_bodyid[moving[i].mj_geom]) &&
+                              robot_->BodyIsGripper(m->geom_bodyid[moving[j].mj_geom]);
+    EXPECT_FALSE(both_in_hand) << "geoms " << moving[i].mj_geom << " and " << moving[j].mj_geom;
+  }
+}
+
 class Threads : public testing::MujocoTest {};
 
 TEST_F(Threads, ParallelChecksGiveTheSameVerdicts) {

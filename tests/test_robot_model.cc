@@ -60,6 +60,22 @@ TEST_P(EveryModel, JacobianEqualsFiniteDifferencesOfForwardKinematics) {
   }
 }
 
+TEST_P(EveryModel, TcpJacobianFromTheJointAxesEqualsMujocosJacSite) {
+  const RobotModelPtr model = Model();
+  Workspace ws(*model);
+  Rng rng(12);
+  ArmJacobian reference, J(6, model->num_joints());
+  for (int trial = 0; trial < 20; ++trial) {
+    const VecX q = RandomConfiguration(*model, rng);
+    UpdateKinematicsAndJacobians(*model, ws, q);
+    SiteJacobian(*model, ws, model->tcp_site(), reference);
+    UpdateKinematics(*model, ws, RandomConfiguration(*model, rng));  // somewhere else first
+    UpdateKinematics(*model, ws, q, Frames::kTcp);
+    TcpJacobian(*model, ws, J);
+    EXPECT_LT((J - reference).cwiseAbs().maxCoeff(), 1e-12) << "trial " << trial;
+  }
+}
+
 TEST_P(EveryModel, HomeIsFreeOfSelfCollision) {
   const RobotModelPtr model = Model();
   const mjModel* m = model->mj();
@@ -186,6 +202,28 @@ TEST_P(EveryModel, SubtreeKinematicsEqualsMujocoKinematics) {
     for (int i = 0; i < 9 * m->ngeom; ++i) ASSERT_EQ(ws.data->geom_xmat[i], full->geom_xmat[i]);
     for (int i = 0; i < 3 * m->nsite; ++i) ASSERT_EQ(ws.data->site_xpos[i], full->site_xpos[i]);
     for (int i = 0; i < 3 * m->njnt; ++i) ASSERT_EQ(ws.data->xanchor[i], full->xanchor[i]);
+  }
+  // The partial updates: what each computes equals MuJoCo's, from a workspace left at another
+  // configuration.
+  const int tcp = model->tcp_site();
+  for (int trial = 0; trial < 20; ++trial) {
+    UpdateKinematics(*model, ws, RandomConfiguration(*model, rng));
+    const VecX q = RandomConfiguration(*model, rng);
+    mju_copy(full->qpos, ws.data->qpos, m->nq);
+    model->SetArmConfiguration(q, full->qpos);
+    mj_kinematics(m, full.get());
+    UpdateKinematics(*model, ws, q, Frames::kTcp);
+    for (int i = 0; i < 3; ++i) ASSERT_EQ(ws.data->site_xpos[3 * tcp + i], full->site_xpos[3 * tcp + i]);
+    for (int i = 0; i < 9; ++i) ASSERT_EQ(ws.data->site_xmat[9 * tcp + i], full->site_xmat[9 * tcp + i]);
+    UpdateKinematics(*model, ws, RandomConfiguration(*model, rng));
+    UpdateKinematics(*model, ws, q, Frames::kCollision);
+    for (int i = 0; i < 3; ++i) ASSERT_EQ(ws.data->site_xpos[3 * tcp + i], full->site_xpos[3 * tcp + i]);
+    for (int i = 0; i < 3 * m->nbody; ++i) ASSERT_EQ(ws.data->xpos[i], full->xpos[i]);
+    ASSERT_FALSE(model->moving_collision_geoms().empty());
+    for (int g : model->moving_collision_geoms()) {
+      for (int i = 0; i < 3; ++i) ASSERT_EQ(ws.data->geom_xpos[3 * g + i], full->geom_xpos[3 * g + i]);
+      for (int i = 0; i < 9; ++i) ASSERT_EQ(ws.data->geom_xmat[9 * g + i], full->geom_xmat[9 * g + i]);
+    }
   }
   // A joint outside the arm written into the workspace (the SDA10F's torso) is noticed: the
   // next update is a full one.

@@ -16,14 +16,17 @@ bool SpheresOverlap(const Vec3& a, double ra, const Vec3& b, double rb) {
 }
 
 // A moving geom's bounding sphere against a static geom's world box (tighter than two
-// spheres for long boards and walls).
-bool SphereTouchesBox(const Vec3& c, double r, const Vec3& lower, const Vec3& upper) {
-  const Vec3 nearest = c.cwiseMax(lower).cwiseMin(upper);
+// spheres for long boards and walls) and its half-space (a plane's; everything for others).
+bool SphereTouchesStatic(const CollisionModel& model, int j, const Vec3& c, double r) {
+  const Eigen::Vector4d& h = model.static_halfspaces()[j];
+  if (!(h.head<3>().dot(c) - h[3] < r)) return false;
+  const Vec3 nearest = c.cwiseMax(model.static_box_lower()[j]).cwiseMin(model.static_box_upper()[j]);
   return (c - nearest).squaredNorm() < r * r;
 }
 
 bool Collide(CollisionWorkspace& ws, const CollisionModel::Geom& a, const fcl::Transform3d& X_a,
              const CollisionModel::Geom& b, const fcl::Transform3d& X_b) {
+  if (BoxesSeparated(a.box, X_a, b.box, X_b)) return false;
   ws.result.clear();
   ++ws.counters.narrowphase;
   return fcl::collide(a.shape.get(), X_a, b.shape.get(), X_b, ws.request, ws.result) > 0;
@@ -32,7 +35,7 @@ bool Collide(CollisionWorkspace& ws, const CollisionModel::Geom& a, const fcl::T
 // Moves the arm to q and poses the moving and attached geoms in the world.
 void PoseArm(const CollisionModel& model, CollisionWorkspace& ws, const Eigen::Ref<const VecX>& q) {
   const RobotModel& robot = model.robot();
-  UpdateKinematics(robot, ws.kin, q);
+  UpdateKinematics(robot, ws.kin, q, Frames::kCollision);
   const mjData* d = ws.kin.data.get();
   const auto& moving = model.moving();
   for (size_t i = 0; i < moving.size(); ++i) {
@@ -58,8 +61,7 @@ bool AnyCollision(const CollisionModel& model, CollisionWorkspace& ws,
   const auto& statics = model.statics();
   bool hit = false;
   for (const auto& [i, j] : model.moving_static_pairs()) {
-    if (!SphereTouchesBox(ws.moving_centre[i], moving[i].rbound, model.static_box_lower()[j],
-                          model.static_box_upper()[j])) {
+    if (!SphereTouchesStatic(model, j, ws.moving_centre[i], moving[i].rbound)) {
       continue;
     }
     if (Collide(ws, moving[i], ws.moving_pose[i], statics[j], model.static_poses()[j])) {
@@ -81,8 +83,7 @@ bool AnyCollision(const CollisionModel& model, CollisionWorkspace& ws,
   }
   const auto& attached = model.attached();
   for (const auto& [a, j] : model.attached_static_pairs()) {
-    if (!SphereTouchesBox(ws.attached_centre[a], attached[a].rbound, model.static_box_lower()[j],
-                          model.static_box_upper()[j])) {
+    if (!SphereTouchesStatic(model, j, ws.attached_centre[a], attached[a].rbound)) {
       continue;
     }
     if (Collide(ws, attached[a], ws.attached_pose[a], statics[j], model.static_poses()[j])) {
@@ -150,8 +151,7 @@ bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const 
   }
   for (const auto& [k, j] : model.gripper_static_pairs()) {
     const int i = gripper[k];
-    if (!SphereTouchesBox(ws.moving_centre[i], moving[i].rbound, model.static_box_lower()[j],
-                          model.static_box_upper()[j])) {
+    if (!SphereTouchesStatic(model, j, ws.moving_centre[i], moving[i].rbound)) {
       continue;
     }
     if (Collide(ws, moving[i], ws.moving_pose[i], statics[j], model.static_poses()[j])) return false;
@@ -162,8 +162,7 @@ bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const 
     ws.attached_centre[a] = ws.attached_pose[a].translation();
   }
   for (const auto& [a, j] : model.attached_static_pairs()) {
-    if (!SphereTouchesBox(ws.attached_centre[a], attached[a].rbound, model.static_box_lower()[j],
-                          model.static_box_upper()[j])) {
+    if (!SphereTouchesStatic(model, j, ws.attached_centre[a], attached[a].rbound)) {
       continue;
     }
     if (Collide(ws, attached[a], ws.attached_pose[a], statics[j], model.static_poses()[j])) {

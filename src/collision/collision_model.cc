@@ -59,6 +59,34 @@ bool Excluded(const mjModel* m, int b1, int b2) {
   return false;
 }
 
+// Whether a planning joint moves one body relative to the other: one sits on a body of the
+// paths from either up to their common ancestor.
+bool PlanningJointBetween(const RobotModel& robot, int b1, int b2) {
+  const mjModel* m = robot.mj();
+  auto depth = [m](int b) {
+    int k = 0;
+    for (; b > 0; b = m->body_parentid[b]) ++k;
+    return k;
+  };
+  std::vector<bool> on_path(m->nbody, false);
+  int d1 = depth(b1), d2 = depth(b2);
+  while (b1 != b2) {
+    if (d1 >= d2) {
+      on_path[b1] = true;
+      b1 = m->body_parentid[b1];
+      --d1;
+    } else {
+      on_path[b2] = true;
+      b2 = m->body_parentid[b2];
+      --d2;
+    }
+  }
+  for (int j : robot.joint_ids()) {
+    if (on_path[m->jnt_bodyid[j]]) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool CollisionModel::MujocoFilters(const mjModel* m, int g1, int g2) {
@@ -113,7 +141,8 @@ CollisionModel::CollisionModel(RobotModelPtr robot, const CollisionSetup& setup)
   for (int g = 0; g < m->ngeom; ++g) {
     if (!IsCollisionGeom(m, g)) continue;
     const int body = m->geom_bodyid[g];
-    Geom geom{g, MakeFclShape(m, g), BoundingRadius(m, g)};
+    Geom geom{g, MakeFclShape(m, g), BoundingRadius(m, g), {}};
+    geom.box = LocalBoxOf(*geom.shape);
     if (robot_->BodyMovesWithArm(body)) {
       if (robot_->BodyIsGripper(body)) {
         gripper_geoms_.push_back(static_cast<int>(moving_.size()));
@@ -130,14 +159,19 @@ CollisionModel::CollisionModel(RobotModelPtr robot, const CollisionSetup& setup)
       const Transform X = GeomPose(d.get(), g);
       static_poses_.push_back(ToFcl(X));
       static_centres_.push_back(X.translation());
+      constexpr double kInf = std::numeric_limits<double>::infinity();
       if (m->geom_type[g] == mjGEOM_PLANE) {
-        // A half-space below the plane; its box is unbounded (rbound is infinite anyway).
-        static_lower_.push_back(Vec3::Constant(-std::numeric_limits<double>::infinity()));
-        static_upper_.push_back(Vec3::Constant(std::numeric_limits<double>::infinity()));
+        // The half-space below the plane (the FCL shape's z <= 0); its box is unbounded.
+        static_lower_.push_back(Vec3::Constant(-kInf));
+        static_upper_.push_back(Vec3::Constant(kInf));
+        const Vec3 normal = X.linear().col(2);
+        static_halfspaces_.emplace_back(normal.x(), normal.y(), normal.z(),
+                                        normal.dot(X.translation()));
       } else {
         const Vec3 half = WorldHalfExtents(m, g, X.linear());
         static_lower_.push_back(X.translation() - half);
         static_upper_.push_back(X.translation() + half);
+        static_halfspaces_.emplace_back(0, 0, 0, kInf);
       }
     }
   }
@@ -148,7 +182,20 @@ CollisionModel::CollisionModel(RobotModelPtr robot, const CollisionSetup& setup)
       if (!MujocoFilters(m, moving_[i].mj_geom, statics_[j].mj_geom)) moving_static_.push_back({i, j});
     }
     for (int j = i + 1; j < static_cast<int>(moving_.size()); ++j) {
-      if (!MujocoFilters(m, moving_[i].mj_geom, moving_[j].mj_geom)) self_.push_back({i, j});
+      const int g1 = moving_[i].mj_geom, g2 = moving_[j].mj_geom;
+      if (MujocoFilters(m, g1, g2)) continue;
+      if (!PlanningJointBetween(*robot_, m->geom_bodyid[g1], m->geom_bodyid[g2])) {
+        fcl::CollisionRequestd request(1, false);
+        request.gjk_solver_type = fcl::GST_INDEP;
+        fcl::CollisionResultd result;
+        if (fcl::collide(moving_[i].shape.get(), ToFcl(GeomPose(d.get(), g1)),
+                         moving_[j].shape.get(), ToFcl(GeomPose(d.get(), g2)), request,
+                         result) == 0) {
+          ++rigid_free_pairs_;
+          continue;
+        }
+      }
+      self_.push_back({i, j});
     }
   }
   // The free-flying end effector meets every static geom it could touch (contype/conaffinity

@@ -6,12 +6,18 @@
 // contacts (contype/conaffinity, bodies welded together, parent and child, <exclude>), so FCL
 // and mj_collision judge the same pairs. Share it between threads; each thread owns a
 // CollisionWorkspace (MuJoCo data for kinematics, FCL poses, counters).
+//
+// The joints the planner does not move stay at the reference state, so a pair of moving geoms
+// with no planning joint between them (a ReFlex finger against the palm, the two jaws) has one
+// relative pose for every configuration: it is tested once here, and only a pair that collides
+// there is kept (every configuration then collides, as in MuJoCo); a free one is dropped.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <vector>
 
+#include "collision/box_separation.h"
 #include "collision/shapes.h"
 #include "common/pose.h"
 #include "model/robot_model.h"
@@ -41,6 +47,7 @@ class CollisionModel {
     int mj_geom = -1;       ///< MuJoCo geom id
     FclShape shape;         ///< in the geom frame
     double rbound = 0;      ///< bounding-sphere radius (infinite for planes)
+    LocalBox box;           ///< bounding box in the geom frame (unbounded for planes)
   };
   /// A geom pair to test, as indices into moving() and statics() (or moving() twice).
   struct Pair {
@@ -56,8 +63,16 @@ class CollisionModel {
   /// tests a moving geom's bounding sphere against them.
   const std::vector<Vec3>& static_box_lower() const { return static_lower_; }
   const std::vector<Vec3>& static_box_upper() const { return static_upper_; }
+  /// Per static geom, the half-space n.x <= d it fills, as (n, d): a plane's (MuJoCo planes
+  /// are infinite); (0, +inf) for the others. The broad phase passes a bounding sphere whose
+  /// centre c has n.c - d < r: the floor, whose box is everything, is not a narrow-phase query
+  /// for every arm link in every configuration.
+  const std::vector<Eigen::Vector4d>& static_halfspaces() const { return static_halfspaces_; }
   const std::vector<Pair>& moving_static_pairs() const { return moving_static_; }
+  /// Moving geom pairs to test: MuJoCo's filter, less the free rigid pairs (see the top).
   const std::vector<Pair>& self_pairs() const { return self_; }
+  /// How many moving pairs were resolved at construction as rigid and free.
+  int rigid_free_pairs() const { return rigid_free_pairs_; }
 
   /// The end effector flying alone: its geoms (indices into moving()) with their poses in the
   /// TCP frame (open, as at the reference state), and the static geoms each is tested against.
@@ -80,6 +95,8 @@ class CollisionModel {
   std::vector<Geom> moving_, statics_, attached_;
   std::vector<fcl::Transform3d> static_poses_, X_TG_, X_TA_;
   std::vector<Vec3> static_centres_, static_lower_, static_upper_;
+  std::vector<Eigen::Vector4d> static_halfspaces_;
+  int rigid_free_pairs_ = 0;
   std::vector<Pair> moving_static_, self_, gripper_static_, attached_static_, attached_moving_;
   std::vector<int> gripper_geoms_;
 };

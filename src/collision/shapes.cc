@@ -9,7 +9,7 @@ namespace {
 
 // MuJoCo keeps each mesh's convex hull as a graph: [numvert, numface, vert_edgeadr(numvert),
 // vert_globalid(numvert), edge_localid(numvert + 3 numface), face_globalid(3 numface)].
-FclShape ConvexHullOfMesh(const mjModel* m, int mesh) {
+std::shared_ptr<fcl::CollisionGeometryd> ConvexHullOfMesh(const mjModel* m, int mesh) {
   const int graph_adr = m->mesh_graphadr[mesh];
   if (graph_adr < 0) {
     throw InputError(StrCat("mesh '", mj_id2name(m, mjOBJ_MESH, mesh),
@@ -34,9 +34,7 @@ FclShape ConvexHullOfMesh(const mjModel* m, int mesh) {
   return std::make_shared<fcl::Convexd>(vertices, numface, faces, true);
 }
 
-}  // namespace
-
-FclShape MakeFclShape(const mjModel* m, int geom) {
+std::shared_ptr<fcl::CollisionGeometryd> MakeShape(const mjModel* m, int geom) {
   const double* size = m->geom_size + 3 * geom;
   switch (m->geom_type[geom]) {
     case mjGEOM_SPHERE:
@@ -60,6 +58,14 @@ FclShape MakeFclShape(const mjModel* m, int geom) {
                               "use sphere, capsule, cylinder, box, ellipsoid, plane or mesh"));
     }
   }
+}
+
+}  // namespace
+
+FclShape MakeFclShape(const mjModel* m, int geom) {
+  std::shared_ptr<fcl::CollisionGeometryd> shape = MakeShape(m, geom);
+  shape->computeLocalAABB();
+  return shape;
 }
 
 }  // namespace jist

@@ -14,7 +14,8 @@ using FclShape = std::shared_ptr<const fcl::CollisionGeometryd>;
 
 /// The FCL shape of a MuJoCo collision geom, in the geom's own frame: sphere, capsule,
 /// cylinder, box, ellipsoid, plane (a half-space below z = 0, as MuJoCo's one-sided plane) and
-/// mesh (its convex hull, as MuJoCo collides meshes). Throws InputError for other types.
+/// mesh (its convex hull, as MuJoCo collides meshes), with its local AABB computed
+/// (aabb_local). Throws InputError for other types.
 FclShape MakeFclShape(const mjModel* m, int geom);
 
 /// FCL transform from a MuJoCo position and row-major rotation matrix.

@@ -27,14 +27,13 @@ SteerResult SteerToPose(const RobotModel& model, Workspace& ws, const Transform&
                         const SteeringSettings& s, VecX& q, std::vector<double>* waypoints) {
   const int n = model.num_joints();
   JIST_DEMAND(n <= kMaxJoints, "steering supports up to ", kMaxJoints, " joints");
-  const mjModel* m = model.kinematics_mj();
   Jacobian J(6, n);
   Step dq(n);
   SteerResult result;
   double error_5_steps_ago = std::numeric_limits<double>::infinity();
 
   for (int step = 0;; ++step) {
-    UpdateKinematicsAndJacobians(model, ws, q);
+    UpdateKinematics(model, ws, q, Frames::kTcp);
     const Transform X_WT = TcpPose(model, ws);
     const Eigen::Matrix<double, 6, 1> e = WeightedError(X_WT, X_WT_target, s.rotation_scale);
     result.position_error = e.head<3>().norm();
@@ -59,12 +58,8 @@ SteerResult SteerToPose(const RobotModel& model, Workspace& ws, const Transform&
     }
 
     // Jacobian of the TCP, rotation rows weighted like the error.
-    mj_jacSite(m, ws.data.get(), ws.jacp.data(), ws.jacr.data(), model.tcp_site());
-    for (int i = 0; i < n; ++i) {
-      const int dof = model.dof_adr()[i];
-      J.block<3, 1>(0, i) = ws.jacp.col(dof);
-      J.block<3, 1>(3, i) = s.rotation_scale * ws.jacr.col(dof);
-    }
+    TcpJacobian(model, ws, J);
+    J.bottomRows<3>() *= s.rotation_scale;
     // Clamp the task-space error (selectively damped steps stay in the linear regime).
     Eigen::Matrix<double, 6, 1> de = e;
     if (error > s.max_task_step) de *= s.max_task_step / error;

@@ -33,14 +33,14 @@ bool StraightLinePath(const RobotModel& robot, Workspace& ws, const VecX& q_from
     const Transform X_k = Interpolate(X_start, X_WT_target, static_cast<double>(k) / steps);
     double position_error = 0, rotation_error = 0;
     for (int it = 0;; ++it) {
-      UpdateKinematicsAndJacobians(robot, ws, q);
+      UpdateKinematics(robot, ws, q, Frames::kTcp);
       Eigen::Matrix<double, 6, 1> e = PoseError(TcpPose(robot, ws), X_k);
       position_error = e.head<3>().norm();
       rotation_error = e.tail<3>().norm();
       const bool reached = position_error <= s.position_tolerance &&
                            rotation_error <= s.rotation_tolerance;
       if (reached || it >= s.max_iterations) break;
-      SiteJacobian(robot, ws, robot.tcp_site(), J);
+      TcpJacobian(robot, ws, J);
       J.bottomRows<3>() *= s.rotation_scale;
       e.tail<3>() *= s.rotation_scale;
       Eigen::Matrix<double, 6, 6> A = J * J.transpose();

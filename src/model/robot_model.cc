@@ -190,11 +190,19 @@ void RobotModel::Initialize() {
   }
   if (simple) {
     for (int g = 0; g < m->ngeom; ++g) {
-      if (moves_with_arm_[m->geom_bodyid[g]]) moving_geoms_.push_back(g);
+      if (!moves_with_arm_[m->geom_bodyid[g]]) continue;
+      moving_geoms_.push_back(g);
+      if (m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0) {
+        moving_collision_geoms_.push_back(g);
+      }
     }
     for (int s = 0; s < m->nsite; ++s) {
       if (moves_with_arm_[m->site_bodyid[s]]) moving_sites_.push_back(s);
     }
+    for (int b = m->site_bodyid[tcp_site_]; b >= moving_body_begin_; b = m->body_parentid[b]) {
+      tcp_chain_bodies_.push_back(b);
+    }
+    std::reverse(tcp_chain_bodies_.begin(), tcp_chain_bodies_.end());
   } else {
     moving_body_end_ = moving_body_begin_;
   }

@@ -75,6 +75,10 @@ class RobotModel {
   int moving_body_end() const { return moving_body_end_; }
   const std::vector<int>& moving_geoms() const { return moving_geoms_; }
   const std::vector<int>& moving_sites() const { return moving_sites_; }
+  /// The moving geoms that collide (contype or conaffinity set): the collision checker's.
+  const std::vector<int>& moving_collision_geoms() const { return moving_collision_geoms_; }
+  /// The moving bodies the TCP hangs from (its body and its ancestors in the range), in order.
+  const std::vector<int>& tcp_chain_bodies() const { return tcp_chain_bodies_; }
   /// Per qpos entry (nq): whether it belongs to a planning joint.
   const std::vector<bool>& is_arm_qpos() const { return is_arm_qpos_; }
 
@@ -106,7 +110,7 @@ class RobotModel {
   Eigen::Matrix3Xd hull_points_tcp_;
   std::vector<bool> moves_with_arm_, is_gripper_;
   int moving_body_begin_ = 0, moving_body_end_ = 0;
-  std::vector<int> moving_geoms_, moving_sites_;
+  std::vector<int> moving_geoms_, moving_sites_, moving_collision_geoms_, tcp_chain_bodies_;
   std::vector<bool> is_arm_qpos_;
   GripperCommands gripper_;
 };
