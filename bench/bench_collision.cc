@@ -91,6 +91,21 @@ void BM_ForwardKinematics(benchmark::State& state, const std::string& robot) {
   }
 }
 
+// What Jacobian steering does per step: the TCP's chain of bodies, then the Jacobian from the
+// joint axes.
+void BM_TcpJacobian(benchmark::State& state, const std::string& robot) {
+  const Setup& s = SetupFor(robot);
+  Workspace ws(*s.robot);
+  ArmJacobian J(6, s.robot->num_joints());
+  size_t i = 0;
+  for (auto _ : state) {
+    UpdateKinematics(*s.robot, ws, s.configurations[i++ % s.configurations.size()], Frames::kTcp);
+    TcpJacobian(*s.robot, ws, J);
+    benchmark::DoNotOptimize(J.data());
+  }
+}
+
+// MuJoCo's general route: every moving frame, mj_comPos, mj_jacSite.
 void BM_Jacobian(benchmark::State& state, const std::string& robot) {
   const Setup& s = SetupFor(robot);
   Workspace ws(*s.robot);
@@ -112,6 +127,7 @@ JIST_BENCH_ROBOTS(BM_ConfigurationCheck);
 JIST_BENCH_ROBOTS(BM_EdgeCheck);
 JIST_BENCH_ROBOTS(BM_FreeGripperCheck);
 JIST_BENCH_ROBOTS(BM_ForwardKinematics);
+JIST_BENCH_ROBOTS(BM_TcpJacobian);
 JIST_BENCH_ROBOTS(BM_Jacobian);
 
 }  // namespace
