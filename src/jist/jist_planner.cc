@@ -59,8 +59,8 @@ class Search {
   // One step of RRT-Connect between the tree and the IK goal forest; returns the last node
   // added to the tree or -1.
   int ExtendTowardIkGoal(PlanResult& result, uint64_t iteration, bool* stop);
-  // Extends the forest's nearest node toward a random configuration by up to forest_step;
-  // the new forest node or -1.
+  // Extends the forest's nearest node toward a random configuration by up to forest_step, as far
+  // as the motion is free (at least two checks' worth); the new forest node or -1.
   int GrowForest();
   // The next goal of the direct sweep: IK from the start, then a straight edge from the root;
   // returns the node added or -1.
@@ -429,9 +429,20 @@ int Search::GrowForest() {
   const int nearest = forest_.NearestOne(ws_.q_c.data(), &d);
   const Eigen::Map<const VecX> q_near = ForestQ(nearest);
   if (d > s_.forest_step) ws_.q_c = q_near + (ws_.q_c - q_near) * (s_.forest_step / d);
-  if (!MotionFree(*p_.collision, ws_.collision, q_near, ws_.q_c, s_.collision_resolution)) {
-    return -1;
+  // RRT's extend: as far toward the sample as the motion is free. Near an IK goal in clutter
+  // (the hand between objects on a shelf) nearly every full step collides somewhere.
+  VecX& delta = ws_.q_a;
+  delta = ws_.q_c - q_near;  // sized scratch: no allocation
+  const int steps = std::max(1, static_cast<int>(std::ceil(delta.cwiseAbs().maxCoeff() /
+                                                           s_.collision_resolution)));
+  int free = 0;
+  for (int i = 1; i <= steps; ++i) {
+    ws_.q_b = q_near + delta * (double(i) / steps);
+    if (!ConfigurationFree(*p_.collision, ws_.collision, ws_.q_b)) break;
+    free = i;
   }
+  if (free < 2) return -1;
+  ws_.q_c = q_near + delta * (double(free) / steps);
   forest_parent_.push_back(nearest);
   return forest_.Insert(ws_.q_c.data());
 }
