@@ -451,8 +451,8 @@ int Search::ExtendTowardIkGoal(PlanResult& result, uint64_t iteration, bool* sto
   const int n = ws_.n;
   if (forest_roots_ < s_.ik_goal_pool) TryIkGoal(result.counters);
   if (forest_parent_.empty()) return -1;
-  // RRT-Connect between the tree and the forest rooted at the IK goals: the forest grows one
-  // step toward a random configuration, then the tree's nearest node tries to reach the new
+  // RRT-Connect between the tree and the forest rooted at the IK goals: the forest extends
+  // toward a random configuration as far as free, then the tree's nearest node tries to reach the new
   // forest node in a straight line; on success the forest branch is grafted onto the tree.
   int f = GrowForest();
   if (f < 0) f = static_cast<int>(rng_.UniformIndex(forest_parent_.size()));
