@@ -8,29 +8,11 @@
 
 #include "model/compose.h"
 #include "model/robot_model.h"
+#include "support/gantry.h"
 #include "support/test_support.h"
 
 namespace jist {
 namespace {
-
-// A vertical slide with its flange pointing down (z of the flange = -z of the world).
-constexpr const char* kGantry = R"(
-<mujoco model="gantry">
-  <compiler angle="radian" eulerseq="XYZ" autolimits="true"/>
-  <size nuser_jnt="2"/>
-  <default><default class="gantry"><joint damping="600" armature="1"/></default></default>
-  <worldbody>
-    <body name="gantry_carriage" pos="0 0 0.6" childclass="gantry">
-      <joint name="gantry_z" type="slide" axis="0 0 1" range="-0.5 0.3" user="0.5 2"/>
-      <inertial pos="0 0 0" mass="2" diaginertia="0.01 0.01 0.01"/>
-      <site name="arm_flange" euler="3.141592653589793 0 0"/>
-    </body>
-  </worldbody>
-  <actuator>
-    <position name="gantry_z_pos" joint="gantry_z" kp="20000" forcerange="-500 500"/>
-  </actuator>
-  <keyframe><key name="home" qpos="0"/></keyframe>
-</mujoco>)";
 
 // A free box resting on the floor at the origin.
 std::string BoxPart(double sx, double sy, double sz, double mass) {
@@ -51,7 +33,8 @@ struct Rig {
 
 Rig MakeRig(const std::string& gripper, const std::string& box_part) {
   const std::string path = testing::TempDir() + "/gantry.xml";
-  std::ofstream(path) << kGantry;
+  // The flange points down (z of the flange = -z of the world).
+  std::ofstream(path) << testing::GantryMjcf(0.6, "-0.5 0.3", "3.141592653589793 0 0");
   CompositionRequest request;
   request.robot = path;
   request.gripper = gripper;

@@ -480,6 +480,49 @@ void WriteKeyframe(Composer& c, const mjModel* m, const KeyframeSpec& spec,
   if (m->nu > 0) key->SetAttribute("ctrl", FormatNumbers(ctrl.data(), m->nu).c_str());
 }
 
+// The bodies under `element` with a free joint (named), in document order.
+void CollectFreeBodies(const XMLElement* element, std::vector<std::string>& names) {
+  for (const XMLElement* b = element->FirstChildElement("body"); b != nullptr;
+       b = b->NextSiblingElement("body")) {
+    bool free = b->FirstChildElement("freejoint") != nullptr;
+    for (const XMLElement* j = b->FirstChildElement("joint"); j != nullptr;
+         j = j->NextSiblingElement("joint")) {
+      if (const char* type = j->Attribute("type"); type != nullptr && std::string(type) == "free") {
+        free = true;
+      }
+    }
+    if (free && b->Attribute("name") != nullptr) names.push_back(b->Attribute("name"));
+    CollectFreeBodies(b, names);
+  }
+}
+
+// MuJoCo 2.2.2 cannot add constraints to a compiled model, so every (suction cup, free body)
+// pair gets its weld here, inactive; relpose is set when a seal forms.
+void AddSealWelds(Composer& c, const mjModel* gripper, const std::vector<Part>& parts) {
+  std::vector<std::string> cups, bodies;
+  for (int a = 0; a < gripper->nu; ++a) {
+    if (gripper->actuator_trntype[a] == mjTRN_BODY) {
+      cups.push_back(mj_id2name(gripper, mjOBJ_BODY, gripper->actuator_trnid[2 * a]));
+    }
+  }
+  if (cups.empty()) return;
+  for (const Part& part : parts) {
+    for (const XMLElement* w = part.root->FirstChildElement("worldbody"); w != nullptr;
+         w = w->NextSiblingElement("worldbody")) {
+      CollectFreeBodies(w, bodies);
+    }
+  }
+  for (const std::string& cup : cups) {
+    for (const std::string& body : bodies) {
+      XMLElement* weld = c.Add(c.section("equality"), "weld");
+      weld->SetAttribute("name", StrCat("seal_", cup, "_", body).c_str());
+      weld->SetAttribute("body1", cup.c_str());
+      weld->SetAttribute("body2", body.c_str());
+      weld->SetAttribute("active", "false");
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> RobotArms(const std::string& robot_id_or_path) {
@@ -571,8 +614,9 @@ ComposedModel Compose(const CompositionRequest& request) {
     out.always_touching = FindAlwaysTouching(m.get(), 400, 0.95);
   }
 
-  // 5. Metadata, then keyframes computed on the compiled model.
+  // 5. Metadata, seal welds, then keyframes computed on the compiled model.
   auto composer = build(out.always_touching, true);
+  AddSealWelds(*composer, gripper_alone.get(), parts);
   std::vector<std::string> gripper_actuators;
   std::vector<double> open_ctrl, closed_ctrl;
   for (int a = 0; a < gripper_alone->nu; ++a) {

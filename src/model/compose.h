@@ -10,7 +10,10 @@
 //    convex hull; keyframes "open" and "closed".
 // The composed model names the planning arm's flange site "flange", carries the self-collision
 // exclusions found by sampling, metadata in <custom> (robot, gripper, arm, gripper commands) and
-// the keyframes requested (always "home").
+// the keyframes requested (always "home"). An end effector with a suction cup (an adhesion
+// actuator on a body) gets one inactive weld per free body of the parts, named
+// "seal_<cup body>_<free body>": the executor's suction seal turns one on while the cup holds
+// that body (sim/suction_seal.h).
 #pragma once
 
 #include <map>

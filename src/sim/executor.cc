@@ -86,13 +86,14 @@ class Run {
       ExecutionObserver* observer)
       : p_(problem),
         robot_(*problem.robot),
-        m_(problem.robot->mj()),
+        model_(mj_copyModel(nullptr, problem.robot->mj())),
+        m_(model_.get()),
         s_(settings),
         observer_(observer),
         data_(mj_makeData(m_)),
         d_(data_.get()),
         controller_(robot_),
-        seal_(robot_, settings.suction_seal),
+        seal_(model_.get(), robot_.gripper().suction_actuator, settings.suction_seal),
         kin_(robot_),
         n_(robot_.num_joints()),
         q_ref_(VecX::Zero(n_)),
@@ -147,6 +148,7 @@ class Run {
     if (observer_ != nullptr) observer_->OnControl(m_, d_, d_->time, phase_);
     seal_.Apply(d_);
     mj_step2(m_, d_);
+    seal_.AfterStep(d_);
     if (pinned_) Pin();
     ++report_.steps;
     if (!unstable_) {
@@ -265,6 +267,7 @@ class Run {
   // --- observations ---
   Contacts Touching() const {
     Contacts c;
+    c.gripper_object = seal_.sealed_body() == object_body_;  // the lip does not collide then
     for (int i = 0; i < d_->ncon; ++i) {
       const mjContact& con = d_->contact[i];
       if (con.dist > s_.contact_distance) continue;
@@ -419,6 +422,7 @@ class Run {
 
   const ManipulationProblem& p_;
   const RobotModel& robot_;
+  MjModelPtr model_;  // this run's copy: the suction seal switches welds on and off in it
   const mjModel* m_;
   const ExecutionSettings& s_;
   ExecutionObserver* observer_;

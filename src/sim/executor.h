@@ -93,12 +93,13 @@ struct ExecutionSettings {
   /// let go with a degree of tilt rocks back upright over a few seconds.
   double settle_speed = 0.005;
   double max_rest_time = 4.0;
+  /// The suction cup's seal: a weld that holds the body rigidly up to a force and a moment,
+  /// which MuJoCo's adhesion alone does not (see sim/suction_seal.h); max_force = 0 turns it
+  /// off.
+  SuctionSealSettings suction_seal;
   /// After a trajectory ends, the arm has this long to come within `arrival_tolerance` (rad,
   /// largest joint error) of its end, or its TCP within `arrival_tcp_tolerance` (m) and
   /// `arrival_tcp_rotation_tolerance` (rad) of the end's, else the step times out.
-  /// The suction cup's seal: its bending stiffness, which MuJoCo's adhesion lacks (see
-  /// sim/suction_seal.h); max_moment = 0 turns it off.
-  SuctionSealSettings suction_seal;
   double arrival_timeout = 1.5;
   double arrival_tolerance = 0.01;
   double arrival_tcp_tolerance = 0.002;

@@ -4,102 +4,123 @@
 #include <cmath>
 
 namespace jist {
-namespace {
 
-using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
-
-// A force at a world point and a torque, as the 6 values xfrc_applied holds for body b (which
-// act at its centre of mass).
-Eigen::Matrix<double, 6, 1> Wrench(const mjData* d, int b, const Vec3& force, const Vec3& torque,
-                                   const Vec3& point) {
-  const Vec3 com(d->xipos + 3 * b);
-  Eigen::Matrix<double, 6, 1> w;
-  w << force, torque + (point - com).cross(force);
-  return w;
-}
-
-void Add(mjData* d, int b, const Eigen::Matrix<double, 6, 1>& w, double sign) {
-  for (int i = 0; i < 6; ++i) d->xfrc_applied[6 * b + i] += sign * w[i];
-}
-
-}  // namespace
-
-SuctionSeal::SuctionSeal(const RobotModel& robot, const SuctionSealSettings& settings)
-    : robot_(robot), s_(settings) {
-  const int actuator = robot.gripper().suction_actuator;
-  const mjModel* m = robot.mj();
-  if (actuator >= 0 && m->actuator_trntype[actuator] == mjTRN_BODY) {
-    cup_body_ = m->actuator_trnid[2 * actuator];
+SuctionSeal::SuctionSeal(mjModel* m, int suction_actuator, const SuctionSealSettings& settings)
+    : m_(m), actuator_(suction_actuator), s_(settings), weld_of_body_(m->nbody, -1) {
+  if (actuator_ < 0 || m->actuator_trntype[actuator_] != mjTRN_BODY || s_.max_force <= 0) {
+    return;
   }
+  const int cup = m->actuator_trnid[2 * actuator_];
+  for (int e = 0; e < m->neq; ++e) {
+    if (m->eq_type[e] == mjEQ_WELD && m->eq_obj1id[e] == cup) {
+      weld_of_body_[m->eq_obj2id[e]] = e;
+      cup_body_ = cup;
+    }
+  }
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] == cup && (m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0)) {
+      lip_.push_back({g, m->geom_contype[g], m->geom_conaffinity[g]});
+    }
+  }
+}
+
+void SuctionSeal::SetLipColliding(bool on) {
+  for (const LipGeom& g : lip_) {
+    m_->geom_contype[g.geom] = on ? g.contype : 0;
+    m_->geom_conaffinity[g.geom] = on ? g.conaffinity : 0;
+  }
+}
+
+void SuctionSeal::Release() {
+  if (weld_ >= 0) {
+    m_->eq_active[weld_] = 0;
+    SetLipColliding(true);
+  }
+  weld_ = -1;
+  body_ = -1;
 }
 
 void SuctionSeal::Apply(mjData* d) {
-  const mjModel* m = robot_.mj();
-  // Take back last step's wrench (anything else in xfrc_applied stays).
-  if (applied_body_ >= 0) {
-    Add(d, applied_body_, on_body_, -1);
-    Add(d, cup_body_, on_cup_, -1);
-    applied_body_ = -1;
-  }
-  if (cup_body_ < 0 || s_.max_force <= 0) return;
-  const int actuator = robot_.gripper().suction_actuator;
-  if (d->ctrl[actuator] <= 0.5) {
-    body_ = -1;
+  if (cup_body_ < 0) return;
+  if (d->ctrl[actuator_] <= 0.5) {
+    Release();
+    broken_ = false;
     return;
   }
-  // The free body the cup touches (the nearest contact).
+  if (body_ >= 0 || broken_) return;
+  // The free body the lip touches (the nearest contact).
   int touching = -1;
   double nearest = s_.contact_distance;
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
-    const int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
+    const int b1 = m_->geom_bodyid[c.geom1], b2 = m_->geom_bodyid[c.geom2];
     const int other = b1 == cup_body_ ? b2 : b2 == cup_body_ ? b1 : -1;
-    if (other < 0 || c.dist > nearest) continue;
-    const int joint = m->body_jntadr[other];
-    if (joint < 0 || m->jnt_type[joint] != mjJNT_FREE) continue;
+    if (other < 0 || c.dist > nearest || weld_of_body_[other] < 0) continue;
     touching = other;
     nearest = c.dist;
   }
-  if (touching < 0) {
-    body_ = -1;
+  if (touching < 0) return;
+  // The adhesion yanks a light body onto the lip and the single contact of a flat lip jumps
+  // about while it bounces; a weld formed then would hold the body tilted or sunk into the lip.
+  // It forms once the body rests on the lip.
+  double v_body[6], v_cup[6];
+  mj_objectVelocity(m_, d, mjOBJ_BODY, touching, v_body, 0);
+  mj_objectVelocity(m_, d, mjOBJ_BODY, cup_body_, v_cup, 0);
+  double w2 = 0, v2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    w2 += (v_body[k] - v_cup[k]) * (v_body[k] - v_cup[k]);
+    v2 += (v_body[3 + k] - v_cup[3 + k]) * (v_body[3 + k] - v_cup[3 + k]);
+  }
+  if (nearest < -s_.max_depth || v2 > s_.settled_speed * s_.settled_speed ||
+      w2 > s_.settled_rate * s_.settled_rate) {
     return;
   }
-  const Mat3 R_cup = Eigen::Map<const RowMat3>(d->xmat + 9 * cup_body_);
-  const Vec3 p_cup(d->xpos + 3 * cup_body_);
-  const Mat3 R_body = Eigen::Map<const RowMat3>(d->xmat + 9 * touching);
-  const Vec3 com(d->xipos + 3 * touching);
-  if (touching != body_) {  // a new seal keeps the pose it forms at
-    body_ = touching;
-    R_cup_body_ = R_cup.transpose() * R_body;
-    p_cup_com_ = R_cup.transpose() * (com - p_cup);
+  // The weld holds the body where it is now: its pose in the cup frame, anchored at its origin.
+  const mjtNum* p_cup = d->xpos + 3 * cup_body_;
+  const mjtNum* p_body = d->xpos + 3 * touching;
+  mjtNum delta[3], q_cup_inv[4];
+  mju_sub3(delta, p_body, p_cup);
+  mjtNum* data = m_->eq_data + mjNEQDATA * weld_of_body_[touching];
+  mju_zero3(data);                                        // anchor, in the body's frame
+  mju_mulMatTVec(data + 3, d->xmat + 9 * cup_body_, delta, 3, 3);  // body origin in the cup frame
+  mju_negQuat(q_cup_inv, d->xquat + 4 * cup_body_);
+  mju_mulQuat(data + 6, q_cup_inv, d->xquat + 4 * touching);  // body orientation in the cup frame
+  data[10] = 1;                                               // torque scale
+  weld_ = weld_of_body_[touching];
+  body_ = touching;
+  m_->eq_active[weld_] = 1;
+  // The lip's contact, pressed in by the adhesion, would push against the weld that now holds
+  // the body there: the pair would load each other, and the weld's force would not be the
+  // load the seal carries. The sealed body covers the lip.
+  SetLipColliding(false);
+}
+
+void SuctionSeal::AfterStep(const mjData* d) {
+  if (weld_ < 0) return;
+  // While the body also rests on or presses against something else, the weld shares that
+  // support with the arm's servo (the weld is rigid, the cup's bellows are not): its force is
+  // not a load the seal would feel. Only a body the seal carries alone can pull it off.
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (c.dist > 0) continue;
+    if (m_->geom_bodyid[c.geom1] == body_ || m_->geom_bodyid[c.geom2] == body_) return;
   }
-  // Velocities (world frame, [rotation; translation] at each body's origin).
-  double v_body[6], v_cup[6];
-  mj_objectVelocity(m, d, mjOBJ_BODY, touching, v_body, 0);
-  mj_objectVelocity(m, d, mjOBJ_BODY, cup_body_, v_cup, 0);
-  const Vec3 w_body(v_body), w_cup(v_cup);
-  const Vec3 v_body_com = Vec3(v_body + 3) + w_body.cross(com - Vec3(d->xpos + 3 * touching));
-  const Vec3 v_cup_at_com = Vec3(v_cup + 3) + w_cup.cross(com - p_cup);
-  // Stiffness kept below what an explicit spring on this body's mass and inertia tolerates.
-  const double dt = m->opt.timestep;
-  const double rate = std::pow(0.3 / dt, 2);
-  const double mass = std::max(1e-6, m->body_mass[touching]);
-  const double inertia = std::max(1e-9, Vec3(m->body_inertia + 3 * touching).minCoeff());
-  const double k_rot = std::min(s_.stiffness, rate * inertia);
-  const double c_rot = 2 * s_.damping_ratio * std::sqrt(k_rot * inertia);
-  const double k_lin = std::min(s_.linear_stiffness, rate * mass);
-  const double c_lin = 2 * s_.damping_ratio * std::sqrt(k_lin * mass);
-  // Torque toward the sealed orientation, force toward the sealed position.
-  const Eigen::AngleAxisd error((R_cup * R_cup_body_) * R_body.transpose());
-  Vec3 torque = k_rot * error.angle() * error.axis() - c_rot * (w_body - w_cup);
-  if (torque.norm() > s_.max_moment) torque *= s_.max_moment / torque.norm();
-  Vec3 force = k_lin * (p_cup + R_cup * p_cup_com_ - com) - c_lin * (v_body_com - v_cup_at_com);
-  if (force.norm() > s_.max_force) force *= s_.max_force / force.norm();
-  on_body_ = Wrench(d, touching, force, torque, com);
-  on_cup_ = Wrench(d, cup_body_, -force, -torque, com);
-  Add(d, touching, on_body_, 1);
-  Add(d, cup_body_, on_cup_, 1);
-  applied_body_ = touching;
+  // The weld's rows: three of force (N) then three of moment.
+  double force2 = 0, moment2 = 0;
+  int row = 0;
+  for (int i = 0; i < d->nefc; ++i) {
+    if (d->efc_type[i] != mjCNSTR_EQUALITY || d->efc_id[i] != weld_) continue;
+    (row < 3 ? force2 : moment2) += d->efc_force[i] * d->efc_force[i];
+    ++row;
+  }
+  if (row == 0) return;  // switched on this step; the solver sees it from the next
+  const double force = std::sqrt(force2), moment = std::sqrt(moment2);
+  peak_force_ = std::max(peak_force_, force);
+  peak_moment_ = std::max(peak_moment_, moment);
+  if (force > s_.max_force || moment > s_.max_moment) {
+    Release();
+    broken_ = true;
+  }
 }
 
 }  // namespace jist
