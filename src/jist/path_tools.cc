@@ -142,7 +142,14 @@ PathValidation ValidatePathWithMujoco(const PlanningProblem& problem,
     return v;
   }
   const RobotModel& robot = *problem.robot;
-  const mjModel* m = robot.mj();
+  // A copy without contact margins: the question is whether geoms overlap. With a margin,
+  // MuJoCo 2.2.2 measures a cylinder's distance (MPR) through the inflated shapes, and that
+  // estimate errs: the vacuum lip (6 mm margin) 0.19 mm from an SDA10F wrist, by FCL's two
+  // GJK solvers alike, came out 0.58 mm deep. Without a margin a contact exists only when the
+  // shapes really overlap.
+  MjModelPtr unpadded(mj_copyModel(nullptr, robot.mj()));
+  mjModel* m = unpadded.get();
+  for (int g = 0; g < m->ngeom; ++g) m->geom_margin[g] = m->geom_gap[g] = 0;
   const CollisionSetup& setup = problem.collision->setup();
   MjDataPtr d(mj_makeData(m));
   mju_copy(d->qpos, setup.reference_qpos.data(), m->nq);
