@@ -118,6 +118,9 @@ INSTANTIATE_TEST_SUITE_P(EachGripper, Verdict, ::testing::Values("reflex", "para
 TEST(VerdictOfAnUnsolvedPlan, IsAFailureAndNothingIsExecuted) {
   TrialRequest request = Request("iiwa14", "parallel", 1);
   request.iterations = 1;
+  // Without the straight lines JIST tries before its A* (they solve this open table at once),
+  // one iteration of the tree cannot reach a grasp.
+  request.planner_options["direct_first"] = "0";
   const TrialResult result = RunTrial(request);
   EXPECT_FALSE(result.plan.solved());
   EXPECT_FALSE(result.executed);

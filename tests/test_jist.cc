@@ -339,6 +339,34 @@ TEST_F(Jist, TheDirectSweepConnectsTheRootToAnIkGoalInAStraightLine) {
   ExpectValidSolution(s, r, 0.02 * r.cost);
 }
 
+// The sweep's first goals come before the heuristic: on the open table the first solution is
+// a straight line from the start found without running the A* at all.
+TEST_F(Jist, TheSweepBeforeTheHeuristicSolvesTheOpenTableWithoutTheAStar) {
+  ProblemSettings paper_goal_test;
+  paper_goal_test.check_follow_up = false;
+  paper_goal_test.seed = 1;
+  TestProblem s = MakeSetup("sda10f", "vacuum", "table", 1, Task::kPlace, paper_goal_test);
+  auto solve = [&](int direct_first) {
+    JistSettings settings;
+    settings.direct_first = direct_first;
+    JistWorkspace ws(s.planning);
+    Rng rng(1);
+    Termination termination = Termination::AfterIterations(200);
+    termination.SetStopAtFirstSolution(true);
+    return SolveJist(s.planning, settings, termination, ws, rng);
+  };
+  const PlanResult first = solve(8);
+  ASSERT_TRUE(first.solved()) << first.message;
+  EXPECT_EQ(first.counters.astar_expansions, 0u);
+  EXPECT_EQ(first.counters.iterations, 0u);
+  EXPECT_EQ(first.counters.tree_size, 2u);
+  EXPECT_LE(first.counters.ik_attempts, 8u);
+  ExpectValidSolution(s, first, 0.02 * first.cost);
+  const PlanResult later = solve(0);  // the A* first, as before
+  ASSERT_TRUE(later.solved()) << later.message;
+  EXPECT_GT(later.counters.astar_expansions, 0u);
+}
+
 // The SDA10F reaches this table pick's goal poses (the paper's goal test, without the
 // follow-up) only in another arm posture than the one Jacobian steering keeps from the start
 // (a joint ends at its limit millimetres short): the paper's JIST (ik_goal_bias = 0) does not
@@ -460,6 +488,8 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_EQ(ParseJistSettings({{"ik_goal_bias", "0"}}).ik_goal_bias, 0.0);
   EXPECT_FALSE(ParseJistSettings({{"direct_connect", "false"}}).direct_connect);
   EXPECT_THROW(ParseJistSettings({{"direct_connect", "maybe"}}), InputError);
+  EXPECT_EQ(ParseJistSettings({{"direct_first", "3"}}).direct_first, 3);
+  EXPECT_THROW(ParseJistSettings({{"direct_first", "-1"}}), InputError);
   EXPECT_EQ(ParseJistSettings({{"shortcut", "0"}}).shortcut.attempts, 0);
   EXPECT_THROW(ParseJistSettings({{"shortcut", "-1"}}), InputError);
   EXPECT_THROW(ParseJistSettings({{"ik_goal_bias", "1.5"}}), InputError);

@@ -105,6 +105,7 @@ class Search {
   std::vector<int> direct_order_;
   size_t direct_next_ = 0;
   uint64_t forest_iterations_ = 0;
+  bool heuristic_ready_ = false;
 };
 
 double Search::Weight(int node) const {
@@ -149,7 +150,8 @@ int Search::AddNode(int parent, double g, int goal) {
   ws_.hull.insert(ws_.hull.end(), end_hull_.begin(), end_hull_.end());
   ws_.parent.push_back(parent);
   ws_.g.push_back(g);
-  ws_.h.push_back(goal >= 0 ? 0.0 : ws_.heuristic.Value(end_hull_.data()));
+  // Before the A* (the root, the first sweep) a node's heuristic is set when it is known.
+  ws_.h.push_back(goal >= 0 || !heuristic_ready_ ? 0.0 : ws_.heuristic.Value(end_hull_.data()));
   ws_.edge_begin.push_back(static_cast<int>(ws_.waypoints.size()) / n);
   ws_.edge_count.push_back(parent < 0 ? 0 : count);
   if (parent >= 0) ws_.waypoints.insert(ws_.waypoints.end(), ws_.steer.begin(), ws_.steer.end());
@@ -492,22 +494,13 @@ PlanResult Search::Run() {
   const auto t0 = Clock::now();
   if (!ProblemUsable(p_, ws_.collision, &result)) return result;
 
-  // 1. The heuristic: MSMO A* over R_ee from the goals toward the start.
+  // 1. The tree's root, at the start (its heuristic comes with the A* below).
   ws_.Clear();
-  ws_.heuristic.Compute(p_, ws_.collision, s_.heuristic);
-  const auto t1 = Clock::now();
-  result.counters.time_astar = std::chrono::duration<double>(t1 - t0).count();
-  result.counters.astar_expansions = ws_.heuristic.expansions();
-  const int V = ws_.heuristic.num_roadmap_vertices();
-  kappa_ = s_.kappa > 0 ? s_.kappa : 2 * static_cast<int>(std::ceil(std::log(double(V))));
-
-  // 2. The tree, rooted at the start.
   ws_.hull_dim = p_.robot ? 3 * static_cast<int>(p_.hull().cols()) : 0;
   end_hull_.resize(ws_.hull_dim);
   prev_hull_.resize(ws_.hull_dim);
   end_X_WT_ = TcpPoseAt(robot_, ws_.collision.kin, p_.q_start);
   StackHullPoints(p_.hull(), X_BW_ * end_X_WT_, end_hull_.data());
-  f_ref_ = std::max(1e-3, ws_.heuristic.Value(end_hull_.data()));
   ws_.steer.clear();
   const int root_goal = GoalAt(end_X_WT_, p_.q_start, result.counters);
   AddNode(-1, 0.0, root_goal);
@@ -521,7 +514,8 @@ PlanResult Search::Run() {
     result.history.push_back({term_.Elapsed(), 0.0, 0});
   }
 
-  if (s_.direct_connect) {
+  const bool sweep = s_.direct_connect && s_.ik_goal_bias > 0;
+  if (sweep) {
     const Eigen::Matrix3Xd& hull = p_.hull();
     const Transform X_start = TcpPoseAt(robot_, ws_.collision.kin, p_.q_start);
     std::vector<std::pair<double, int>> by_distance;
@@ -533,9 +527,37 @@ PlanResult Search::Run() {
     for (const auto& [d, g] : by_distance) direct_order_.push_back(g);
   }
 
+  // 2. The nearest goals' straight lines first: on an open table the first solution is there,
+  // found in a few milliseconds, before the heuristic's tens.
+  bool stopped_early = false;
+  for (int k = 0;
+       sweep && k < s_.direct_first && direct_next_ < direct_order_.size() && !stopped_early;
+       ++k) {
+    ConnectDirect(result, 0, &stopped_early);
+  }
+
+  // 3. The heuristic: MSMO A* over R_ee from the goals toward the start; then the nodes the
+  // sweep added get their selection weights.
+  const auto t_astar = Clock::now();
+  if (!stopped_early) {
+    ws_.heuristic.Compute(p_, ws_.collision, s_.heuristic);
+    heuristic_ready_ = true;
+    result.counters.astar_expansions = ws_.heuristic.expansions();
+    const int V = ws_.heuristic.num_roadmap_vertices();
+    kappa_ = s_.kappa > 0 ? s_.kappa : 2 * static_cast<int>(std::ceil(std::log(double(V))));
+    if (ws_.goal_of_node[0] < 0) ws_.h[0] = ws_.heuristic.Value(ws_.hull.data());
+    f_ref_ = std::max(1e-3, ws_.h[0]);
+    for (int v = 0; v < ws_.size(); ++v) {
+      if (ws_.selection.weight(v) > 0) ws_.selection.Set(v, Weight(v));
+    }
+  }
+  const auto t1 = Clock::now();
+  result.counters.time_astar = std::chrono::duration<double>(t1 - t_astar).count();
+
+  // 4. The tree.
   uint64_t iteration = 0;
   int new_node = -1;
-  for (; !term_.Done(iteration); ++iteration) {
+  for (; !stopped_early && !term_.Done(iteration); ++iteration) {
     iteration_ = iteration;
     // Select: the node just added if it improved on its parent, else a weighted draw.
     int sel;
@@ -595,9 +617,10 @@ PlanResult Search::Run() {
     }
   }
 
-  // 3. The result.
+  // 5. The result.
   const auto t2 = Clock::now();
-  result.counters.time_tree = std::chrono::duration<double>(t2 - t1).count();
+  result.counters.time_tree =
+      std::chrono::duration<double>(t2 - t0).count() - result.counters.time_astar;
   result.counters.time_total = std::chrono::duration<double>(t2 - t0).count();
   result.counters.iterations = iteration;
   result.counters.tree_size = ws_.size();
@@ -678,6 +701,7 @@ JistSettings ParseJistSettings(const PlannerOptions& options) {
   s.ik_goal_pool = r.Integer("ik_goal_pool", s.ik_goal_pool, 1, 10000);
   s.forest_step = r.Number("forest_step", s.forest_step, 1e-3, 100);
   s.direct_connect = r.Flag("direct_connect", s.direct_connect);
+  s.direct_first = r.Integer("direct_first", s.direct_first, 0, 1000000);
   s.shortcut.attempts = r.Integer("shortcut", s.shortcut.attempts, 0, 1000000);
   r.Finish();
   return s;
@@ -694,6 +718,7 @@ PlannerInfo JistPlannerInfo() {
       "ik_goal_bias=0.2 (share of iterations spent on RRT-Connect with a forest rooted at IK "
       "goal configurations, after a sweep of straight edges from the start to IK goals; 0 is the "
       "paper's JIST), ik_goal_pool=8, forest_step=1.0, direct_connect=true (that sweep), "
+      "direct_first=8 (goals it tries before the heuristic's A*), "
       "shortcut=100 (shortcut attempts on each new solution; 0: none, as in the paper)";
   info.needs_roadmap = true;
   info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,

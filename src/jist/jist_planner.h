@@ -18,7 +18,8 @@
 // starts with; where that posture cannot reach a goal (a joint at its limit, the elbow against
 // a shelf board), the forest brings the other postures, and a connection grafts the forest
 // branch onto the tree, which then optimises it like any other.
-// Half of those iterations first sweep the goals once, nearest (DISP from the start) first:
+// The sweep's first goals are tried before the A*, the rest in half of those iterations:
+// the goals once each, nearest (DISP from the start) first:
 // IK seeded at the start configuration, and the straight joint-space segment from the root
 // to it becomes an edge of the tree when it is collision-free and beats the best solution.
 // In open scenes this is the cheapest way to a goal, the one RRT* converges to; the tree's
@@ -72,6 +73,9 @@ struct JistSettings {
   int ik_goal_pool = 8;      ///< IK goal configurations kept (one IK try per biased iteration)
   double forest_step = 1.0;  ///< largest joint-space step (rad, Euclidean) of the goal forest
   bool direct_connect = true;  ///< sweep the goals with straight edges from the root first
+  /// Goals the sweep tries before the heuristic is computed (the nearest ones): a straight
+  /// line that works is a first solution before the A* has begun.
+  int direct_first = 8;
   /// Each new solution of the tree is also shortcut (random waypoint pairs joined straight
   /// when cheaper and free) and reported when that beats the best; the tree and its branch and
   /// bound go on with their own costs. attempts = 0: the paper's plain tree path.
@@ -82,7 +86,7 @@ struct JistSettings {
 
 /// Parses `--set name=value` overrides (kappa, resolution, steer_steps, joint_step,
 /// selection_power, uniform_selection, failure_decay, limit_avoidance, truncate_after, bab,
-/// ik_goal_bias, ik_goal_pool, forest_step, direct_connect, shortcut);
+/// ik_goal_bias, ik_goal_pool, forest_step, direct_connect, direct_first, shortcut);
 /// throws InputError for unknown names.
 JistSettings ParseJistSettings(const PlannerOptions& options);
 
