@@ -104,6 +104,10 @@ class Search {
   // The direct sweep: goal indices nearest (DISP from the start) first, and the next one.
   std::vector<int> direct_order_;
   size_t direct_next_ = 0;
+  /// Goals the sweep tried before the A* without solving: their turns in the loop pass
+  /// without redoing them (their verdict cannot change), so the search after such a sweep
+  /// makes the same draws, and grows the same tree, as one without it.
+  size_t direct_known_ = 0;
   uint64_t forest_iterations_ = 0;
   bool heuristic_ready_ = false;
 };
@@ -399,6 +403,10 @@ void Search::TryIkGoal(PlanCounters& counters) {
 }
 
 int Search::ConnectDirect(PlanResult& result, uint64_t iteration, bool* stop) {
+  if (direct_next_ < direct_known_) {
+    ++direct_next_;
+    return -1;
+  }
   const int goal = direct_order_[direct_next_++];
   ws_.q_c = p_.q_start;
   ++result.counters.ik_attempts;
@@ -534,6 +542,10 @@ PlanResult Search::Run() {
        sweep && k < s_.direct_first && direct_next_ < direct_order_.size() && !stopped_early;
        ++k) {
     ConnectDirect(result, 0, &stopped_early);
+  }
+  if (!stopped_early) {
+    direct_known_ = direct_next_;
+    direct_next_ = 0;
   }
 
   // 3. The heuristic: MSMO A* over R_ee from the goals toward the start; then the nodes the
