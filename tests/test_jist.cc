@@ -367,6 +367,33 @@ TEST_F(Jist, TheSweepBeforeTheHeuristicSolvesTheOpenTableWithoutTheAStar) {
   EXPECT_GT(later.counters.astar_expansions, 0u);
 }
 
+// Where the straight lines fail (the shelf), trying them before the A* changes nothing after
+// it: the loop's turns for those goals pass, so the tree makes the same draws and the same
+// path as without the early sweep.
+TEST_F(Jist, ASweepBeforeTheHeuristicThatFailsLeavesTheSearchAsItWas) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 1);
+  auto solve = [&](int direct_first) {
+    JistSettings settings;
+    settings.direct_first = direct_first;
+    JistWorkspace ws(s.planning);
+    Rng rng(3);
+    return SolveJist(s.planning, settings, Termination::AfterIterations(3000), ws, rng);
+  };
+  const PlanResult early = solve(8);
+  const PlanResult late = solve(0);
+  ASSERT_TRUE(early.solved()) << early.message;
+  EXPECT_GT(early.counters.astar_expansions, 0u);  // the early sweep did not solve it
+  EXPECT_GT(early.history.front().iteration, 0u);
+  EXPECT_EQ(early.counters.iterations, late.counters.iterations);
+  EXPECT_EQ(early.counters.tree_size, late.counters.tree_size);
+  EXPECT_EQ(early.counters.ik_attempts, late.counters.ik_attempts);
+  EXPECT_EQ(early.cost, late.cost);
+  ASSERT_EQ(early.history.size(), late.history.size());
+  for (size_t i = 0; i < early.history.size(); ++i) {
+    EXPECT_EQ(early.history[i].iteration, late.history[i].iteration);
+  }
+}
+
 // The SDA10F reaches this table pick's goal poses (the paper's goal test, without the
 // follow-up) only in another arm posture than the one Jacobian steering keeps from the start
 // (a joint ends at its limit millimetres short): the paper's JIST (ik_goal_bias = 0) does not
