@@ -198,6 +198,30 @@ TEST_F(Heuristic, TheSearchRunsFromTheGoalsToTheStart) {
   EXPECT_GT(h.Value(h.hull(h.start_vertex())), 0.0);
 }
 
+// The A* checks every second pose along an edge by default: half the free-flying checks or
+// fewer, and on the shelf it still finds the collision-free way to the start; every pose
+// (stride 1, the paper's) checks more and finds one too. A stride below 1 is bad input.
+TEST_F(Heuristic, CheckingEverySecondPoseHalvesTheChecksAndStillReachesTheStart) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 1);
+  auto compute = [&](int stride, EeHeuristic& h) {
+    CollisionWorkspace ws(*s.planning.collision);
+    EeHeuristicSettings settings;
+    settings.check_stride = stride;
+    h.Compute(s.planning, ws, settings);
+    return ws.counters.gripper_poses;
+  };
+  EeHeuristic every, second;
+  const uint64_t checks_every = compute(1, every);
+  const uint64_t checks_second = compute(2, second);
+  ASSERT_TRUE(every.reached_start());
+  ASSERT_TRUE(second.reached_start());
+  EXPECT_EQ(every.start_collisions(), 0);
+  EXPECT_EQ(second.start_collisions(), 0);
+  EXPECT_LT(checks_second, 0.6 * checks_every);
+  EeHeuristic bad;
+  EXPECT_THROW(compute(0, bad), InputError);
+}
+
 struct PlanCase {
   std::string robot, gripper, scene;
   uint64_t seed;
@@ -515,6 +539,8 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_EQ(ParseJistSettings({{"ik_goal_bias", "0"}}).ik_goal_bias, 0.0);
   EXPECT_FALSE(ParseJistSettings({{"direct_connect", "false"}}).direct_connect);
   EXPECT_THROW(ParseJistSettings({{"direct_connect", "maybe"}}), InputError);
+  EXPECT_EQ(ParseJistSettings({{"astar_stride", "1"}}).heuristic.check_stride, 1);
+  EXPECT_THROW(ParseJistSettings({{"astar_stride", "0"}}), InputError);
   EXPECT_EQ(ParseJistSettings({{"direct_first", "3"}}).direct_first, 3);
   EXPECT_THROW(ParseJistSettings({{"direct_first", "-1"}}), InputError);
   EXPECT_EQ(ParseJistSettings({{"shortcut", "0"}}).shortcut.attempts, 0);

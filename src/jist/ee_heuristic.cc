@@ -14,8 +14,8 @@ namespace jist {
 // counted on first use and cached.
 class EeHeuristic::Graph {
  public:
-  Graph(EeHeuristic& h, const PlanningProblem& problem, CollisionWorkspace& ws)
-      : h_(h), problem_(problem), ws_(ws), E_(h.roadmap_->num_edges()) {}
+  Graph(EeHeuristic& h, const PlanningProblem& problem, CollisionWorkspace& ws, int stride)
+      : h_(h), problem_(problem), ws_(ws), E_(h.roadmap_->num_edges()), stride_(stride) {}
 
   int num_vertices() const { return h_.num_vertices(); }
 
@@ -37,13 +37,16 @@ class EeHeuristic::Graph {
     int& cached = h_.collisions_[edge];
     if (cached >= 0) return cached;
     const int steps = edge < E_ ? h_.roadmap_->edge_steps(edge) : h_.links_[edge - E_].steps;
+    const int checked = (steps + stride_ - 1) / stride_;  // >= 1: the end is always checked
     const Transform Xu = Pose(u), Xv = Pose(v);
     int count = 0;
-    for (int s = 1; s <= steps; ++s) {
-      count += !GripperPoseFree(*problem_.collision, ws_, h_.X_WB_ * Interpolate(Xu, Xv, double(s) / steps));
+    for (int s = 1; s <= checked; ++s) {
+      count += !GripperPoseFree(*problem_.collision, ws_, h_.X_WB_ * Interpolate(Xu, Xv, double(s) / checked));
     }
-    cached = count;
-    return count;
+    // Each checked pose stands for steps / checked of them (rounded down, but one collision
+    // stays one).
+    cached = count == 0 ? 0 : std::max(1, count * steps / checked);
+    return cached;
   }
 
   double Heuristic(int v) const {
@@ -57,6 +60,7 @@ class EeHeuristic::Graph {
   const PlanningProblem& problem_;
   CollisionWorkspace& ws_;
   int E_;
+  int stride_;
 };
 
 const double* EeHeuristic::hull(int v) const {
@@ -157,7 +161,11 @@ void EeHeuristic::Compute(const PlanningProblem& problem, CollisionWorkspace& ws
   collisions_.assign(roadmap_->num_edges() + links_.size(), -1);
   std::vector<int> sources;
   for (int g = 0; g < G_; ++g) sources.push_back(goal_vertex(g));
-  Graph graph(*this, problem, ws);
+  if (settings.check_stride < 1) {
+    throw InputError(StrCat("heuristic check_stride: ", settings.check_stride,
+                            " (allowed: 1 or more poses)"));
+  }
+  Graph graph(*this, problem, ws, settings.check_stride);
   result_ = MsmoAStar(graph, sources, start_vertex(), astar_, settings.max_expansions);
 
   // 4. Index the closed list for h and for GreedyEdges' nearest closed pose.

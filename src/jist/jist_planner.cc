@@ -715,6 +715,7 @@ JistSettings ParseJistSettings(const PlannerOptions& options) {
   s.direct_connect = r.Flag("direct_connect", s.direct_connect);
   s.direct_first = r.Integer("direct_first", s.direct_first, 0, 1000000);
   s.shortcut.attempts = r.Integer("shortcut", s.shortcut.attempts, 0, 1000000);
+  s.heuristic.check_stride = r.Integer("astar_stride", s.heuristic.check_stride, 1, 1000);
   r.Finish();
   return s;
 }
@@ -730,7 +731,8 @@ PlannerInfo JistPlannerInfo() {
       "ik_goal_bias=0.2 (share of iterations spent on RRT-Connect with a forest rooted at IK "
       "goal configurations, after a sweep of straight edges from the start to IK goals; 0 is the "
       "paper's JIST), ik_goal_pool=8, forest_step=1.0, direct_connect=true (that sweep), "
-      "direct_first=8 (goals it tries before the heuristic's A*), "
+      "direct_first=8 (goals it tries before the heuristic's A*), astar_stride=2 (the A* "
+      "checks every 2nd pose along a roadmap edge; 1: every pose, the paper's), "
       "shortcut=100 (shortcut attempts on each new solution; 0: none, as in the paper)";
   info.needs_roadmap = true;
   info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
