@@ -198,9 +198,9 @@ TEST_F(Heuristic, TheSearchRunsFromTheGoalsToTheStart) {
   EXPECT_GT(h.Value(h.hull(h.start_vertex())), 0.0);
 }
 
-// The A* checks every second pose along an edge by default: half the free-flying checks or
-// fewer, and on the shelf it still finds the collision-free way to the start; every pose
-// (stride 1, the paper's) checks more and finds one too. A stride below 1 is bad input.
+// The A* checking every second pose along an edge (astar_stride=2) makes half the free-flying
+// checks or fewer of every pose (the default, the paper's), and on the shelf it still finds
+// the collision-free way to the start. A stride below 1 is bad input.
 TEST_F(Heuristic, CheckingEverySecondPoseHalvesTheChecksAndStillReachesTheStart) {
   TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 1);
   auto compute = [&](int stride, EeHeuristic& h) {
@@ -539,7 +539,7 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_EQ(ParseJistSettings({{"ik_goal_bias", "0"}}).ik_goal_bias, 0.0);
   EXPECT_FALSE(ParseJistSettings({{"direct_connect", "false"}}).direct_connect);
   EXPECT_THROW(ParseJistSettings({{"direct_connect", "maybe"}}), InputError);
-  EXPECT_EQ(ParseJistSettings({{"astar_stride", "1"}}).heuristic.check_stride, 1);
+  EXPECT_EQ(ParseJistSettings({{"astar_stride", "2"}}).heuristic.check_stride, 2);
   EXPECT_THROW(ParseJistSettings({{"astar_stride", "0"}}), InputError);
   EXPECT_EQ(ParseJistSettings({{"direct_first", "3"}}).direct_first, 3);
   EXPECT_THROW(ParseJistSettings({{"direct_first", "-1"}}), InputError);

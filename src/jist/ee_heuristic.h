@@ -27,9 +27,10 @@ struct EeHeuristicSettings {
   double approach_step = 0.04;  ///< m between corridor poses
   /// The search checks every `check_stride`-th pose along an edge (the end always) and counts
   /// each colliding one for the poses it stands for: f1 is a guide for the tree, not a
-  /// verdict, and at 2 the A* on the shelves is 1.3-1.5 times faster with the same success
-  /// (half the free-flying checks, which are most of its time). 1: every pose, the paper's.
-  int check_stride = 2;
+  /// verdict. At 2 the A* on the shelves is 1.3-1.5 times faster (half the free-flying
+  /// checks, which are most of its time), but the changed guide cost the SDA10F + ReFlex
+  /// shelf seed 3 at 30 s in the paper suite; hence 1, every pose, the paper's.
+  int check_stride = 1;
 };
 
 /// Per-problem search state; reusable for the next problem with the same roadmap.

@@ -731,8 +731,8 @@ PlannerInfo JistPlannerInfo() {
       "ik_goal_bias=0.2 (share of iterations spent on RRT-Connect with a forest rooted at IK "
       "goal configurations, after a sweep of straight edges from the start to IK goals; 0 is the "
       "paper's JIST), ik_goal_pool=8, forest_step=1.0, direct_connect=true (that sweep), "
-      "direct_first=8 (goals it tries before the heuristic's A*), astar_stride=2 (the A* "
-      "checks every 2nd pose along a roadmap edge; 1: every pose, the paper's), "
+      "direct_first=8 (goals it tries before the heuristic's A*), astar_stride=1 (the A* "
+      "checks every k-th pose along a roadmap edge; 1: every pose, the paper's), "
       "shortcut=100 (shortcut attempts on each new solution; 0: none, as in the paper)";
   info.needs_roadmap = true;
   info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
