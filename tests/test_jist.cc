@@ -71,6 +71,16 @@ void ExpectValidSolution(const TestProblem& s, const PlanResult& r, double cost_
   EXPECT_TRUE(v.valid) << v.reason;
 }
 
+// JIST under an iteration cap, stopping at its first solution.
+PlanResult SolveToFirstSolution(const TestProblem& s, const JistSettings& settings,
+                                uint64_t seed, uint64_t iterations) {
+  JistWorkspace ws(s.planning);
+  Rng rng(seed);
+  Termination termination = Termination::AfterIterations(iterations);
+  termination.SetStopAtFirstSolution(true);
+  return SolveJist(s.planning, settings, termination, ws, rng);
+}
+
 class Roadmaps : public testing::MujocoTest {};
 
 TEST_F(Roadmaps, TheBuildIsDeterministicAcrossThreadCounts) {
@@ -345,11 +355,7 @@ TEST_F(Jist, TheDirectSweepConnectsTheRootToAnIkGoalInAStraightLine) {
   TestProblem s = MakeSetup("sda10f", "vacuum", "table", 1, Task::kPlace, paper_goal_test);
   JistSettings settings;
   settings.ik_goal_bias = 1.0;
-  JistWorkspace ws(s.planning);
-  Rng rng(1);
-  Termination termination = Termination::AfterIterations(200);
-  termination.SetStopAtFirstSolution(true);
-  const PlanResult r = SolveJist(s.planning, settings, termination, ws, rng);
+  const PlanResult r = SolveToFirstSolution(s, settings, 1, 200);
   ASSERT_TRUE(r.solved()) << r.message;
   EXPECT_EQ(r.counters.ik_goals, 0u);  // no forest root was needed
   EXPECT_EQ(r.counters.tree_size, 2u);  // the root and the goal
@@ -373,11 +379,7 @@ TEST_F(Jist, TheSweepBeforeTheHeuristicSolvesTheOpenTableWithoutTheAStar) {
   auto solve = [&](int direct_first) {
     JistSettings settings;
     settings.direct_first = direct_first;
-    JistWorkspace ws(s.planning);
-    Rng rng(1);
-    Termination termination = Termination::AfterIterations(200);
-    termination.SetStopAtFirstSolution(true);
-    return SolveJist(s.planning, settings, termination, ws, rng);
+    return SolveToFirstSolution(s, settings, 1, 200);
   };
   const PlanResult first = solve(8);
   ASSERT_TRUE(first.solved()) << first.message;
@@ -430,11 +432,7 @@ TEST_F(Jist, TheGoalForestBringsTheArmPostureSteeringCannotReach) {
   auto solve = [&](double bias) {
     JistSettings settings;
     settings.ik_goal_bias = bias;
-    JistWorkspace ws(s.planning);
-    Rng rng(7);
-    Termination termination = Termination::AfterIterations(15000);
-    termination.SetStopAtFirstSolution(true);
-    return SolveJist(s.planning, settings, termination, ws, rng);
+    return SolveToFirstSolution(s, settings, 7, 15000);
   };
   const PlanResult paper = solve(0.0);
   EXPECT_FALSE(paper.solved());
