@@ -60,6 +60,14 @@ TestProblem MakeSetup(const std::string& robot, const std::string& gripper, cons
   return s;
 }
 
+// The SDA10F + vacuum table with the paper's goal test (the pre-grasp pose, no follow-up).
+TestProblem MakeSda10fVacuumTablePaperGoals(uint64_t seed, Task task) {
+  ProblemSettings paper_goal_test;
+  paper_goal_test.check_follow_up = false;
+  paper_goal_test.seed = seed;
+  return MakeSetup("sda10f", "vacuum", "table", seed, task, paper_goal_test);
+}
+
 // A solution as every planner must return it: from the start to the goal it names, costing
 // what PathCost says (within cost_tolerance), valid under MuJoCo's own contacts at 5 mrad.
 void ExpectValidSolution(const TestProblem& s, const PlanResult& r, double cost_tolerance) {
@@ -349,10 +357,7 @@ TEST_F(Jist, ShortcutsLowerTheCostAndLeaveTheTreeAsItWas) {
 // finds from the start is reached by one straight, collision-free joint-space edge from the
 // root, a valid path ending at the goal it reports.
 TEST_F(Jist, TheDirectSweepConnectsTheRootToAnIkGoalInAStraightLine) {
-  ProblemSettings paper_goal_test;
-  paper_goal_test.check_follow_up = false;
-  paper_goal_test.seed = 1;
-  TestProblem s = MakeSetup("sda10f", "vacuum", "table", 1, Task::kPlace, paper_goal_test);
+  TestProblem s = MakeSda10fVacuumTablePaperGoals(1, Task::kPlace);
   JistSettings settings;
   settings.ik_goal_bias = 1.0;
   const PlanResult r = SolveToFirstSolution(s, settings, 1, 200);
@@ -372,10 +377,7 @@ TEST_F(Jist, TheDirectSweepConnectsTheRootToAnIkGoalInAStraightLine) {
 // The sweep's first goals come before the heuristic: on the open table the first solution is
 // a straight line from the start found without running the A* at all.
 TEST_F(Jist, TheSweepBeforeTheHeuristicSolvesTheOpenTableWithoutTheAStar) {
-  ProblemSettings paper_goal_test;
-  paper_goal_test.check_follow_up = false;
-  paper_goal_test.seed = 1;
-  TestProblem s = MakeSetup("sda10f", "vacuum", "table", 1, Task::kPlace, paper_goal_test);
+  TestProblem s = MakeSda10fVacuumTablePaperGoals(1, Task::kPlace);
   auto solve = [&](int direct_first) {
     JistSettings settings;
     settings.direct_first = direct_first;
@@ -425,10 +427,7 @@ TEST_F(Jist, ASweepBeforeTheHeuristicThatFailsLeavesTheSearchAsItWas) {
 // (a joint ends at its limit millimetres short): the paper's JIST (ik_goal_bias = 0) does not
 // solve it, the goal forest does.
 TEST_F(Jist, TheGoalForestBringsTheArmPostureSteeringCannotReach) {
-  ProblemSettings paper_goal_test;
-  paper_goal_test.check_follow_up = false;
-  paper_goal_test.seed = 7;
-  TestProblem s = MakeSetup("sda10f", "vacuum", "table", 7, Task::kPick, paper_goal_test);
+  TestProblem s = MakeSda10fVacuumTablePaperGoals(7, Task::kPick);
   auto solve = [&](double bias) {
     JistSettings settings;
     settings.ik_goal_bias = bias;

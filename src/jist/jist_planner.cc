@@ -543,15 +543,13 @@ PlanResult Search::Run() {
        ++k) {
     ConnectDirect(result, 0, &stopped_early);
   }
-  if (!stopped_early) {
-    direct_known_ = direct_next_;
-    direct_next_ = 0;
-  }
 
   // 3. The heuristic: MSMO A* over R_ee from the goals toward the start; then the nodes the
   // sweep added get their selection weights.
   const auto t_astar = Clock::now();
   if (!stopped_early) {
+    direct_known_ = direct_next_;
+    direct_next_ = 0;
     ws_.heuristic.Compute(p_, ws_.collision, s_.heuristic);
     heuristic_ready_ = true;
     result.counters.astar_expansions = ws_.heuristic.expansions();
