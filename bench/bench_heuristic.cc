@@ -1,6 +1,7 @@
 // Cost of JIST's heuristic on the paper's shelf pick (seed 1) of each robot with the ReFlex
-// hand: attaching the goals and the start to R_ee (25,000 vertices, built once into the roadmap
-// cache) and the MSMO A* from the goals to the start, per run and per closed vertex.
+// hand, and on the SDA10F + vacuum shelf pick and place (where the A* is most of the time to a
+// first solution): attaching the goals and the start to R_ee (25,000 vertices, built once into
+// the roadmap cache) and the MSMO A* from the goals to the start, per run and per closed vertex.
 #include <benchmark/benchmark.h>
 
 #include "bench_setup.h"
@@ -17,19 +18,28 @@ struct HeuristicSetup {
   PlanningProblem planning;
 };
 
-void MakeShelfPick(const std::string& robot, HeuristicSetup& s) {
+struct ShelfCase {
+  std::string robot, gripper;
+  Task task;
+};
+
+void MakeShelfProblem(const ShelfCase& c, HeuristicSetup& s) {
   ProblemSettings settings;
   settings.seed = 1;
-  s.manipulation = MakeProblem(bench::ShelfWithReflex(robot), Task::kPick, settings);
+  SceneRequest scene = bench::ShelfWithReflex(c.robot);
+  scene.gripper = c.gripper;
+  s.manipulation = MakeProblem(scene, c.task, settings);
   s.planning = MakePlanningProblem(s.manipulation);
   CompositionRequest composition;
-  composition.robot = robot;
-  composition.gripper = "reflex";
+  composition.robot = c.robot;
+  composition.gripper = c.gripper;
   s.planning.roadmap = LoadOrBuildRoadmap(composition, {}, CacheDir(), false);
 }
 
-void BM_HeuristicCompute(benchmark::State& state, const std::string& robot) {
-  const HeuristicSetup& s = bench::OncePerRobot<HeuristicSetup>(robot, MakeShelfPick);
+void BM_HeuristicCompute(benchmark::State& state, const ShelfCase& c) {
+  const std::string key = c.robot + "/" + c.gripper + "/" + (c.task == Task::kPick ? "pick" : "place");
+  const HeuristicSetup& s = bench::OncePerRobot<HeuristicSetup>(
+      key, [&](const std::string&, HeuristicSetup& out) { MakeShelfProblem(c, out); });
   CollisionWorkspace ws(*s.planning.collision);
   EeHeuristic heuristic;
   uint64_t closed = 0;
@@ -45,9 +55,17 @@ void BM_HeuristicCompute(benchmark::State& state, const std::string& robot) {
       static_cast<double>(ws.counters.gripper_poses) / state.iterations();
 }
 
-BENCHMARK_CAPTURE(BM_HeuristicCompute, iiwa14, std::string("iiwa14"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_HeuristicCompute, baxter, std::string("baxter"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_HeuristicCompute, sda10f, std::string("sda10f"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_HeuristicCompute, iiwa14, ShelfCase{"iiwa14", "reflex", Task::kPick})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_HeuristicCompute, baxter, ShelfCase{"baxter", "reflex", Task::kPick})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_HeuristicCompute, sda10f, ShelfCase{"sda10f", "reflex", Task::kPick})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_HeuristicCompute, sda10f_vacuum_pick, ShelfCase{"sda10f", "vacuum", Task::kPick})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_HeuristicCompute, sda10f_vacuum_place,
+                  ShelfCase{"sda10f", "vacuum", Task::kPlace})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace jist

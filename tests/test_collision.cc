@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "collision/checks.h"
+#include "collision/convex_intersect.h"
 #include "kinematics/forward.h"
 #include "kinematics/steering.h"
 #include "scene/scene_builder.h"
@@ -312,6 +313,57 @@ TEST(BoxSeparation, AgreesWithFclOnRandomBoxPairs) {
   EXPECT_GT(touching, 2000);
   LocalBox plane;  // unbounded: never separated
   EXPECT_FALSE(BoxesSeparated(plane, fcl::Transform3d::Identity(), plane, fcl::Transform3d::Identity()));
+}
+
+// ConvexIntersect is FCL's verdict for every pair FCL decides by GJK (it stops before the
+// EPA FCL runs for a depth nobody asked for): on random poses of each such pair of the shapes
+// MuJoCo geoms become, a good share of them overlapping, the two agree every time.
+TEST(ConvexIntersect, GivesFclsVerdictOnEveryPairFclDecidesByGjk) {
+  auto hull = std::make_shared<std::vector<fcl::Vector3d>>(std::vector<fcl::Vector3d>{
+      {0.1, 0, 0}, {-0.05, 0.08, 0}, {-0.05, -0.08, 0}, {0, 0, 0.12}, {0.02, 0.01, -0.06}});
+  auto faces = std::make_shared<std::vector<int>>(std::vector<int>{
+      3, 0, 1, 3, 3, 1, 2, 3, 3, 2, 0, 3, 3, 0, 4, 1, 3, 1, 4, 2, 3, 2, 4, 0});
+  const std::vector<std::shared_ptr<fcl::ShapeBased>> shapes = {
+      std::make_shared<fcl::Boxd>(0.2, 0.05, 0.12),     std::make_shared<fcl::Sphered>(0.06),
+      std::make_shared<fcl::Capsuled>(0.03, 0.2),       std::make_shared<fcl::Cylinderd>(0.05, 0.1),
+      std::make_shared<fcl::Ellipsoidd>(0.08, 0.03, 0.05), std::make_shared<fcl::Convexd>(hull, 6, faces),
+  };
+  Rng rng(23);
+  auto pose = [&rng] {
+    fcl::Transform3d X = fcl::Transform3d::Identity();
+    X.linear() = Quat(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1),
+                      rng.Uniform(-1, 1)).normalized().toRotationMatrix();
+    X.translation() = Vec3(rng.Uniform(-0.12, 0.12), rng.Uniform(-0.12, 0.12), rng.Uniform(-0.12, 0.12));
+    return X;
+  };
+  fcl::CollisionRequestd request;
+  request.gjk_solver_type = fcl::GST_INDEP;
+  int pairs = 0;
+  for (const auto& a : shapes) {
+    for (const auto& b : shapes) {
+      if (!DecidedByGjk(a->getNodeType(), b->getNodeType())) continue;
+      ++pairs;
+      int overlapping = 0;
+      constexpr int kPoses = 2000;
+      for (int trial = 0; trial < kPoses; ++trial) {
+        const fcl::Transform3d X_a = pose(), X_b = pose();
+        fcl::CollisionResultd result;
+        const bool fcl_says = fcl::collide(a.get(), X_a, b.get(), X_b, request, result) > 0;
+        ASSERT_EQ(ConvexIntersect(*a, X_a, *b, X_b, request.gjk_tolerance), fcl_says)
+            << "shapes " << a->getNodeType() << " and " << b->getNodeType() << ", pose " << trial;
+        overlapping += fcl_says;
+      }
+      EXPECT_GT(overlapping, kPoses / 10) << a->getNodeType() << " and " << b->getNodeType();
+      EXPECT_LT(overlapping, kPoses * 9 / 10) << a->getNodeType() << " and " << b->getNodeType();
+    }
+  }
+  // Of the 36 ordered pairs: less box-box, sphere-sphere and sphere with capsule, box and
+  // cylinder either way round.
+  EXPECT_EQ(pairs, 36 - 1 - 1 - 2 * 3);
+  EXPECT_FALSE(DecidedByGjk(fcl::GEOM_SPHERE, fcl::GEOM_CAPSULE));
+  EXPECT_FALSE(DecidedByGjk(fcl::GEOM_CYLINDER, fcl::GEOM_SPHERE));
+  EXPECT_FALSE(DecidedByGjk(fcl::GEOM_CAPSULE, fcl::GEOM_HALFSPACE));
+  EXPECT_TRUE(DecidedByGjk(fcl::GEOM_CAPSULE, fcl::GEOM_BOX));
 }
 
 class BroadPhase : public testing::MujocoTest {

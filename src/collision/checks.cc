@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "collision/convex_intersect.h"
 #include "common/check.h"
 #include "kinematics/forward.h"
 
@@ -27,8 +28,13 @@ bool SphereTouchesStatic(const CollisionModel& model, int j, const Vec3& c, doub
 bool Collide(CollisionWorkspace& ws, const CollisionModel::Geom& a, const fcl::Transform3d& X_a,
              const CollisionModel::Geom& b, const fcl::Transform3d& X_b) {
   if (BoxesSeparated(a.box, X_a, b.box, X_b)) return false;
-  ws.result.clear();
   ++ws.counters.narrowphase;
+  if (DecidedByGjk(a.type, b.type)) {
+    return ConvexIntersect(static_cast<const fcl::ShapeBased&>(*a.shape), X_a,
+                           static_cast<const fcl::ShapeBased&>(*b.shape), X_b,
+                           ws.request.gjk_tolerance);
+  }
+  ws.result.clear();
   return fcl::collide(a.shape.get(), X_a, b.shape.get(), X_b, ws.request, ws.result) > 0;
 }
 

@@ -143,6 +143,7 @@ CollisionModel::CollisionModel(RobotModelPtr robot, const CollisionSetup& setup)
     const int body = m->geom_bodyid[g];
     Geom geom{g, MakeFclShape(m, g), BoundingRadius(m, g), {}};
     geom.box = LocalBoxOf(*geom.shape);
+    geom.type = geom.shape->getNodeType();
     if (robot_->BodyMovesWithArm(body)) {
       if (robot_->BodyIsGripper(body)) {
         gripper_geoms_.push_back(static_cast<int>(moving_.size()));

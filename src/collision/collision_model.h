@@ -48,6 +48,7 @@ class CollisionModel {
     FclShape shape;         ///< in the geom frame
     double rbound = 0;      ///< bounding-sphere radius (infinite for planes)
     LocalBox box;           ///< bounding box in the geom frame (unbounded for planes)
+    fcl::NODE_TYPE type = fcl::BV_UNKNOWN;  ///< the shape's FCL type (picks the narrow phase)
   };
   /// A geom pair to test, as indices into moving() and statics() (or moving() twice).
   struct Pair {
