@@ -46,9 +46,35 @@ Mat3 RotationFromRpy(double roll, double pitch, double yaw) {
 }
 
 Transform Interpolate(const Transform& X_a, const Transform& X_b, double s) {
-  const Quat q_a(X_a.linear());
-  const Quat q_b(X_b.linear());
-  return MakeTransform((1.0 - s) * X_a.translation() + s * X_b.translation(), q_a.slerp(s, q_b));
+  return PoseInterpolation(X_a, X_b).At(s);
+}
+
+PoseInterpolation::PoseInterpolation(const Transform& X_a, const Transform& X_b)
+    : p_a_(X_a.translation()), p_b_(X_b.translation()), q_a_(X_a.linear()), q_b_(X_b.linear()) {
+  // As Eigen's QuaternionBase::slerp, with what does not depend on s taken out.
+  const double one = 1.0 - Eigen::NumTraits<double>::epsilon();
+  const double d = q_a_.dot(q_b_);
+  const double abs_d = std::abs(d);
+  near_ = abs_d >= one;
+  flip_ = d < 0.0;
+  if (!near_) {
+    theta_ = std::acos(abs_d);
+    sin_theta_ = std::sin(theta_);
+  }
+}
+
+Transform PoseInterpolation::At(double s) const {
+  double scale0, scale1;
+  if (near_) {
+    scale0 = 1.0 - s;
+    scale1 = s;
+  } else {
+    scale0 = std::sin((1.0 - s) * theta_) / sin_theta_;
+    scale1 = std::sin(s * theta_) / sin_theta_;
+  }
+  if (flip_) scale1 = -scale1;
+  const Quat q(scale0 * q_a_.coeffs() + scale1 * q_b_.coeffs());
+  return MakeTransform((1.0 - s) * p_a_ + s * p_b_, q);
 }
 
 Eigen::Matrix<double, 6, 1> PoseError(const Transform& X_from, const Transform& X_to) {

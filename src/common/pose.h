@@ -34,6 +34,23 @@ Mat3 RotationFromRpy(double roll, double pitch, double yaw);
 /// Interpolates between two poses: linear in position, slerp in rotation; s in [0, 1].
 Transform Interpolate(const Transform& X_a, const Transform& X_b, double s);
 
+/// The poses along one interpolation, for many s: the rotations' quaternions and the slerp's
+/// angle are found once (Interpolate finds them for every pose). At(s) is Interpolate(X_a,
+/// X_b, s) to the last bit: Interpolate is At of a one-off PoseInterpolation, and the slerp
+/// repeats Eigen's arithmetic.
+class PoseInterpolation {
+ public:
+  PoseInterpolation(const Transform& X_a, const Transform& X_b);
+  Transform At(double s) const;
+
+ private:
+  Vec3 p_a_, p_b_;
+  Quat q_a_, q_b_;
+  bool near_ = false;   // the rotations are within Eigen's threshold: linear blend
+  bool flip_ = false;   // the quaternions' dot is negative: take the short way
+  double theta_ = 0, sin_theta_ = 1;
+};
+
 /// 6-vector twist [v; w] that moves X_from to X_to in unit time, both expressed in the world
 /// frame: v = p_to - p_from, w = log(R_to R_from^T).
 Eigen::Matrix<double, 6, 1> PoseError(const Transform& X_from, const Transform& X_to);

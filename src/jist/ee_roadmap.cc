@@ -202,10 +202,11 @@ std::shared_ptr<const EeRoadmap> EeRoadmap::Build(
         const Transform Xv = r.pose(r.targets_[e]);
         const double direct = Disp(hull, Xu, Xv);
         const int steps = std::max(1, static_cast<int>(std::ceil(direct / settings.pose_resolution)));
+        const PoseInterpolation edge_poses(Xu, Xv);
         double cost = 0;
         Transform previous = Xu;
         for (int s = 1; s <= steps; ++s) {
-          const Transform X = Interpolate(Xu, Xv, double(s) / steps);
+          const Transform X = edge_poses.At(double(s) / steps);
           cost += Disp(hull, previous, X);
           previous = X;
         }

@@ -29,8 +29,9 @@ bool StraightLinePath(const RobotModel& robot, Workspace& ws, const VecX& q_from
   VecX q = q_from;
   ArmJacobian J(6, n);
   Eigen::VectorXd dq(n);
+  const PoseInterpolation line(X_start, X_WT_target);
   for (int k = 1; k <= steps; ++k) {
-    const Transform X_k = Interpolate(X_start, X_WT_target, static_cast<double>(k) / steps);
+    const Transform X_k = line.At(static_cast<double>(k) / steps);
     double position_error = 0, rotation_error = 0;
     for (int it = 0;; ++it) {
       UpdateKinematics(robot, ws, q, Frames::kTcp);

@@ -1,0 +1,57 @@
+// Pose arithmetic the planners lean on: interpolation along many poses of one edge gives,
+// bit for bit, what interpolating each pose alone gives (Eigen's slerp), so trading one for
+// the other cannot move a collision check.
+#include <gtest/gtest.h>
+
+#include "common/pose.h"
+#include "common/rng.h"
+
+namespace jist {
+namespace {
+
+Quat RandomQuat(Rng& rng) {
+  return Quat(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1))
+      .normalized();
+}
+
+// Interpolate as it was before PoseInterpolation: two matrix-to-quaternion conversions and
+// Eigen's slerp for every pose.
+Transform EigenInterpolate(const Transform& X_a, const Transform& X_b, double s) {
+  const Quat q_a(X_a.linear()), q_b(X_b.linear());
+  return MakeTransform((1.0 - s) * X_a.translation() + s * X_b.translation(), q_a.slerp(s, q_b));
+}
+
+TEST(PoseInterpolation, IsEigensSlerpToTheLastBit) {
+  Rng rng(31);
+  int near = 0, far = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Vec3 p_a(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+    const Vec3 p_b(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+    const Quat q_a = RandomQuat(rng);
+    // A third each: unrelated rotations, nearly equal ones (down to Eigen's linear-blend
+    // threshold) and the same rotation (dot 1 or, negated quaternion, -1).
+    Quat q_b = RandomQuat(rng);
+    if (trial % 3 == 1) {
+      const double angle = std::pow(10.0, rng.Uniform(-9, -2));
+      q_b = q_a * Quat(Eigen::AngleAxisd(angle, RandomQuat(rng) * Vec3::UnitX()));
+    } else if (trial % 3 == 2) {
+      q_b = q_a;
+    }
+    const Transform X_a = MakeTransform(p_a, q_a), X_b = MakeTransform(p_b, q_b);
+    const PoseInterpolation path(X_a, X_b);
+    for (int k = 0; k <= 10; ++k) {
+      const double s = k / 10.0;
+      const Transform expected = EigenInterpolate(X_a, X_b, s);
+      const Transform got = path.At(s);
+      ASSERT_TRUE((got.matrix().array() == expected.matrix().array()).all())
+          << "trial " << trial << ", s " << s << "\n" << got.matrix() << "\n" << expected.matrix();
+      ASSERT_TRUE((Interpolate(X_a, X_b, s).matrix().array() == expected.matrix().array()).all());
+    }
+    (std::abs(Quat(X_a.linear()).dot(Quat(X_b.linear()))) >= 1 - 1e-15 ? near : far) += 1;
+  }
+  EXPECT_GT(near, 500);  // the linear blend is exercised
+  EXPECT_GT(far, 1500);
+}
+
+}  // namespace
+}  // namespace jist
