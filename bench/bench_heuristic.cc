@@ -2,6 +2,8 @@
 // hand, and on the SDA10F + vacuum shelf pick and place (where the A* is most of the time to a
 // first solution): attaching the goals and the start to R_ee (25,000 vertices, built once into
 // the roadmap cache) and the MSMO A* from the goals to the start, per run and per closed vertex.
+#include <cmath>
+
 #include <benchmark/benchmark.h>
 
 #include "bench_setup.h"
@@ -55,6 +57,26 @@ void BM_HeuristicCompute(benchmark::State& state, const ShelfCase& c) {
       static_cast<double>(ws.counters.gripper_poses) / state.iterations();
 }
 
+// The attachment's nearest-neighbour query in R_ee (DISP over stacked hull points): the
+// ceil(log |V|) nearest roadmap vertices of one pose, for the roadmap vertices themselves
+// taken in turn (the goals and corridors of a problem lie among them).
+void BM_RoadmapNearest(benchmark::State& state, const ShelfCase& c) {
+  const std::string key = c.robot + "/" + c.gripper + "/" + (c.task == Task::kPick ? "pick" : "place");
+  const HeuristicSetup& s = bench::OncePerRobot<HeuristicSetup>(
+      key, [&](const std::string&, HeuristicSetup& out) { MakeShelfProblem(c, out); });
+  const EeRoadmap& roadmap = *s.planning.roadmap;
+  const int k = static_cast<int>(std::ceil(std::log(double(roadmap.num_vertices()))));
+  std::vector<int> ids(k);
+  std::vector<double> dists(k);
+  int v = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(roadmap.index().Nearest(roadmap.hull(v), k, ids.data(), dists.data()));
+    v = (v + 7919) % roadmap.num_vertices();
+  }
+  state.counters["dim"] = roadmap.dim();
+  state.counters["k"] = k;
+}
+
 BENCHMARK_CAPTURE(BM_HeuristicCompute, iiwa14, ShelfCase{"iiwa14", "reflex", Task::kPick})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_HeuristicCompute, baxter, ShelfCase{"baxter", "reflex", Task::kPick})
@@ -66,6 +88,8 @@ BENCHMARK_CAPTURE(BM_HeuristicCompute, sda10f_vacuum_pick, ShelfCase{"sda10f", "
 BENCHMARK_CAPTURE(BM_HeuristicCompute, sda10f_vacuum_place,
                   ShelfCase{"sda10f", "vacuum", Task::kPlace})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RoadmapNearest, sda10f_reflex, ShelfCase{"sda10f", "reflex", Task::kPick});
+BENCHMARK_CAPTURE(BM_RoadmapNearest, sda10f_vacuum, ShelfCase{"sda10f", "vacuum", Task::kPick});
 
 }  // namespace
 }  // namespace jist

@@ -175,6 +175,16 @@ void CompareWithBruteForce(Metric metric, int dim, bool incremental) {
       EXPECT_NEAR(dists[j], brute[j].first, 1e-12);
       EXPECT_EQ(ids[j], brute[j].second);
     }
+    // Hints change the work, not the answer: some of the answer, a repeat, far points.
+    const int hints[5] = {brute[3].second, brute[n - 1].second, brute[3].second, brute[0].second,
+                          brute[n / 2].second};
+    int hinted_ids[k];
+    double hinted_dists[k];
+    ASSERT_EQ(tree.Nearest(q.data(), k, hinted_ids, hinted_dists, hints, 5), k);
+    for (int j = 0; j < k; ++j) {
+      EXPECT_EQ(hinted_ids[j], ids[j]);
+      EXPECT_EQ(hinted_dists[j], dists[j]);
+    }
   }
 }
 

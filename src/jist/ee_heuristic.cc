@@ -38,10 +38,10 @@ class EeHeuristic::Graph {
     if (cached >= 0) return cached;
     const int steps = edge < E_ ? h_.roadmap_->edge_steps(edge) : h_.links_[edge - E_].steps;
     const int checked = (steps + stride_ - 1) / stride_;  // >= 1: the end is always checked
-    const Transform Xu = Pose(u), Xv = Pose(v);
+    const PoseInterpolation edge_poses(Pose(u), Pose(v));
     int count = 0;
     for (int s = 1; s <= checked; ++s) {
-      count += !GripperPoseFree(*problem_.collision, ws_, h_.X_WB_ * Interpolate(Xu, Xv, double(s) / checked));
+      count += !GripperPoseFree(*problem_.collision, ws_, h_.X_WB_ * edge_poses.At(double(s) / checked));
     }
     // Each checked pose stands for steps / checked of them (rounded down, but one collision
     // stays one).
@@ -74,11 +74,11 @@ Transform EeHeuristic::pose(int v) const {
 double EeHeuristic::LinkCost(int l) {
   Link& link = links_[l];
   if (link.cost >= 0) return link.cost;
-  const Transform Xa = pose(link.from), Xb = pose(link.to);
+  const PoseInterpolation link_poses(pose(link.from), pose(link.to));
   double cost = 0;
-  Transform previous = Xa;
+  Transform previous = pose(link.from);
   for (int s = 1; s <= link.steps; ++s) {
-    const Transform X = Interpolate(Xa, Xb, double(s) / link.steps);
+    const Transform X = link_poses.At(double(s) / link.steps);
     cost += Disp(hull_T_, previous, X);
     previous = X;
   }
@@ -129,7 +129,6 @@ void EeHeuristic::Compute(const PlanningProblem& problem, CollisionWorkspace& ws
                     : std::max(1, static_cast<int>(std::ceil(std::log(double(V_)))));
   links_.clear();
   out_links_.assign(num_vertices(), {});
-  std::vector<int> ids(k);
   std::vector<double> dists(k);
   const double resolution = roadmap_->settings().pose_resolution;
   // Costs are summed along the interpolated poses when the search first asks (LinkCost): of
@@ -143,10 +142,24 @@ void EeHeuristic::Compute(const PlanningProblem& problem, CollisionWorkspace& ws
     out_links_[b].push_back(static_cast<int>(links_.size()));
     links_.push_back({b, a, -1.0, steps});
   };
+  // A corridor pose's neighbours are searched with those of the pose before it in its chain
+  // (its goal, or the pose 4 cm nearer the goal) as hints: the same answer, found with a
+  // bound that is tight from the start (the corridors are nine in ten of the queries).
+  std::vector<int> nearest(static_cast<size_t>(extras) * k);
+  std::vector<int> found(extras);
   for (int i = 0; i < extras; ++i) {
     const int v = V_ + i;
-    const int found = roadmap_->index().Nearest(hull(v), k, ids.data(), dists.data());
-    for (int j = 0; j < found; ++j) link(v, ids[j]);
+    int before = -1;
+    if (i > G_) {
+      const int c = i - G_ - 1;  // corridor pose c: goal c / steps, step c % steps + 1
+      before = c % settings.approach_steps == 0 ? c / settings.approach_steps : i - 1;
+    }
+    int* row = nearest.data() + static_cast<size_t>(i) * k;
+    found[i] = roadmap_->index().Nearest(
+        hull(v), k, row, dists.data(),
+        before < 0 ? nullptr : nearest.data() + static_cast<size_t>(before) * k,
+        before < 0 ? 0 : found[before]);
+    for (int j = 0; j < found[i]; ++j) link(v, row[j]);
   }
   for (int g = 0; g < G_; ++g) {
     int previous = goal_vertex(g);
