@@ -425,6 +425,52 @@ TEST_F(BroadPhase, RigidPairsOfTheOpenHandAreResolvedOnce) {
   }
 }
 
+// The free-flying check's broad phase (a sphere around the whole hand and what it holds, then
+// each geom's) only skips pairs that cannot touch: on poses all over the shelf, with the
+// target held below the palm, it agrees with FCL on every flying pair.
+TEST_F(BroadPhase, FreeFlyingChecksAgreeWithEveryPairTestedByFcl) {
+  CollisionSetup setup;
+  setup.reference_qpos = robot_->KeyframeQpos("start");
+  setup.attached_body = mj_name2id(robot_->mj(), mjOBJ_BODY, "target");
+  ASSERT_GE(setup.attached_body, 0);
+  setup.X_TO = MakeTransform(Vec3(0, 0, 0.08), Quat::Identity());
+  const CollisionModel holding(robot_, setup);
+  ASSERT_FALSE(holding.attached().empty());
+  for (const CollisionModel* model : {static_cast<const CollisionModel*>(model_.get()), &holding}) {
+    CollisionWorkspace ws(*model);
+    Rng rng(41);
+    fcl::CollisionRequestd request;
+    request.gjk_solver_type = fcl::GST_INDEP;
+    int free = 0;
+    constexpr int kPoses = 3000;
+    for (int trial = 0; trial < kPoses; ++trial) {
+      const Transform X_WT = MakeTransform(
+          Vec3(rng.Uniform(0.3, 1.0), rng.Uniform(-0.5, 0.5), rng.Uniform(0.6, 1.4)),
+          Quat(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1)).normalized());
+      fcl::Transform3d X = fcl::Transform3d::Identity();
+      X.linear() = X_WT.linear();
+      X.translation() = X_WT.translation();
+      bool hit = false;
+      for (const auto& [k, j] : model->gripper_static_pairs()) {
+        const CollisionModel::Geom& g = model->moving()[model->gripper_geoms()[k]];
+        fcl::CollisionResultd result;
+        hit |= fcl::collide(g.shape.get(), X * model->X_TG()[k], model->statics()[j].shape.get(),
+                            model->static_poses()[j], request, result) > 0;
+      }
+      for (const auto& [a, j] : model->attached_static_pairs()) {
+        fcl::CollisionResultd result;
+        hit |= fcl::collide(model->attached()[a].shape.get(), X * model->X_TA()[a],
+                            model->statics()[j].shape.get(), model->static_poses()[j], request,
+                            result) > 0;
+      }
+      ASSERT_EQ(GripperPoseFree(*model, ws, X_WT), !hit) << "pose " << trial;
+      free += !hit;
+    }
+    EXPECT_GT(free, kPoses / 10);
+    EXPECT_LT(free, kPoses * 9 / 10);
+  }
+}
+
 class Threads : public testing::MujocoTest {};
 
 TEST_F(Threads, ParallelChecksGiveTheSameVerdicts) {

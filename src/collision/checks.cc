@@ -149,30 +149,31 @@ bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const 
   X.translation() = X_WT.translation();
   const auto& moving = model.moving();
   const auto& statics = model.statics();
-  const auto& gripper = model.gripper_geoms();
-  // Pose the end effector's geoms (reusing the moving-geom slots: this query owns them now).
-  for (size_t k = 0; k < gripper.size(); ++k) {
-    ws.moving_pose[gripper[k]] = X * model.X_TG()[k];
-    ws.moving_centre[gripper[k]] = ws.moving_pose[gripper[k]].translation();
-  }
-  for (const auto& [k, j] : model.gripper_static_pairs()) {
-    const int i = gripper[k];
-    if (!SphereTouchesStatic(model, j, ws.moving_centre[i], moving[i].rbound)) {
-      continue;
-    }
-    if (Collide(ws, moving[i], ws.moving_pose[i], statics[j], model.static_poses()[j])) return false;
-  }
   const auto& attached = model.attached();
-  for (size_t a = 0; a < attached.size(); ++a) {
-    ws.attached_pose[a] = X * model.X_TA()[a];
-    ws.attached_centre[a] = ws.attached_pose[a].translation();
-  }
-  for (const auto& [a, j] : model.attached_static_pairs()) {
-    if (!SphereTouchesStatic(model, j, ws.attached_centre[a], attached[a].rbound)) {
-      continue;
-    }
-    if (Collide(ws, attached[a], ws.attached_pose[a], statics[j], model.static_poses()[j])) {
-      return false;
+  const auto& gripper = model.gripper_geoms();
+  const int num_gripper = static_cast<int>(gripper.size());
+  const std::vector<int>& pairs = model.flying_pairs();
+  // Static geoms outside the sphere around the whole end effector are skipped at once; a
+  // flying geom is posed (in the moving- or attached-geom slots: this query owns them now)
+  // only when a static geom near it needs its own sphere test.
+  std::fill(ws.flying_posed.begin(), ws.flying_posed.end(), 0);
+  const Vec3 flying_centre = X_WT * model.flying_centre_tcp();
+  for (int j = 0; j < static_cast<int>(statics.size()); ++j) {
+    const int begin = model.flying_begin(j), end = model.flying_begin(j + 1);
+    if (begin == end || !SphereTouchesStatic(model, j, flying_centre, model.flying_radius())) continue;
+    for (int p = begin; p < end; ++p) {
+      const int f = pairs[p];
+      const bool held = f >= num_gripper;
+      const CollisionModel::Geom& geom = held ? attached[f - num_gripper] : moving[gripper[f]];
+      fcl::Transform3d& pose = held ? ws.attached_pose[f - num_gripper] : ws.moving_pose[gripper[f]];
+      Vec3& centre = held ? ws.attached_centre[f - num_gripper] : ws.moving_centre[gripper[f]];
+      if (!ws.flying_posed[f]) {
+        pose = X * (held ? model.X_TA()[f - num_gripper] : model.X_TG()[f]);
+        centre = pose.translation();
+        ws.flying_posed[f] = 1;
+      }
+      if (!SphereTouchesStatic(model, j, centre, geom.rbound)) continue;
+      if (Collide(ws, geom, pose, statics[j], model.static_poses()[j])) return false;
     }
   }
   return true;

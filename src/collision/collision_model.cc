@@ -223,6 +223,29 @@ CollisionModel::CollisionModel(RobotModelPtr robot, const CollisionSetup& setup)
       if (compatible(attached_[a].mj_geom, moving_[i].mj_geom)) attached_moving_.push_back({a, i});
     }
   }
+  // The flying geoms' pairs grouped by static geom (a counting sort, keeping their order).
+  flying_offsets_.assign(statics_.size() + 1, 0);
+  for (const Pair& p : gripper_static_) ++flying_offsets_[p.b + 1];
+  for (const Pair& p : attached_static_) ++flying_offsets_[p.b + 1];
+  for (size_t j = 0; j < statics_.size(); ++j) flying_offsets_[j + 1] += flying_offsets_[j];
+  flying_pairs_.resize(flying_offsets_.back());
+  std::vector<int> fill(flying_offsets_.begin(), flying_offsets_.end() - 1);
+  for (const Pair& p : gripper_static_) flying_pairs_[fill[p.b]++] = p.a;
+  for (const Pair& p : attached_static_) {
+    flying_pairs_[fill[p.b]++] = static_cast<int>(gripper_geoms_.size()) + p.a;
+  }
+  // The flying sphere, about the mean of the geoms' centres. Its radius is rounded up by a
+  // relative 1e-9, so that containment survives the rounding of the poses.
+  std::vector<std::pair<Vec3, double>> spheres;
+  for (size_t k = 0; k < gripper_geoms_.size(); ++k) {
+    spheres.emplace_back(X_TG_[k].translation(), moving_[gripper_geoms_[k]].rbound);
+  }
+  for (size_t a = 0; a < attached_.size(); ++a) spheres.emplace_back(X_TA_[a].translation(), attached_[a].rbound);
+  if (!spheres.empty()) {
+    for (const auto& [c, r] : spheres) flying_centre_ += c / static_cast<double>(spheres.size());
+    for (const auto& [c, r] : spheres) flying_radius_ = std::max(flying_radius_, (c - flying_centre_).norm() + r);
+    flying_radius_ = flying_radius_ * (1 + 1e-9) + 1e-12;
+  }
 }
 
 CollisionWorkspace::CollisionWorkspace(const CollisionModel& model)
@@ -231,6 +254,7 @@ CollisionWorkspace::CollisionWorkspace(const CollisionModel& model)
       moving_centre(model.moving().size(), Vec3::Zero()),
       attached_pose(model.attached().size(), fcl::Transform3d::Identity()),
       attached_centre(model.attached().size(), Vec3::Zero()),
+      flying_posed(model.gripper_geoms().size() + model.attached().size(), 0),
       request(1, false),
       q_scratch(model.robot().num_joints()) {
   // Start from the reference state: the joints the planner does not move stay there.

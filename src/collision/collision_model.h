@@ -80,6 +80,17 @@ class CollisionModel {
   const std::vector<int>& gripper_geoms() const { return gripper_geoms_; }
   const std::vector<fcl::Transform3d>& X_TG() const { return X_TG_; }
   const std::vector<Pair>& gripper_static_pairs() const { return gripper_static_; }
+  /// A sphere (centre in the TCP frame, radius) holding the bounding spheres of the end
+  /// effector's geoms and the attached body's: a static geom it does not touch is clear of
+  /// every one of them, one broad-phase test instead of one per geom. Radius infinite when a
+  /// geom is unbounded.
+  const Vec3& flying_centre_tcp() const { return flying_centre_; }
+  double flying_radius() const { return flying_radius_; }
+  /// gripper_static_pairs() and attached_static_pairs() grouped by static geom: static j's
+  /// flying geoms are flying_pairs()[flying_begin(j) .. flying_begin(j + 1)), each an index
+  /// into gripper_geoms() (k < gripper_geoms().size()) or, past them, into attached().
+  int flying_begin(int j) const { return flying_offsets_[j]; }
+  const std::vector<int>& flying_pairs() const { return flying_pairs_; }
 
   /// The attached body's geoms with their poses in the TCP frame; empty without one.
   const std::vector<Geom>& attached() const { return attached_; }
@@ -98,6 +109,9 @@ class CollisionModel {
   std::vector<Vec3> static_centres_, static_lower_, static_upper_;
   std::vector<Eigen::Vector4d> static_halfspaces_;
   int rigid_free_pairs_ = 0;
+  std::vector<int> flying_offsets_, flying_pairs_;
+  Vec3 flying_centre_ = Vec3::Zero();
+  double flying_radius_ = 0;
   std::vector<Pair> moving_static_, self_, gripper_static_, attached_static_, attached_moving_;
   std::vector<int> gripper_geoms_;
 };
@@ -122,6 +136,7 @@ class CollisionWorkspace {
   std::vector<Vec3> moving_centre;
   std::vector<fcl::Transform3d> attached_pose;
   std::vector<Vec3> attached_centre;
+  std::vector<uint8_t> flying_posed;         ///< per flying geom: posed for this query
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
   fcl::DistanceRequestd distance_request;
