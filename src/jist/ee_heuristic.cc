@@ -143,7 +143,7 @@ void EeHeuristic::Compute(const PlanningProblem& problem, CollisionWorkspace& ws
     links_.push_back({b, a, -1.0, steps});
   };
   // A corridor pose's neighbours are searched with those of the pose before it in its chain
-  // (its goal, or the pose 4 cm nearer the goal) as hints: the same answer, found with a
+  // (its goal, or the pose one approach step nearer it) as hints: the same answer, found with a
   // bound that is tight from the start (the corridors are nine in ten of the queries).
   std::vector<int> nearest(static_cast<size_t>(extras) * k);
   std::vector<int> found(extras);
