@@ -21,6 +21,16 @@ using GeomPair = std::pair<int, int>;
 
 GeomPair Ordered(int a, int b) { return a < b ? GeomPair{a, b} : GeomPair{b, a}; }
 
+// A random rotation (a normalised quaternion from the unit cube) and a position in the cube
+// of half side `reach`.
+fcl::Transform3d RandomFclPose(Rng& rng, double reach) {
+  fcl::Transform3d X = fcl::Transform3d::Identity();
+  X.linear() = Quat(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1),
+                    rng.Uniform(-1, 1)).normalized().toRotationMatrix();
+  X.translation() = Vec3(rng.Uniform(-reach, reach), rng.Uniform(-reach, reach), rng.Uniform(-reach, reach));
+  return X;
+}
+
 // MuJoCo's penetrating contacts at the arm configuration q that involve a geom the arm moves.
 std::map<GeomPair, double> MujocoPenetrations(const RobotModel& robot, mjData* d,
                                               const VecX& start_qpos, const VecX& q) {
@@ -286,14 +296,7 @@ TEST(BoxSeparation, AgreesWithFclOnRandomBoxPairs) {
     b.half = Vec3(rng.Uniform(0.01, 0.2), rng.Uniform(0.01, 0.2), rng.Uniform(0.01, 0.2));
     a.centre = Vec3(rng.Uniform(-0.05, 0.05), 0, 0);
     a.bounded = b.bounded = true;
-    auto pose = [&rng] {
-      fcl::Transform3d X = fcl::Transform3d::Identity();
-      X.linear() = Quat(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1),
-                        rng.Uniform(-1, 1)).normalized().toRotationMatrix();
-      X.translation() = Vec3(rng.Uniform(-0.4, 0.4), rng.Uniform(-0.4, 0.4), rng.Uniform(-0.4, 0.4));
-      return X;
-    };
-    const fcl::Transform3d X_a = pose(), X_b = pose();
+    const fcl::Transform3d X_a = RandomFclPose(rng, 0.4), X_b = RandomFclPose(rng, 0.4);
     const fcl::Boxd box_a(2 * a.half), box_b(2 * b.half);
     fcl::Transform3d X_box_a = X_a;
     X_box_a.translation() = X_a * a.centre;
@@ -329,13 +332,7 @@ TEST(ConvexIntersect, GivesFclsVerdictOnEveryPairFclDecidesByGjk) {
       std::make_shared<fcl::Ellipsoidd>(0.08, 0.03, 0.05), std::make_shared<fcl::Convexd>(hull, 6, faces),
   };
   Rng rng(23);
-  auto pose = [&rng] {
-    fcl::Transform3d X = fcl::Transform3d::Identity();
-    X.linear() = Quat(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1),
-                      rng.Uniform(-1, 1)).normalized().toRotationMatrix();
-    X.translation() = Vec3(rng.Uniform(-0.12, 0.12), rng.Uniform(-0.12, 0.12), rng.Uniform(-0.12, 0.12));
-    return X;
-  };
+  auto pose = [&rng] { return RandomFclPose(rng, 0.12); };
   fcl::CollisionRequestd request;
   request.gjk_solver_type = fcl::GST_INDEP;
   int pairs = 0;
