@@ -468,6 +468,138 @@ TEST_F(BroadPhase, FreeFlyingChecksAgreeWithEveryPairTestedByFcl) {
   }
 }
 
+// The box tree reports exactly the boxes a sphere meets, as a loop over every box would.
+TEST(BoxTree, FindsEveryBoxASphereMeetsAndNoOther) {
+  Rng rng(17);
+  for (int num_boxes : {1, 2, 3, 7, 40, 300}) {
+    std::vector<Vec3> lower, upper;
+    std::vector<int> ids;
+    for (int k = 0; k < num_boxes; ++k) {
+      const Vec3 c(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
+      const Vec3 h(rng.Uniform(0, 0.3), rng.Uniform(0, 0.3), rng.Uniform(0, 0.05));
+      lower.push_back(c - h);
+      upper.push_back(c + h);
+      ids.push_back(100 + k);
+    }
+    const BoxTree tree(lower, upper, ids);
+    int met = 0;
+    for (int q = 0; q < 2000; ++q) {
+      const Vec3 c(rng.Uniform(-1.3, 1.3), rng.Uniform(-1.3, 1.3), rng.Uniform(-1.3, 1.3));
+      const double r = rng.Uniform(0, 0.4);
+      std::set<int> expected, found;
+      for (int k = 0; k < num_boxes; ++k) {
+        const Vec3 nearest = c.cwiseMax(lower[k]).cwiseMin(upper[k]);
+        if ((c - nearest).squaredNorm() < r * r) expected.insert(ids[k]);
+      }
+      int visits = 0;
+      EXPECT_FALSE(tree.Query(c, r, [&](int id) {
+        ++visits;
+        found.insert(id);
+        return false;
+      }));
+      ASSERT_EQ(found, expected) << num_boxes << " boxes, query " << q;
+      EXPECT_EQ(visits, static_cast<int>(found.size())) << "a box reported twice";
+      met += !found.empty();
+      // A visit that returns true ends the query there.
+      if (!expected.empty()) {
+        int calls = 0;
+        EXPECT_TRUE(tree.Query(c, r, [&](int) { return ++calls == 1; }));
+        EXPECT_EQ(calls, 1);
+      }
+    }
+    EXPECT_GT(met, 0) << num_boxes << " boxes";
+  }
+}
+
+// The arm's broad phase (group spheres, the box tree, the planes apart) only skips pairs that
+// cannot touch: on each robot in the shelf, with and without the target held, the colliding
+// pairs are those FCL finds when it is run on every pair of the model's lists, posed by
+// mj_kinematics.
+TEST_F(BroadPhase, ArmChecksAgreeWithEveryPairTestedByFcl) {
+  struct Case {
+    const char* robot;
+    const char* gripper;
+  };
+  for (const Case& c : {Case{"iiwa14", "reflex"}, Case{"sda10f", "vacuum"}, Case{"baxter", "parallel"}}) {
+    SceneRequest request;
+    request.robot = c.robot;
+    request.gripper = c.gripper;
+    request.scene = "shelf";
+    const Scene scene = BuildScene(request);
+    const RobotModelPtr robot = RobotModel::FromComposition(scene.composed);
+    const mjModel* m = robot->mj();
+    CollisionSetup plain;
+    plain.reference_qpos = robot->KeyframeQpos("start");
+    CollisionSetup holding = plain;
+    holding.attached_body = mj_name2id(m, mjOBJ_BODY, "target");
+    ASSERT_GE(holding.attached_body, 0);
+    holding.X_TO = MakeTransform(Vec3(0, 0, 0.08), Quat::Identity());
+    for (const CollisionSetup& setup : {plain, holding}) {
+      const CollisionModel model(robot, setup);
+      EXPECT_LT(model.moving_groups().size(), model.moving().size()) << c.robot;
+      CollisionWorkspace ws(model);
+      MjDataPtr d(mj_makeData(m));
+      fcl::CollisionRequestd fcl_request;
+      fcl_request.gjk_solver_type = fcl::GST_INDEP;
+      auto collide = [&](const CollisionModel::Geom& a, const fcl::Transform3d& X_a,
+                         const CollisionModel::Geom& b, const fcl::Transform3d& X_b) {
+        fcl::CollisionResultd result;
+        return fcl::collide(a.shape.get(), X_a, b.shape.get(), X_b, fcl_request, result) > 0;
+      };
+      auto pose = [&](int g) { return FclTransform(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g); };
+      const VecX start = robot->ArmConfiguration(setup.reference_qpos);
+      Rng rng(23);
+      int free = 0;
+      constexpr int kConfigurations = 1000;
+      for (int trial = 0; trial < kConfigurations; ++trial) {
+        // Half near the start (the planner's neighbourhood), half anywhere in the limits.
+        VecX q = RandomConfiguration(*robot, rng);
+        if (trial % 2 == 0) {
+          for (int i = 0; i < q.size(); ++i) {
+            q[i] = std::clamp(start[i] + rng.Uniform(-0.8, 0.8), robot->lower()[i], robot->upper()[i]);
+          }
+        }
+        mju_copy(d->qpos, setup.reference_qpos.data(), m->nq);
+        robot->SetArmConfiguration(q, d->qpos);
+        mj_kinematics(m, d.get());
+        const int t = robot->tcp_site();
+        const fcl::Transform3d X_WT = FclTransform(d->site_xpos + 3 * t, d->site_xmat + 9 * t);
+        std::set<GeomPair> expected;
+        const auto& moving = model.moving();
+        const auto& statics = model.statics();
+        const auto& attached = model.attached();
+        for (const auto& [i, j] : model.moving_static_pairs()) {
+          if (collide(moving[i], pose(moving[i].mj_geom), statics[j], model.static_poses()[j])) {
+            expected.insert(Ordered(moving[i].mj_geom, statics[j].mj_geom));
+          }
+        }
+        for (const auto& [i, j] : model.self_pairs()) {
+          if (collide(moving[i], pose(moving[i].mj_geom), moving[j], pose(moving[j].mj_geom))) {
+            expected.insert(Ordered(moving[i].mj_geom, moving[j].mj_geom));
+          }
+        }
+        for (const auto& [a, j] : model.attached_static_pairs()) {
+          if (collide(attached[a], X_WT * model.X_TA()[a], statics[j], model.static_poses()[j])) {
+            expected.insert(Ordered(attached[a].mj_geom, statics[j].mj_geom));
+          }
+        }
+        for (const auto& [a, i] : model.attached_moving_pairs()) {
+          if (collide(attached[a], X_WT * model.X_TA()[a], moving[i], pose(moving[i].mj_geom))) {
+            expected.insert(Ordered(attached[a].mj_geom, moving[i].mj_geom));
+          }
+        }
+        std::set<GeomPair> found;
+        for (const auto& [a, b] : CollidingGeomPairs(model, ws, q)) found.insert(Ordered(a, b));
+        ASSERT_EQ(found, expected) << c.robot << ", configuration " << trial;
+        ASSERT_EQ(ConfigurationFree(model, ws, q), expected.empty()) << c.robot << ", configuration " << trial;
+        free += expected.empty();
+      }
+      EXPECT_GT(free, kConfigurations / 10) << c.robot;
+      EXPECT_LT(free, kConfigurations * 9 / 10) << c.robot;
+    }
+  }
+}
+
 class Threads : public testing::MujocoTest {};
 
 TEST_F(Threads, ParallelChecksGiveTheSameVerdicts) {

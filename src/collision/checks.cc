@@ -38,7 +38,19 @@ bool Collide(CollisionWorkspace& ws, const CollisionModel::Geom& a, const fcl::T
   return fcl::collide(a.shape.get(), X_a, b.shape.get(), X_b, ws.request, ws.result) > 0;
 }
 
-// Moves the arm to q and poses the moving and attached geoms in the world.
+// Calls visit(j) for every static geom j whose box (or half-space) the sphere (c, r) meets, as
+// SphereTouchesStatic judges; true when a visit returned true (stop).
+template <class Visit>
+bool ForStaticsNear(const CollisionModel& model, const Vec3& c, double r, Visit&& visit) {
+  if (model.static_tree().Query(c, r, visit)) return true;
+  for (int j : model.unbounded_statics()) {
+    if (SphereTouchesStatic(model, j, c, r) && visit(j)) return true;
+  }
+  return false;
+}
+
+// Moves the arm to q and poses the moving and attached geoms and the moving groups' spheres in
+// the world.
 void PoseArm(const CollisionModel& model, CollisionWorkspace& ws, const Eigen::Ref<const VecX>& q) {
   const RobotModel& robot = model.robot();
   UpdateKinematics(robot, ws.kin, q, Frames::kCollision);
@@ -48,6 +60,14 @@ void PoseArm(const CollisionModel& model, CollisionWorkspace& ws, const Eigen::R
     const int g = moving[i].mj_geom;
     ws.moving_pose[i] = FclTransform(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g);
     ws.moving_centre[i] = ws.moving_pose[i].translation();
+  }
+  const auto& groups = model.moving_groups();
+  for (size_t k = 0; k < groups.size(); ++k) {
+    const int b = groups[k].body;
+    ws.group_centre[k] =
+        Eigen::Map<const Vec3>(d->xpos + 3 * b) +
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * b) *
+            groups[k].centre;
   }
   if (!model.attached().empty()) {
     const int t = robot.tcp_site();
@@ -60,53 +80,72 @@ void PoseArm(const CollisionModel& model, CollisionWorkspace& ws, const Eigen::R
 }
 
 // Tests every pair at the current poses; stops at the first collision unless `all` collects
-// them.
+// them. Pairs are met group by group (see CollisionModel::MovingGroup), not in the order of
+// the pair lists: a pair is tested exactly when its two bounding spheres (a static geom's box)
+// meet, as in a loop over every pair.
 bool AnyCollision(const CollisionModel& model, CollisionWorkspace& ws,
                   std::vector<std::pair<int, int>>* all) {
   const auto& moving = model.moving();
   const auto& statics = model.statics();
   bool hit = false;
-  for (const auto& [i, j] : model.moving_static_pairs()) {
-    if (!SphereTouchesStatic(model, j, ws.moving_centre[i], moving[i].rbound)) {
+  // Tests one pair behind its spheres; true to stop (a collision, and not all wanted).
+  auto test = [&](const CollisionModel::Geom& a, const fcl::Transform3d& X_a,
+                  const CollisionModel::Geom& b, const fcl::Transform3d& X_b) {
+    if (!Collide(ws, a, X_a, b, X_b)) return false;
+    if (all == nullptr) return true;
+    all->emplace_back(a.mj_geom, b.mj_geom);
+    hit = true;
+    return false;
+  };
+  // The arm against the world: each group's sphere finds the static geoms near it, and only
+  // those meet the group's geoms, each behind its own sphere.
+  const auto& groups = model.moving_groups();
+  const auto& group_geoms = model.group_geoms();
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const CollisionModel::MovingGroup& group = groups[g];
+    auto near_static = [&](int j) {
+      for (int k = group.begin; k < group.end; ++k) {
+        const int i = group_geoms[k];
+        if (model.IsMovingStaticPair(i, j) &&
+            SphereTouchesStatic(model, j, ws.moving_centre[i], moving[i].rbound) &&
+            test(moving[i], ws.moving_pose[i], statics[j], model.static_poses()[j])) {
+          return true;
+        }
+      }
+      return false;
+    };
+    if (ForStaticsNear(model, ws.group_centre[g], group.radius, near_static)) return true;
+  }
+  // The arm against itself, group pair by group pair.
+  const auto& by_group = model.self_pairs_by_group();
+  for (const CollisionModel::GroupPair& gp : model.self_group_pairs()) {
+    if (!SpheresOverlap(ws.group_centre[gp.a], groups[gp.a].radius, ws.group_centre[gp.b],
+                        groups[gp.b].radius)) {
       continue;
     }
-    if (Collide(ws, moving[i], ws.moving_pose[i], statics[j], model.static_poses()[j])) {
-      if (all == nullptr) return true;
-      all->emplace_back(moving[i].mj_geom, statics[j].mj_geom);
-      hit = true;
+    for (int p = gp.begin; p < gp.end; ++p) {
+      const int i = by_group[p].a, j = by_group[p].b;
+      if (SpheresOverlap(ws.moving_centre[i], moving[i].rbound, ws.moving_centre[j],
+                         moving[j].rbound) &&
+          test(moving[i], ws.moving_pose[i], moving[j], ws.moving_pose[j])) {
+        return true;
+      }
     }
   }
-  for (const auto& [i, j] : model.self_pairs()) {
-    if (!SpheresOverlap(ws.moving_centre[i], moving[i].rbound, ws.moving_centre[j],
-                        moving[j].rbound)) {
-      continue;
-    }
-    if (Collide(ws, moving[i], ws.moving_pose[i], moving[j], ws.moving_pose[j])) {
-      if (all == nullptr) return true;
-      all->emplace_back(moving[i].mj_geom, moving[j].mj_geom);
-      hit = true;
-    }
-  }
+  // The held object against the world and the arm.
   const auto& attached = model.attached();
-  for (const auto& [a, j] : model.attached_static_pairs()) {
-    if (!SphereTouchesStatic(model, j, ws.attached_centre[a], attached[a].rbound)) {
-      continue;
-    }
-    if (Collide(ws, attached[a], ws.attached_pose[a], statics[j], model.static_poses()[j])) {
-      if (all == nullptr) return true;
-      all->emplace_back(attached[a].mj_geom, statics[j].mj_geom);
-      hit = true;
-    }
+  for (size_t a = 0; a < attached.size(); ++a) {
+    auto near_static = [&](int j) {
+      return model.IsAttachedStaticPair(static_cast<int>(a), j) &&
+             test(attached[a], ws.attached_pose[a], statics[j], model.static_poses()[j]);
+    };
+    if (ForStaticsNear(model, ws.attached_centre[a], attached[a].rbound, near_static)) return true;
   }
   for (const auto& [a, i] : model.attached_moving_pairs()) {
-    if (!SpheresOverlap(ws.attached_centre[a], attached[a].rbound, ws.moving_centre[i],
-                        moving[i].rbound)) {
-      continue;
-    }
-    if (Collide(ws, attached[a], ws.attached_pose[a], moving[i], ws.moving_pose[i])) {
-      if (all == nullptr) return true;
-      all->emplace_back(attached[a].mj_geom, moving[i].mj_geom);
-      hit = true;
+    if (SpheresOverlap(ws.attached_centre[a], attached[a].rbound, ws.moving_centre[i],
+                       moving[i].rbound) &&
+        test(attached[a], ws.attached_pose[a], moving[i], ws.moving_pose[i])) {
+      return true;
     }
   }
   return hit;
@@ -158,10 +197,8 @@ bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const 
   // only when a static geom near it needs its own sphere test.
   std::fill(ws.flying_posed.begin(), ws.flying_posed.end(), 0);
   const Vec3 flying_centre = X_WT * model.flying_centre_tcp();
-  for (int j = 0; j < static_cast<int>(statics.size()); ++j) {
-    const int begin = model.flying_begin(j), end = model.flying_begin(j + 1);
-    if (begin == end || !SphereTouchesStatic(model, j, flying_centre, model.flying_radius())) continue;
-    for (int p = begin; p < end; ++p) {
+  auto near_static = [&](int j) {
+    for (int p = model.flying_begin(j); p < model.flying_begin(j + 1); ++p) {
       const int f = pairs[p];
       const bool held = f >= num_gripper;
       const CollisionModel::Geom& geom = held ? attached[f - num_gripper] : moving[gripper[f]];
@@ -173,10 +210,11 @@ bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const 
         ws.flying_posed[f] = 1;
       }
       if (!SphereTouchesStatic(model, j, centre, geom.rbound)) continue;
-      if (Collide(ws, geom, pose, statics[j], model.static_poses()[j])) return false;
+      if (Collide(ws, geom, pose, statics[j], model.static_poses()[j])) return true;
     }
-  }
-  return true;
+    return false;
+  };
+  return !ForStaticsNear(model, flying_centre, model.flying_radius(), near_static);
 }
 
 double Clearance(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q) {

@@ -1,5 +1,6 @@
 #include "collision/collision_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -234,6 +235,91 @@ CollisionModel::CollisionModel(RobotModelPtr robot, const CollisionSetup& setup)
   for (const Pair& p : attached_static_) {
     flying_pairs_[fill[p.b]++] = static_cast<int>(gripper_geoms_.size()) + p.a;
   }
+  // The pair table, and the static boxes in a tree (planes, unbounded, beside it).
+  moving_static_table_.assign(moving_.size() * statics_.size(), 0);
+  for (const Pair& p : moving_static_) moving_static_table_[p.a * statics_.size() + p.b] = 1;
+  {
+    std::vector<Vec3> lower, upper;
+    std::vector<int> ids;
+    for (int j = 0; j < static_cast<int>(statics_.size()); ++j) {
+      if (static_lower_[j].allFinite() && static_upper_[j].allFinite()) {
+        lower.push_back(static_lower_[j]);
+        upper.push_back(static_upper_[j]);
+        ids.push_back(j);
+      } else {
+        unbounded_statics_.push_back(j);
+      }
+    }
+    static_tree_ = BoxTree(lower, upper, ids);
+  }
+  // The moving groups: each geom goes with the body of the nearest planning joint above it.
+  {
+    std::vector<bool> has_planning_joint(m->nbody, false);
+    for (int j : robot_->joint_ids()) has_planning_joint[m->jnt_bodyid[j]] = true;
+    auto anchor = [&](int b) {
+      while (!has_planning_joint[b] && b > 0) b = m->body_parentid[b];
+      return b;
+    };
+    std::vector<int> bodies;  // in order of first appearance
+    std::vector<std::vector<int>> members;
+    for (int i = 0; i < static_cast<int>(moving_.size()); ++i) {
+      const int a = anchor(m->geom_bodyid[moving_[i].mj_geom]);
+      auto it = std::find(bodies.begin(), bodies.end(), a);
+      if (it == bodies.end()) {
+        bodies.push_back(a);
+        members.emplace_back();
+        it = bodies.end() - 1;
+      }
+      members[it - bodies.begin()].push_back(i);
+    }
+    for (size_t k = 0; k < bodies.size(); ++k) {
+      const int a = bodies[k];
+      const Transform X_AW =
+          TransformFromPosMat(d->xpos + 3 * a, d->xmat + 9 * a).inverse();
+      MovingGroup group;
+      group.body = a;
+      group.begin = static_cast<int>(group_geoms_.size());
+      std::vector<Vec3> centres;
+      for (int i : members[k]) {
+        group_geoms_.push_back(i);
+        centres.push_back(X_AW * GeomPose(d.get(), moving_[i].mj_geom).translation());
+        group.centre += centres.back() / static_cast<double>(members[k].size());
+      }
+      group.end = static_cast<int>(group_geoms_.size());
+      for (size_t e = 0; e < centres.size(); ++e) {
+        group.radius = std::max(group.radius, (centres[e] - group.centre).norm() +
+                                                  moving_[members[k][e]].rbound);
+      }
+      // Rounded up, as the flying sphere's below, so that containment survives rounding.
+      group.radius = group.radius * (1 + 1e-9) + 1e-12;
+      moving_groups_.push_back(group);
+    }
+    // The self pairs by group pair (a counting sort over the pairs' group pairs).
+    std::vector<int> group_of(moving_.size());
+    for (size_t k = 0; k < moving_groups_.size(); ++k) {
+      for (int e = moving_groups_[k].begin; e < moving_groups_[k].end; ++e) {
+        group_of[group_geoms_[e]] = static_cast<int>(k);
+      }
+    }
+    const int num_groups = static_cast<int>(moving_groups_.size());
+    std::vector<std::vector<Pair>> buckets(num_groups * num_groups);
+    for (const Pair& p : self_) {
+      const int ga = std::min(group_of[p.a], group_of[p.b]);
+      const int gb = std::max(group_of[p.a], group_of[p.b]);
+      buckets[ga * num_groups + gb].push_back(p);
+    }
+    for (int ga = 0; ga < num_groups; ++ga) {
+      for (int gb = ga; gb < num_groups; ++gb) {
+        const auto& bucket = buckets[ga * num_groups + gb];
+        if (bucket.empty()) continue;
+        const int begin = static_cast<int>(self_by_group_.size());
+        self_by_group_.insert(self_by_group_.end(), bucket.begin(), bucket.end());
+        self_group_pairs_.push_back({ga, gb, begin, static_cast<int>(self_by_group_.size())});
+      }
+    }
+  }
+  attached_static_table_.assign(attached_.size() * statics_.size(), 0);
+  for (const Pair& p : attached_static_) attached_static_table_[p.a * statics_.size() + p.b] = 1;
   // The flying sphere, about the mean of the geoms' centres. Its radius is rounded up by a
   // relative 1e-9, so that containment survives the rounding of the poses.
   std::vector<std::pair<Vec3, double>> spheres;
@@ -255,6 +341,7 @@ CollisionWorkspace::CollisionWorkspace(const CollisionModel& model)
       attached_pose(model.attached().size(), fcl::Transform3d::Identity()),
       attached_centre(model.attached().size(), Vec3::Zero()),
       flying_posed(model.gripper_geoms().size() + model.attached().size(), 0),
+      group_centre(model.moving_groups().size(), Vec3::Zero()),
       request(1, false),
       q_scratch(model.robot().num_joints()) {
   // Start from the reference state: the joints the planner does not move stay there.

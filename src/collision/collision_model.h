@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "collision/box_separation.h"
+#include "collision/box_tree.h"
 #include "collision/shapes.h"
 #include "common/pose.h"
 #include "model/robot_model.h"
@@ -70,6 +71,39 @@ class CollisionModel {
   /// for every arm link in every configuration.
   const std::vector<Eigen::Vector4d>& static_halfspaces() const { return static_halfspaces_; }
   const std::vector<Pair>& moving_static_pairs() const { return moving_static_; }
+  /// moving_static_pairs() as a table: whether moving geom i is tested against static geom j.
+  bool IsMovingStaticPair(int i, int j) const {
+    return moving_static_table_[static_cast<size_t>(i) * statics_.size() + j] != 0;
+  }
+  /// The static geoms with bounded boxes in a tree over those boxes, and the others (planes).
+  const BoxTree& static_tree() const { return static_tree_; }
+  const std::vector<int>& unbounded_statics() const { return unbounded_statics_; }
+
+  /// The arm's broad phase: the moving geoms grouped by the body of the nearest planning joint
+  /// above them. The joints in between stay at the reference state, so a group is rigid in
+  /// that body's frame, and one sphere around its geoms' spheres is tested against the static
+  /// geoms first: a static geom it misses is clear of all of them.
+  struct MovingGroup {
+    int body = -1;               ///< MuJoCo body whose frame carries the group
+    Vec3 centre = Vec3::Zero();  ///< in that body's frame
+    double radius = 0;           ///< infinite when one of its geoms is unbounded
+    int begin = 0, end = 0;      ///< its geoms: group_geoms()[begin .. end), indices into moving()
+  };
+  const std::vector<MovingGroup>& moving_groups() const { return moving_groups_; }
+  const std::vector<int>& group_geoms() const { return group_geoms_; }
+  /// self_pairs() bucketed by the groups of their geoms: group a's sphere against group b's
+  /// first, then pairs()[begin .. end) of geoms between them.
+  struct GroupPair {
+    int a = 0, b = 0;
+    int begin = 0, end = 0;
+  };
+  const std::vector<GroupPair>& self_group_pairs() const { return self_group_pairs_; }
+  const std::vector<Pair>& self_pairs_by_group() const { return self_by_group_; }
+  /// attached_static_pairs() as a table: whether attached geom a is tested against static j.
+  bool IsAttachedStaticPair(int a, int j) const {
+    return attached_static_table_[static_cast<size_t>(a) * statics_.size() + j] != 0;
+  }
+
   /// Moving geom pairs to test: MuJoCo's filter, less the free rigid pairs (see the top).
   const std::vector<Pair>& self_pairs() const { return self_; }
   /// How many moving pairs were resolved at construction as rigid and free.
@@ -114,6 +148,14 @@ class CollisionModel {
   double flying_radius_ = 0;
   std::vector<Pair> moving_static_, self_, gripper_static_, attached_static_, attached_moving_;
   std::vector<int> gripper_geoms_;
+  std::vector<uint8_t> moving_static_table_;
+  BoxTree static_tree_;
+  std::vector<int> unbounded_statics_;
+  std::vector<MovingGroup> moving_groups_;
+  std::vector<int> group_geoms_;
+  std::vector<GroupPair> self_group_pairs_;
+  std::vector<Pair> self_by_group_;
+  std::vector<uint8_t> attached_static_table_;
 };
 
 using CollisionModelPtr = std::shared_ptr<const CollisionModel>;
@@ -137,6 +179,7 @@ class CollisionWorkspace {
   std::vector<fcl::Transform3d> attached_pose;
   std::vector<Vec3> attached_centre;
   std::vector<uint8_t> flying_posed;         ///< per flying geom: posed for this query
+  std::vector<Vec3> group_centre;            ///< per moving group, world frame
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
   fcl::DistanceRequestd distance_request;
