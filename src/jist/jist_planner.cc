@@ -266,13 +266,14 @@ void Search::AppendInterpolation(const Eigen::Ref<const VecX>& a, const Eigen::R
 // Fills ws_.steer with the waypoints from the node (excluded) along the action.
 bool Search::Steer(int from, const Action& action) {
   ws_.steer.clear();
+  ws_.steer_poses.clear();
   ws_.q_a = ws_.Q(from);
   switch (action.kind) {
     case Kind::kPose: {
       // Jacobian pseudo-inverse steering toward the target pose.
       ws_.q_b = ws_.q_a;
       SteerToPose(robot_, ws_.collision.kin, ws_.heuristic.pose_world(action.target), s_.steering,
-                  ws_.q_b, &ws_.steer);
+                  ws_.q_b, &ws_.steer, &ws_.steer_poses);
       break;
     }
     case Kind::kGoalConfiguration:
@@ -300,9 +301,12 @@ double Search::EdgeCostAndEnd(int from) {
   prev_hull_.assign(start, start + dim);
   double cost = 0;
   const int count = static_cast<int>(ws_.steer.size()) / n;
+  // The steering's poses where it left them (the same bits), else forward kinematics.
+  const bool cached = ws_.steer_poses.size() >= static_cast<size_t>(count);
   for (int i = 0; i < count; ++i) {
-    end_X_WT_ = TcpPoseAt(robot_, ws_.collision.kin,
-                          Eigen::Map<const VecX>(ws_.steer.data() + static_cast<size_t>(i) * n, n));
+    end_X_WT_ = cached ? ws_.steer_poses[i]
+                       : TcpPoseAt(robot_, ws_.collision.kin,
+                                   Eigen::Map<const VecX>(ws_.steer.data() + static_cast<size_t>(i) * n, n));
     StackHullPoints(p_.hull(), X_BW_ * end_X_WT_, end_hull_.data());
     cost += DispStacked(prev_hull_.data(), end_hull_.data(), dim / 3);
     prev_hull_ = end_hull_;
@@ -415,6 +419,7 @@ int Search::ConnectDirect(PlanResult& result, uint64_t iteration, bool* stop) {
     return -1;
   }
   ws_.steer.clear();
+  ws_.steer_poses.clear();
   AppendInterpolation(p_.q_start, ws_.q_c);
   if (ws_.steer.empty()) return -1;
   // The cost first: in clutter most straight edges collide, but most are also dearer than the
@@ -469,6 +474,7 @@ int Search::ExtendTowardIkGoal(PlanResult& result, uint64_t iteration, bool* sto
   int from = NearestTreeNode(ForestQ(f));
   if (s_.branch_and_bound && ws_.g[from] >= best_cost_) return -1;
   ws_.steer.clear();
+  ws_.steer_poses.clear();
   AppendInterpolation(ws_.Q(from), ForestQ(f));
   if (ws_.steer.empty()) return -1;
   const int waypoints = static_cast<int>(ws_.steer.size()) / n;
@@ -486,6 +492,7 @@ int Search::ExtendTowardIkGoal(PlanResult& result, uint64_t iteration, bool* sto
   for (int v = f; v >= 0 && !*stop; v = forest_parent_[v]) {
     if (node >= 0) {
       ws_.steer.clear();
+      ws_.steer_poses.clear();
       AppendInterpolation(ws_.Q(from), ForestQ(v));
     }
     const double g = ws_.g[from] + EdgeCostAndEnd(from);
@@ -510,6 +517,7 @@ PlanResult Search::Run() {
   end_X_WT_ = TcpPoseAt(robot_, ws_.collision.kin, p_.q_start);
   StackHullPoints(p_.hull(), X_BW_ * end_X_WT_, end_hull_.data());
   ws_.steer.clear();
+  ws_.steer_poses.clear();
   const int root_goal = GoalAt(end_X_WT_, p_.q_start, result.counters);
   AddNode(-1, 0.0, root_goal);
   if (root_goal >= 0) {
@@ -687,6 +695,7 @@ void JistWorkspace::Clear() {
   node_iteration.clear();
   failures.clear();
   steer.clear();
+  steer_poses.clear();
 }
 
 PlanResult SolveJist(const PlanningProblem& problem, const JistSettings& settings,

@@ -128,6 +128,8 @@ struct JistWorkspace {
 
   // Scratch, reused every iteration.
   std::vector<double> steer;      ///< waypoints of the edge being tried
+  /// TCP poses at the first steer_poses.size() of them, when the steering computed them.
+  std::vector<Transform> steer_poses;
   VecX q_a, q_b, q_c;
 
   void Clear();

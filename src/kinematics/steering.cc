@@ -24,7 +24,8 @@ Eigen::Matrix<double, 6, 1> WeightedError(const Transform& X_WT, const Transform
 }  // namespace
 
 SteerResult SteerToPose(const RobotModel& model, Workspace& ws, const Transform& X_WT_target,
-                        const SteeringSettings& s, VecX& q, std::vector<double>* waypoints) {
+                        const SteeringSettings& s, VecX& q, std::vector<double>* waypoints,
+                        std::vector<Transform>* waypoint_poses) {
   const int n = model.num_joints();
   JIST_DEMAND(n <= kMaxJoints, "steering supports up to ", kMaxJoints, " joints");
   Jacobian J(6, n);
@@ -35,6 +36,8 @@ SteerResult SteerToPose(const RobotModel& model, Workspace& ws, const Transform&
   for (int step = 0;; ++step) {
     UpdateKinematics(model, ws, q, Frames::kTcp);
     const Transform X_WT = TcpPose(model, ws);
+    // The pose at the waypoint the previous step appended.
+    if (waypoints != nullptr && waypoint_poses != nullptr && step > 0) waypoint_poses->push_back(X_WT);
     const Eigen::Matrix<double, 6, 1> e = WeightedError(X_WT, X_WT_target, s.rotation_scale);
     result.position_error = e.head<3>().norm();
     result.rotation_error = e.tail<3>().norm() / s.rotation_scale;

@@ -41,10 +41,13 @@ struct SteerResult {
 /// plus (when limit_avoidance > 0) a joint-limit avoiding motion projected into the null space
 /// of J, dq clamped to max_joint_step and q clamped to the joint limits.
 /// q is updated in place. When `waypoints` is non-null, each step's configuration is appended
-/// to it (n values per step). Uses ws.data (leaves the kinematics of the final q in it).
+/// to it (n values per step); when `waypoint_poses` is non-null too, the TCP pose at each of
+/// them (the steering computes it anyway; it is TcpPoseAt's, to the bit). Uses ws.data
+/// (leaves the kinematics of the final q in it).
 SteerResult SteerToPose(const RobotModel& model, Workspace& ws, const Transform& X_WT_target,
                         const SteeringSettings& settings, VecX& q,
-                        std::vector<double>* waypoints = nullptr);
+                        std::vector<double>* waypoints = nullptr,
+                        std::vector<Transform>* waypoint_poses = nullptr);
 
 struct IkSettings {
   SteeringSettings steering{.damping = 0.01,
