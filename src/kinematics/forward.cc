@@ -12,12 +12,10 @@ void UpdateKinematics(const RobotModel& model, Workspace& ws, const Eigen::Ref<c
   if (ws.static_frames_valid && model.moving_body_end() > model.moving_body_begin()) {
     // Joints outside the arm must not have moved since the last full update (cheap to check,
     // and it keeps callers who write other joints' qpos correct).
-    const int nq = model.mj()->nq;
     const double* now = ws.data->qpos;
     const double* then = ws.qpos_at_full.data();
-    const std::vector<bool>& arm = model.is_arm_qpos();
     bool unchanged = true;
-    for (int i = 0; i < nq && unchanged; ++i) unchanged = arm[i] || now[i] == then[i];
+    for (int i : model.other_qpos()) unchanged &= now[i] == then[i];
     if (unchanged) {
       SubtreeKinematics(model, ws.data.get(), frames);
       return;

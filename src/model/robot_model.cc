@@ -164,6 +164,9 @@ void RobotModel::Initialize() {
 
   is_arm_qpos_.assign(m->nq, false);
   for (int adr : qpos_adr_) is_arm_qpos_[adr] = true;
+  for (int adr = 0; adr < m->nq; ++adr) {
+    if (!is_arm_qpos_[adr]) other_qpos_.push_back(adr);
+  }
 
   // Bodies moved by the arm: the subtree of the first planning joint's body.
   moves_with_arm_.assign(m->nbody, false);

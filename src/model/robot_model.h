@@ -81,6 +81,8 @@ class RobotModel {
   const std::vector<int>& tcp_chain_bodies() const { return tcp_chain_bodies_; }
   /// Per qpos entry (nq): whether it belongs to a planning joint.
   const std::vector<bool>& is_arm_qpos() const { return is_arm_qpos_; }
+  /// The qpos addresses that are not the arm's, ascending.
+  const std::vector<int>& other_qpos() const { return other_qpos_; }
 
   const GripperCommands& gripper() const { return gripper_; }
 
@@ -112,6 +114,7 @@ class RobotModel {
   int moving_body_begin_ = 0, moving_body_end_ = 0;
   std::vector<int> moving_geoms_, moving_sites_, moving_collision_geoms_, tcp_chain_bodies_;
   std::vector<bool> is_arm_qpos_;
+  std::vector<int> other_qpos_;
   GripperCommands gripper_;
 };
 
