@@ -9,6 +9,7 @@
 
 #include "collision/checks.h"
 #include "collision/convex_intersect.h"
+#include "collision/segment_separation.h"
 #include "kinematics/forward.h"
 #include "kinematics/steering.h"
 #include "scene/scene_builder.h"
@@ -466,6 +467,61 @@ TEST_F(BroadPhase, FreeFlyingChecksAgreeWithEveryPairTestedByFcl) {
     EXPECT_GT(free, kPoses / 10);
     EXPECT_LT(free, kPoses * 9 / 10);
   }
+}
+
+// The segment distance is the minimum over both segments: never above a dense sampling of
+// them, and below it by no more than the sampling's spacing allows.
+TEST(SegmentSeparation, SegmentDistanceIsTheMinimumOverBothSegments) {
+  Rng rng(29);
+  for (int trial = 0; trial < 1000; ++trial) {
+    const Vec3 ca(rng.Uniform(-0.2, 0.2), rng.Uniform(-0.2, 0.2), rng.Uniform(-0.2, 0.2));
+    const Vec3 cb(rng.Uniform(-0.2, 0.2), rng.Uniform(-0.2, 0.2), rng.Uniform(-0.2, 0.2));
+    Vec3 aa = Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1)).normalized();
+    Vec3 ab = Vec3(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1)).normalized();
+    if (trial % 5 == 0) ab = trial % 10 == 0 ? aa : -aa;  // parallel axes too
+    const double ha = rng.Uniform(0, 0.2), hb = rng.Uniform(0, 0.2);
+    const double d = SegmentDistance(ca, aa, ha, cb, ab, hb);
+    constexpr int kSamples = 400;
+    double sampled = INFINITY;
+    for (int i = 0; i <= kSamples; ++i) {
+      const Vec3 p = ca + aa * (ha * (2.0 * i / kSamples - 1));
+      for (int j = 0; j <= kSamples; j += 1) {
+        sampled = std::min(sampled, (p - (cb + ab * (hb * (2.0 * j / kSamples - 1)))).norm());
+      }
+    }
+    ASSERT_LE(d, sampled + 1e-12) << "trial " << trial;
+    ASSERT_GE(d, sampled - (ha + hb) / kSamples - 1e-12) << "trial " << trial;
+  }
+}
+
+// Capsules and cylinders the segment test declares apart are apart for FCL too, on poses
+// crowded around contact; and the test does settle most of the pairs FCL finds apart.
+TEST(SegmentSeparation, PairsDeclaredApartAreApartForFcl) {
+  Rng rng(31);
+  const std::vector<FclShape> shapes = {std::make_shared<fcl::Capsuled>(0.05, 0.3),
+                                        std::make_shared<fcl::Cylinderd>(0.06, 0.25),
+                                        std::make_shared<fcl::Capsuled>(0.02, 0.0),
+                                        std::make_shared<fcl::Cylinderd>(0.1, 0.02)};
+  fcl::CollisionRequestd request;
+  request.gjk_solver_type = fcl::GST_INDEP;
+  const double margin = 10 * request.gjk_tolerance;
+  int apart = 0, settled = 0;
+  for (const FclShape& a : shapes) {
+    for (const FclShape& b : shapes) {
+      const LocalSegment sa = SegmentOf(*a), sb = SegmentOf(*b);
+      for (int trial = 0; trial < 3000; ++trial) {
+        const fcl::Transform3d X_a = RandomFclPose(rng, 0.12), X_b = RandomFclPose(rng, 0.12);
+        fcl::CollisionResultd result;
+        const bool fcl_hit = fcl::collide(a.get(), X_a, b.get(), X_b, request, result) > 0;
+        const bool declared_apart = SegmentsApart(sa, X_a, sb, X_b, margin);
+        ASSERT_FALSE(declared_apart && fcl_hit) << "trial " << trial;
+        apart += !fcl_hit;
+        settled += declared_apart;
+      }
+    }
+  }
+  EXPECT_GT(apart, 3000);
+  EXPECT_GT(settled, apart * 8 / 10);
 }
 
 // The box tree reports exactly the boxes a sphere meets, as a loop over every box would.

@@ -28,6 +28,8 @@ bool SphereTouchesStatic(const CollisionModel& model, int j, const Vec3& c, doub
 bool Collide(CollisionWorkspace& ws, const CollisionModel::Geom& a, const fcl::Transform3d& X_a,
              const CollisionModel::Geom& b, const fcl::Transform3d& X_b) {
   if (BoxesSeparated(a.box, X_a, b.box, X_b)) return false;
+  // Beyond ten times GJK's tolerance, GJK cannot call the pair touching.
+  if (SegmentsApart(a.segment, X_a, b.segment, X_b, 10 * ws.request.gjk_tolerance)) return false;
   ++ws.counters.narrowphase;
   if (DecidedByGjk(a.type, b.type)) {
     return ConvexIntersect(static_cast<const fcl::ShapeBased&>(*a.shape), X_a,

@@ -142,9 +142,13 @@ CollisionModel::CollisionModel(RobotModelPtr robot, const CollisionSetup& setup)
   for (int g = 0; g < m->ngeom; ++g) {
     if (!IsCollisionGeom(m, g)) continue;
     const int body = m->geom_bodyid[g];
-    Geom geom{g, MakeFclShape(m, g), BoundingRadius(m, g), {}};
+    Geom geom;
+    geom.mj_geom = g;
+    geom.shape = MakeFclShape(m, g);
+    geom.rbound = BoundingRadius(m, g);
     geom.box = LocalBoxOf(*geom.shape);
     geom.type = geom.shape->getNodeType();
+    geom.segment = SegmentOf(*geom.shape);
     if (robot_->BodyMovesWithArm(body)) {
       if (robot_->BodyIsGripper(body)) {
         gripper_geoms_.push_back(static_cast<int>(moving_.size()));

@@ -19,6 +19,7 @@
 
 #include "collision/box_separation.h"
 #include "collision/box_tree.h"
+#include "collision/segment_separation.h"
 #include "collision/shapes.h"
 #include "common/pose.h"
 #include "model/robot_model.h"
@@ -50,6 +51,7 @@ class CollisionModel {
     double rbound = 0;      ///< bounding-sphere radius (infinite for planes)
     LocalBox box;           ///< bounding box in the geom frame (unbounded for planes)
     fcl::NODE_TYPE type = fcl::BV_UNKNOWN;  ///< the shape's FCL type (picks the narrow phase)
+    LocalSegment segment;   ///< capsules and cylinders: the axis and radius (see segment_separation.h)
   };
   /// A geom pair to test, as indices into moving() and statics() (or moving() twice).
   struct Pair {
