@@ -22,9 +22,6 @@ class BoxTree {
   BoxTree(const std::vector<Vec3>& lower, const std::vector<Vec3>& upper,
           const std::vector<int>& ids);
 
-  bool empty() const { return nodes_.empty(); }
-  int num_nodes() const { return static_cast<int>(nodes_.size()); }
-
   /// Calls visit(id) for every box that the open ball (c, r) meets: squared distance from c to
   /// the box < r * r (the broad-phase test of collision/checks.cc). Stops, and returns true, at
   /// the first visit that returns true.
