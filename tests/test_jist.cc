@@ -322,6 +322,22 @@ TEST_F(Jist, TheGoalForestAloneGraftsAValidPath) {
   ExpectValidSolution(s, r, 0.02 * r.cost);
 }
 
+// The goal forest grown only along R_ee (its hands backed out the way the A* found in) still
+// grafts a valid path onto the tree.
+TEST_F(Jist, TheGoalForestGrownAlongTheRoadmapGraftsAValidPath) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "table", 1);
+  JistSettings settings;
+  settings.ik_goal_bias = 1.0;
+  settings.direct_connect = false;
+  settings.forest_roadmap = 1.0;
+  JistWorkspace ws(s.planning);
+  Rng rng(1);
+  const PlanResult r = SolveJist(s.planning, settings, Termination::AfterIterations(6000), ws, rng);
+  ASSERT_TRUE(r.solved()) << r.message;
+  EXPECT_GT(r.counters.ik_goals, 0u);
+  ExpectValidSolution(s, r, 0.02 * r.cost);
+}
+
 // Shortcuts are reported, not grown from: the tree (its own random stream untouched) is the
 // same with and without them, and the reported path is no dearer, here clearly cheaper, and
 // still valid and ending at the same kind of goal.
@@ -544,6 +560,8 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_THROW(ParseJistSettings({{"shortcut", "-1"}}), InputError);
   EXPECT_THROW(ParseJistSettings({{"ik_goal_bias", "1.5"}}), InputError);
   EXPECT_THROW(ParseJistSettings({{"ik_goal_pool", "0"}}), InputError);
+  EXPECT_EQ(ParseJistSettings({{"forest_roadmap", "0"}}).forest_roadmap, 0.0);
+  EXPECT_THROW(ParseJistSettings({{"forest_roadmap", "1.5"}}), InputError);
 }
 
 TEST_F(Jist, PlanFilesRoundTrip) {
