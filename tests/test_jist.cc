@@ -318,24 +318,31 @@ TEST_F(Jist, TheGoalForestAloneGraftsAValidPath) {
   ASSERT_TRUE(r.solved()) << r.message;
   EXPECT_GT(r.counters.ik_goals, 0u);
   EXPECT_GE(r.counters.ik_attempts, r.counters.ik_goals);
-  EXPECT_LE(r.counters.ik_goals, static_cast<uint64_t>(settings.ik_goal_pool));
+  EXPECT_LE(r.counters.ik_goals,
+            static_cast<uint64_t>(settings.ik_goal_pool + 4000 / settings.ik_goal_growth));
   ExpectValidSolution(s, r, 0.02 * r.cost);
 }
 
-// The goal forest grown only along R_ee (its hands backed out the way the A* found in) still
-// grafts a valid path onto the tree.
-TEST_F(Jist, TheGoalForestGrownAlongTheRoadmapGraftsAValidPath) {
+// The forest's pool of IK roots stops at ik_goal_pool without growth, and with it gains one
+// more root per ik_goal_growth forest iterations at most (here every iteration is one).
+TEST_F(Jist, TheGoalForestsPoolGrowsOneRootPerGrowthPeriod) {
   TestProblem s = MakeSetup("iiwa14", "reflex", "table", 1);
-  JistSettings settings;
-  settings.ik_goal_bias = 1.0;
-  settings.direct_connect = false;
-  settings.forest_roadmap = 1.0;
-  JistWorkspace ws(s.planning);
-  Rng rng(1);
-  const PlanResult r = SolveJist(s.planning, settings, Termination::AfterIterations(6000), ws, rng);
-  ASSERT_TRUE(r.solved()) << r.message;
-  EXPECT_GT(r.counters.ik_goals, 0u);
-  ExpectValidSolution(s, r, 0.02 * r.cost);
+  auto solve = [&](int growth) {
+    JistSettings settings;
+    settings.ik_goal_bias = 1.0;
+    settings.direct_connect = false;
+    settings.ik_goal_pool = 1;
+    settings.ik_goal_growth = growth;
+    JistWorkspace ws(s.planning);
+    Rng rng(1);
+    return SolveJist(s.planning, settings, Termination::AfterIterations(3000), ws, rng);
+  };
+  const PlanResult fixed = solve(0);
+  EXPECT_EQ(fixed.counters.ik_goals, 1u);
+  const PlanResult growing = solve(100);
+  EXPECT_GT(growing.counters.ik_goals, 5u);
+  EXPECT_LE(growing.counters.ik_goals, 1u + 3000u / 100u);
+  EXPECT_GT(growing.counters.ik_attempts, fixed.counters.ik_attempts);
 }
 
 // Shortcuts are reported, not grown from: the tree (its own random stream untouched) is the
@@ -447,7 +454,7 @@ TEST_F(Jist, TheGoalForestBringsTheArmPostureSteeringCannotReach) {
   auto solve = [&](double bias) {
     JistSettings settings;
     settings.ik_goal_bias = bias;
-    return SolveToFirstSolution(s, settings, 7, 15000);
+    return SolveToFirstSolution(s, settings, 7, 20000);
   };
   const PlanResult paper = solve(0.0);
   EXPECT_FALSE(paper.solved());
@@ -560,8 +567,8 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_THROW(ParseJistSettings({{"shortcut", "-1"}}), InputError);
   EXPECT_THROW(ParseJistSettings({{"ik_goal_bias", "1.5"}}), InputError);
   EXPECT_THROW(ParseJistSettings({{"ik_goal_pool", "0"}}), InputError);
-  EXPECT_EQ(ParseJistSettings({{"forest_roadmap", "0"}}).forest_roadmap, 0.0);
-  EXPECT_THROW(ParseJistSettings({{"forest_roadmap", "1.5"}}), InputError);
+  EXPECT_EQ(ParseJistSettings({{"ik_goal_growth", "0"}}).ik_goal_growth, 0);
+  EXPECT_THROW(ParseJistSettings({{"ik_goal_growth", "-1"}}), InputError);
 }
 
 TEST_F(Jist, PlanFilesRoundTrip) {

@@ -85,6 +85,8 @@ def main():
         row.append(f"{median * 1000:.0f} ms" if math.isfinite(median) else "never")
         print("| " + " | ".join(row) + " |")
 
+    if len(planners) < 2:
+        return  # no baseline to compare costs with
     print()
     head = ["setup"] + [f"{first} / {p} @ {times}" for p in planners[1:]]
     print("| " + " | ".join(head) + " |")

@@ -17,9 +17,9 @@
 // found by IK from random starts. The tree's Jacobian steering keeps the arm posture it
 // starts with; where that posture cannot reach a goal (a joint at its limit, the elbow against
 // a shelf board), the forest brings the other postures, and a connection grafts the forest
-// branch onto the tree, which then optimises it like any other. Half the forest's growth
-// steps back its hands out along the A*'s roadmap (forest_roadmap): the tree's guide, walked
-// from the goal side.
+// branch onto the tree, which then optimises it like any other. The pool of IK roots keeps
+// growing slowly once full (ik_goal_growth): roots that all sit where the forest cannot leave
+// would otherwise hold the search for good.
 // The sweep's first goals are tried before the A*, the rest in half of those iterations:
 // the goals once each, nearest (DISP from the start) first:
 // IK seeded at the start configuration, and the straight joint-space segment from the root
@@ -73,14 +73,9 @@ struct JistSettings {
   /// the tree's nearest node (joint space) extends toward it as far as it is collision-free.
   double ik_goal_bias = 0.2;
   int ik_goal_pool = 8;      ///< IK goal configurations kept (one IK try per biased iteration)
+  /// Once the pool is full, one more root per this many goal-forest iterations (0: never).
+  int ik_goal_growth = 1000;
   double forest_step = 1.0;  ///< largest joint-space step (rad, Euclidean) of the goal forest
-  /// Share of the forest's growth steps that follow R_ee instead of a random configuration:
-  /// a forest node's hand is steered (J+) to a roadmap neighbour of its pose that the A*
-  /// reached farther from the goals, so the branch backs out of the clutter the way the
-  /// heuristic's free-flying hand found in, with the arm in the posture of its IK root.
-  /// Random joint-space steps from a goal deep in a shelf bin mostly collide at once (on the
-  /// SDA10F + ReFlex shelf 2% of them add a node).
-  double forest_roadmap = 0.5;
   bool direct_connect = true;  ///< sweep the goals with straight edges from the root first
   /// Goals the sweep tries before the heuristic is computed (the nearest ones): a straight
   /// line that works is a first solution before the A* has begun.
@@ -95,7 +90,7 @@ struct JistSettings {
 
 /// Parses `--set name=value` overrides (kappa, resolution, steer_steps, joint_step,
 /// selection_power, uniform_selection, failure_decay, limit_avoidance, truncate_after, bab,
-/// ik_goal_bias, ik_goal_pool, forest_step, forest_roadmap, direct_connect, direct_first, shortcut,
+/// ik_goal_bias, ik_goal_pool, ik_goal_growth, forest_step, direct_connect, direct_first, shortcut,
 /// astar_stride);
 /// throws InputError for unknown names.
 JistSettings ParseJistSettings(const PlannerOptions& options);
