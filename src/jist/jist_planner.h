@@ -90,8 +90,8 @@ struct JistSettings {
 
 /// Parses `--set name=value` overrides (kappa, resolution, steer_steps, joint_step,
 /// selection_power, uniform_selection, failure_decay, limit_avoidance, truncate_after, bab,
-/// ik_goal_bias, ik_goal_pool, ik_goal_growth, forest_step, direct_connect, direct_first, shortcut,
-/// astar_stride);
+/// ik_goal_bias, ik_goal_pool, ik_goal_growth, forest_step, direct_connect, direct_first,
+/// shortcut, astar_stride);
 /// throws InputError for unknown names.
 JistSettings ParseJistSettings(const PlannerOptions& options);
 
