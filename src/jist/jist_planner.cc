@@ -746,8 +746,7 @@ PlannerInfo JistPlannerInfo() {
       "goal configurations, after a sweep of straight edges from the start to IK goals; 0 is the "
       "paper's JIST), ik_goal_pool=8, ik_goal_growth=1000 (goal-forest iterations per extra "
       "IK root once the pool is full; 0: never), forest_step=1.0, direct_connect=true (that "
-      "sweep), "
-      "direct_first=8 (goals it tries before the heuristic's A*), astar_stride=1 (the A* "
+      "sweep), direct_first=8 (goals it tries before the heuristic's A*), astar_stride=1 (the A* "
       "checks every k-th pose along a roadmap edge; 1: every pose, the paper's), "
       "shortcut=100 (shortcut attempts on each new solution; 0: none, as in the paper)";
   info.needs_roadmap = true;
