@@ -38,6 +38,12 @@ bool TryShortcut(const PlanningProblem& problem, CollisionWorkspace& ws,
     return false;
   }
   path.erase(path.begin() + i + 1, path.begin() + j);
+  // The DISP sums after the segment drop by what it saved; no forward kinematics again.
+  std::vector<double>& cumulative = scratch.cumulative;
+  const double saved = current - straight;
+  cumulative.erase(cumulative.begin() + i + 1, cumulative.begin() + j);
+  cumulative[i + 1] = cumulative[i] + straight;
+  for (size_t k = i + 2; k < cumulative.size(); ++k) cumulative[k] -= saved;
   return true;
 }
 

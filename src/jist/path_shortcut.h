@@ -32,7 +32,7 @@ struct ShortcutWorkspace {
 namespace internal {
 void Cumulate(const PlanningProblem& problem, Workspace& kin, const std::vector<VecX>& path,
               double resolution, ShortcutWorkspace& scratch);
-// One attempt; true when the path was shortened.
+// One attempt; true when the path was shortened (scratch.cumulative then follows it).
 bool TryShortcut(const PlanningProblem& problem, CollisionWorkspace& ws,
                  const ShortcutSettings& settings, Rng& rng, std::vector<VecX>& path,
                  ShortcutWorkspace& scratch);
@@ -46,9 +46,7 @@ double ShortcutPath(const PlanningProblem& problem, CollisionWorkspace& ws,
                     ShortcutWorkspace& scratch, Stop&& stop) {
   internal::Cumulate(problem, ws.kin, path, settings.cost_resolution, scratch);
   for (int a = 0; a < settings.attempts && path.size() > 2 && !stop(); ++a) {
-    if (internal::TryShortcut(problem, ws, settings, rng, path, scratch)) {
-      internal::Cumulate(problem, ws.kin, path, settings.cost_resolution, scratch);
-    }
+    internal::TryShortcut(problem, ws, settings, rng, path, scratch);
   }
   return scratch.cumulative.empty() ? 0.0 : scratch.cumulative.back();
 }
