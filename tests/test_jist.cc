@@ -11,6 +11,7 @@
 #include "jist/ee_heuristic.h"
 #include "jist/ee_roadmap.h"
 #include "jist/jist_planner.h"
+#include "jist/path_retarget.h"
 #include "jist/path_tools.h"
 #include "jist/plan_file.h"
 #include "kinematics/disp.h"
@@ -256,10 +257,12 @@ TEST_P(JistSolves, AValidPathWithinAnIterationCap) {
   ASSERT_FALSE(s.planning.goals.empty());
   JistWorkspace ws(s.planning);
   Rng rng(c.seed);
-  // Without shortcuts, so that every improvement is a path of the tree (branch and bound
-  // prunes against those; ShortcutsLowerTheCostAndLeaveTheTreeAsItWas covers the rest).
+  // Without shortcuts and re-targeting, so that every improvement is a path of the tree
+  // (branch and bound prunes against those; ShortcutsLowerTheCostAndLeaveTheTreeAsItWas and
+  // ReTargetingAGraftedSolutionReachesItsGoalForLess cover the rest).
   JistSettings settings;
   settings.shortcut.attempts = 0;
+  settings.retarget.starts = 0;
   const PlanResult r = SolveJist(s.planning, settings, Termination::AfterIterations(6000), ws, rng);
   ASSERT_EQ(r.status, PlanStatus::kSolved) << r.message;
   // Starts at the start, ends at a goal, valid under MuJoCo's own contacts at 5 mrad.
@@ -345,6 +348,30 @@ TEST_F(Jist, TheGoalForestsPoolGrowsOneRootPerGrowthPeriod) {
   EXPECT_GT(growing.counters.ik_attempts, fixed.counters.ik_attempts);
 }
 
+// The forest and the tree's edges are checked at the tree's resolution, solutions at the finer
+// one. On this shelf a graft's connection that passes the first and fails the second used to
+// leave a branch of the tree that every later graft went through, each ending in a rejected
+// solution (1,823 of them in these 3,000 iterations, none accepted): the connection is now
+// checked finely before a graft that can end in a solution, a failed edge's verdict is kept,
+// and the nodes below it are not drawn or connected from again.
+TEST_F(Jist, AnEdgeThatFailsTheFineCheckIsNotGraftedOrGrownFromAgain) {
+  TestProblem s = MakeSetup("baxter", "parallel", "shelf", 1);
+  JistSettings settings;
+  settings.ik_goal_bias = 1.0;
+  settings.direct_connect = false;
+  JistWorkspace ws(s.planning);
+  Rng rng(1);
+  const PlanResult r = SolveJist(s.planning, settings, Termination::AfterIterations(3000), ws, rng);
+  ASSERT_TRUE(r.solved()) << r.message;
+  EXPECT_LE(r.counters.rejected_solutions, 5u);
+  ExpectValidSolution(s, r, 0.02 * r.cost);
+  for (int node = 0; node < ws.size(); ++node) {
+    if (ws.fine[node] < 0) {
+      EXPECT_EQ(ws.selection.weight(node), 0.0) << "node " << node;
+    }
+  }
+}
+
 // Shortcuts are reported, not grown from: the tree (its own random stream untouched) is the
 // same with and without them, and the reported path is no dearer, here clearly cheaper, and
 // still valid and ending at the same kind of goal.
@@ -374,6 +401,63 @@ TEST_F(Jist, ShortcutsLowerTheCostAndLeaveTheTreeAsItWas) {
   ExpectValidSolution(s, shortcut, 1e-9);
   CollisionWorkspace cws(*s.planning.collision);
   EXPECT_EQ(AcceptedGoal(s.planning, cws, shortcut.path.back()), shortcut.goal_index);
+}
+
+// Re-targeting is reported, not grown from, like shortcuts: on the goal forest alone (every
+// solution a grafted branch that ends in the posture IK found from a random start) the tree is
+// the same with and without it, and the reported path reaches the goal pose again from a
+// waypoint in the start's posture at well under the cost, still valid with a free follow-up.
+// JIST on the goal forest alone (no tree steering, no sweep), re-targeting from `starts`
+// waypoints.
+PlanResult SolveOnTheForest(const TestProblem& s, int starts, uint64_t seed, uint64_t iterations) {
+  JistSettings settings;
+  settings.ik_goal_bias = 1.0;
+  settings.direct_connect = false;
+  settings.retarget.starts = starts;
+  JistWorkspace ws(s.planning);
+  Rng rng(seed);
+  return SolveJist(s.planning, settings, Termination::AfterIterations(iterations), ws, rng);
+}
+
+TEST_F(Jist, ReTargetingAGraftedSolutionReachesItsGoalForLess) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "table", 4);
+  const PlanResult plain = SolveOnTheForest(s, 0, 4, 1500);
+  const PlanResult retargeted = SolveOnTheForest(s, 16, 4, 1500);
+  ASSERT_TRUE(plain.solved()) << plain.message;
+  ASSERT_TRUE(retargeted.solved()) << retargeted.message;
+  EXPECT_EQ(retargeted.counters.tree_size, plain.counters.tree_size);
+  EXPECT_EQ(retargeted.counters.iterations, plain.counters.iterations);
+  EXPECT_EQ(plain.counters.retargets, 0u);
+  EXPECT_GT(retargeted.counters.retargets, 0u);
+  EXPECT_GT(retargeted.counters.retargeted, 0u);
+  EXPECT_LE(retargeted.counters.retargeted, retargeted.counters.retargets);
+  EXPECT_LT(retargeted.cost, 0.7 * plain.cost);
+  for (size_t i = 1; i < retargeted.history.size(); ++i) {
+    EXPECT_LT(retargeted.history[i].cost, retargeted.history[i - 1].cost);
+  }
+  ExpectValidSolution(s, retargeted, 0.02 * retargeted.cost);
+  CollisionWorkspace cws(*s.planning.collision);
+  EXPECT_EQ(AcceptedGoal(s.planning, cws, retargeted.path.back()), retargeted.goal_index);
+}
+
+// RetargetPath keeps a path it cannot beat: with a bound below any path's cost nothing changes.
+TEST_F(Jist, ReTargetingKeepsAPathItCannotBeat) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "table", 4);
+  const PlanResult r = SolveOnTheForest(s, 0, 4, 1500);
+  ASSERT_TRUE(r.solved()) << r.message;
+  std::vector<VecX> path = r.path;
+  RetargetWorkspace scratch;
+  CollisionWorkspace cws(*s.planning.collision);
+  EXPECT_EQ(RetargetPath(s.planning, cws, RetargetSettings{}, r.goal_index, 1e-6, path, scratch),
+            1e-6);
+  ASSERT_EQ(path.size(), r.path.size());
+  for (size_t i = 0; i < path.size(); ++i) EXPECT_EQ(path[i], r.path[i]);
+  // With the path's own cost as the bound, a re-targeted path is cheaper or there is none.
+  const double c = RetargetPath(s.planning, cws, RetargetSettings{}, r.goal_index, r.cost, path,
+                                scratch);
+  EXPECT_LE(c, r.cost);
+  Workspace kin(*s.planning.robot);
+  EXPECT_NEAR(PathCost(s.planning, kin, path), c, 1e-9);
 }
 
 // The direct sweep (every IK iteration, first solution): on the open table a goal posture IK
@@ -565,6 +649,9 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_THROW(ParseJistSettings({{"direct_first", "-1"}}), InputError);
   EXPECT_EQ(ParseJistSettings({{"shortcut", "0"}}).shortcut.attempts, 0);
   EXPECT_THROW(ParseJistSettings({{"shortcut", "-1"}}), InputError);
+  EXPECT_EQ(ParseJistSettings({{"retarget", "0"}}).retarget.starts, 0);
+  EXPECT_EQ(ParseJistSettings({}).retarget.starts, 16);
+  EXPECT_THROW(ParseJistSettings({{"retarget", "-1"}}), InputError);
   EXPECT_THROW(ParseJistSettings({{"ik_goal_bias", "1.5"}}), InputError);
   EXPECT_THROW(ParseJistSettings({{"ik_goal_pool", "0"}}), InputError);
   EXPECT_EQ(ParseJistSettings({{"ik_goal_growth", "0"}}).ik_goal_growth, 0);

@@ -7,6 +7,7 @@
 
 #include "collision/checks.h"
 #include "common/check.h"
+#include "jist/path_retarget.h"
 #include "jist/path_shortcut.h"
 #include "jist/path_tools.h"
 #include "kinematics/disp.h"
@@ -28,8 +29,11 @@ class Search {
   Search(const PlanningProblem& problem, const JistSettings& settings,
          const Termination& termination, JistWorkspace& ws, Rng& rng)
       : p_(problem), s_(settings), term_(termination), ws_(ws), rng_(rng),
-        robot_(*problem.robot), X_BW_(problem.X_WB.inverse()), shortcut_rng_(rng.Next()),
-        forest_(ws.n), tree_index_(ws.n) {}
+        robot_(*problem.robot), X_BW_(problem.X_WB.inverse()), retarget_settings_(settings.retarget),
+        shortcut_rng_(rng.Next()), forest_(ws.n), tree_index_(ws.n) {
+    retarget_settings_.steering = settings.steering;
+    retarget_settings_.steering.max_steps = settings.retarget.max_steps;
+  }
 
   PlanResult Run();
 
@@ -50,6 +54,11 @@ class Search {
   void PushAction(int node, Kind kind, double h, int target);
   double Weight(int node) const;
   std::vector<VecX> PathTo(int node) const;
+  // Whether the tree's path to the node passes the fine check of solutions; each edge is
+  // checked once (ws_.fine).
+  bool PathFreeFine(int node);
+  // Whether the edge in ws_.steer from the node passes that check.
+  bool SteerFreeFine(int from);
   // Adds the node at the end of ws_.steer (edge cost g from sel) and records a solution when
   // it reaches a goal; returns the node. Sets *stop when the search should end.
   int AddEdgeNode(int sel, double g, PlanResult& result, uint64_t iteration, bool* stop);
@@ -84,6 +93,12 @@ class Search {
   double reported_cost_ = kInf;
   int reported_goal_ = -1;
   ShortcutWorkspace shortcut_;
+  RetargetSettings retarget_settings_;  // the tree's steering
+  RetargetWorkspace retarget_;
+  // True while ExtendTowardIkGoal adds a forest branch to the tree: its edges passed the fine
+  // check already, and a solution found then ends at an IK root, perhaps in another arm posture
+  // than the start's (re-targeted).
+  bool grafting_ = false;
   // Its own stream, so the tree grows the same with or without shortcuts.
   Rng shortcut_rng_;
   uint64_t iteration_ = 0;
@@ -97,6 +112,18 @@ class Search {
   // the goals than the tree's): n values and a parent per node, roots first-come.
   KdTree<EuclideanMetric> forest_{1};
   std::vector<int> forest_parent_;
+  // The forest's extensions are checked at the tree's coarse resolution; the fine check of
+  // solutions sees a forest edge when a graft of it reaches a goal. Its verdict per forest
+  // edge (node -> parent: 0 not checked yet, 1 free, -1 colliding) is kept here, so a branch
+  // that failed is never grafted again (grafted, it would fail once more each time, as new
+  // tree nodes), nor grown further.
+  std::vector<int8_t> forest_fine_;
+  std::vector<uint8_t> forest_blocked_;  // 1: the way to the root has a colliding edge
+  std::vector<int> forest_walk_;
+  // Whether the way from forest node f to its root has an edge known to collide.
+  bool ForestBlocked(int f);
+  int graft_edge_ = -1;  // the forest edge the tree edge being added copies, or -1
+  bool graft_checked_ = false;  // the graft's connection passed the fine check
   int forest_roots_ = 0;
   Eigen::Map<const VecX> ForestQ(int f) const { return {forest_.point(f), ws_.n}; }
   // The tree's configurations for nearest-node queries, brought up to date when queried.
@@ -166,6 +193,9 @@ int Search::AddNode(int parent, double g, int goal) {
   ws_.goal_of_node.push_back(goal);
   ws_.node_iteration.push_back(iteration_);
   ws_.failures.push_back(0);
+  // A graft's connection passed the fine check already; its forest edges share the forest's.
+  ws_.fine.push_back(parent < 0 || (grafting_ && graft_edge_ < 0 && graft_checked_) ? 1 : 0);
+  ws_.forest_edge.push_back(grafting_ ? graft_edge_ : -1);
   ws_.selection.Add(Weight(id));
   return id;
 }
@@ -176,6 +206,11 @@ int Search::Select() {
     int node = rng_.Bernoulli(s_.uniform_selection) ? static_cast<int>(rng_.UniformIndex(size))
                                                     : ws_.selection.Sample(rng_);
     if (node < 0) node = static_cast<int>(rng_.UniformIndex(size));
+    // Below an edge that failed the fine check of solutions, a node leads to none.
+    if (ws_.fine[node] < 0) {
+      ws_.selection.Set(node, 0.0);
+      continue;
+    }
     // Branch and bound: a node that already costs as much as the best solution is done.
     if (s_.branch_and_bound && ws_.g[node] >= best_cost_) {
       ws_.selection.Set(node, 0.0);
@@ -346,6 +381,54 @@ std::vector<VecX> Search::PathTo(int node) const {
   return path;
 }
 
+bool Search::PathFreeFine(int node) {
+  ws_.chain.clear();
+  for (int v = node; ws_.parent[v] >= 0; v = ws_.parent[v]) {
+    const int e = ws_.forest_edge[v];
+    if (ws_.fine[v] == 0 && e >= 0) ws_.fine[v] = forest_fine_[e];
+    if (ws_.fine[v] < 0) return false;
+    if (ws_.fine[v] == 0) ws_.chain.push_back(v);
+  }
+  // From the goal back: the edges near it, the hand among the clutter, are the ones that
+  // graze something.
+  const int n = ws_.n;
+  for (const int v : ws_.chain) {
+    const double* previous = ws_.q.data() + static_cast<size_t>(ws_.parent[v]) * n;
+    bool free = true;
+    for (int w = 0; w < ws_.edge_count[v] && free; ++w) {
+      const double* next = ws_.waypoints.data() + static_cast<size_t>(ws_.edge_begin[v] + w) * n;
+      free = MotionFree(*p_.collision, ws_.collision, Eigen::Map<const VecX>(previous, n),
+                        Eigen::Map<const VecX>(next, n), p_.solution_resolution);
+      previous = next;
+    }
+    ws_.fine[v] = free ? 1 : -1;
+    if (ws_.forest_edge[v] >= 0) forest_fine_[ws_.forest_edge[v]] = ws_.fine[v];
+    if (!free) {
+      // Every node below the edge is as lost: none is drawn or connected from again.
+      for (int u = node; u != ws_.parent[v]; u = ws_.parent[u]) {
+        ws_.fine[u] = -1;
+        ws_.selection.Set(u, 0.0);
+      }
+      return false;
+    }
+  }
+  return true;
+}
+
+bool Search::SteerFreeFine(int from) {
+  const int n = ws_.n;
+  const double* previous = ws_.q.data() + static_cast<size_t>(from) * n;
+  for (size_t w = 0; w < ws_.steer.size(); w += n) {
+    const double* next = ws_.steer.data() + w;
+    if (!MotionFree(*p_.collision, ws_.collision, Eigen::Map<const VecX>(previous, n),
+                    Eigen::Map<const VecX>(next, n), p_.solution_resolution)) {
+      return false;
+    }
+    previous = next;
+  }
+  return true;
+}
+
 int Search::AddEdgeNode(int sel, double g, PlanResult& result, uint64_t iteration, bool* stop) {
   const int goal =
       GoalAt(end_X_WT_, Eigen::Map<const VecX>(ws_.steer.data() + ws_.steer.size() - ws_.n, ws_.n),
@@ -354,7 +437,7 @@ int Search::AddEdgeNode(int sel, double g, PlanResult& result, uint64_t iteratio
   if (goal < 0) return node;
   ws_.goal_nodes.push_back(node);
   if (!(g < best_cost_)) return node;
-  if (!SolutionPathFree(p_, ws_.collision, PathTo(node))) {
+  if (!PathFreeFine(node)) {
     ++result.counters.rejected_solutions;
     return node;
   }
@@ -367,20 +450,38 @@ int Search::AddEdgeNode(int sel, double g, PlanResult& result, uint64_t iteratio
     reported_goal_ = goal;
     result.history.push_back({term_.Elapsed(), g, iteration});
   }
-  // The tree goes on from its own path; the shortcut one is only reported. Not for a first
-  // solution that ends the search: that one is wanted as soon as it is found.
-  if (s_.shortcut.attempts > 0 && !*stop) {
-    candidate_ = PathTo(node);
+  // The tree goes on from its own path; the re-targeted and shortcut ones are only reported.
+  // Not for a first solution that ends the search: that one is wanted as soon as it is found.
+  const bool retarget = grafting_ && s_.retarget.starts > 0;
+  if (*stop || (!retarget && s_.shortcut.attempts == 0)) return node;
+  auto report = [&](double cost, bool keep_candidate) {
+    if (keep_candidate) {
+      best_path_ = candidate_;
+    } else {
+      std::swap(best_path_, candidate_);
+    }
+    reported_cost_ = cost;
+    reported_goal_ = goal;
+    result.history.push_back({term_.Elapsed(), cost, iteration});
+  };
+  candidate_ = PathTo(node);
+  // Re-targeting first: a path that swings the arm into another posture is not worth
+  // shortcutting when the same goal pose is reached in the start's.
+  if (retarget && !term_.TimeUp() && !term_.Cancelled()) {
+    ++result.counters.retargets;
+    const double c = RetargetPath(p_, ws_.collision, retarget_settings_, goal, g, candidate_,
+                                  retarget_);
+    if (c < g) {
+      ++result.counters.retargeted;
+      if (c < reported_cost_) report(c, s_.shortcut.attempts > 0);
+    }
+  }
+  if (s_.shortcut.attempts > 0) {
     const double c =
         ShortcutPath(p_, ws_.collision, s_.shortcut, shortcut_rng_, candidate_, shortcut_,
                      [this] { return term_.TimeUp() || term_.Cancelled(); });
     ++result.counters.shortcuts;
-    if (c < reported_cost_) {
-      std::swap(best_path_, candidate_);
-      reported_cost_ = c;
-      reported_goal_ = goal;
-      result.history.push_back({term_.Elapsed(), c, iteration});
-    }
+    if (c < reported_cost_) report(c, false);
   }
   return node;
 }
@@ -403,6 +504,8 @@ void Search::TryIkGoal(PlanCounters& counters) {
   }
   forest_.Insert(ws_.q_c.data());
   forest_parent_.push_back(-1);
+  forest_fine_.push_back(1);
+  forest_blocked_.push_back(0);
   ++forest_roots_;
   ++counters.ik_goals;
 }
@@ -443,6 +546,9 @@ int Search::GrowForest() {
   RandomConfigurationInto(ws_.q_c);
   double d = 0;
   const int nearest = forest_.NearestOne(ws_.q_c.data(), &d);
+  // A branch that failed the fine check is left as it is: grown further, it would only fill
+  // the space around it with more nodes that can never be grafted.
+  if (ForestBlocked(nearest)) return -1;
   const Eigen::Map<const VecX> q_near = ForestQ(nearest);
   if (d > s_.forest_step) ws_.q_c = q_near + (ws_.q_c - q_near) * (s_.forest_step / d);
   // RRT's extend: as far toward the sample as the motion is free. Near an IK goal in clutter
@@ -460,7 +566,26 @@ int Search::GrowForest() {
   if (free < 2) return -1;
   ws_.q_c = q_near + delta * (double(free) / steps);
   forest_parent_.push_back(nearest);
+  forest_fine_.push_back(0);
+  forest_blocked_.push_back(0);
   return forest_.Insert(ws_.q_c.data());
+}
+
+bool Search::ForestBlocked(int f) {
+  forest_walk_.clear();
+  bool blocked = false;
+  for (int v = f; v >= 0; v = forest_parent_[v]) {
+    if (forest_blocked_[v] || forest_fine_[v] < 0) {
+      blocked = true;
+      forest_blocked_[v] = 1;
+      break;
+    }
+    forest_walk_.push_back(v);
+  }
+  if (blocked) {
+    for (const int v : forest_walk_) forest_blocked_[v] = 1;
+  }
+  return blocked;
 }
 
 int Search::ExtendTowardIkGoal(PlanResult& result, uint64_t iteration, bool* stop) {
@@ -477,7 +602,9 @@ int Search::ExtendTowardIkGoal(PlanResult& result, uint64_t iteration, bool* sto
   // forest node in a straight line; on success the forest branch is grafted onto the tree.
   int f = GrowForest();
   if (f < 0) f = static_cast<int>(rng_.UniformIndex(forest_parent_.size()));
+  if (ForestBlocked(f)) return -1;
   int from = NearestTreeNode(ForestQ(f));
+  if (ws_.fine[from] < 0) return -1;  // below an edge that failed the fine check
   if (s_.branch_and_bound && ws_.g[from] >= best_cost_) return -1;
   ws_.steer.clear();
   ws_.steer_poses.clear();
@@ -493,19 +620,39 @@ int Search::ExtendTowardIkGoal(PlanResult& result, uint64_t iteration, bool* sto
     if (s_.branch_and_bound && g >= best_cost_) return -1;
     return AddEdgeNode(from, g, result, iteration, stop);
   }
-  // Connected: the tree follows the forest branch from f down to its root, an IK goal.
+  // Connected: the tree follows the forest branch from f down to its root, an IK goal. The
+  // connection passes the fine check of solutions first when the graft can end in a solution
+  // (DISP's triangle inequality bounds the branch's cost from below): one that fails would
+  // leave a branch of the tree whose every solution fails it.
+  const double g_connect = ws_.g[from] + EdgeCostAndEnd(from);
+  if (s_.branch_and_bound && g_connect >= best_cost_) return -1;
+  int root = f;
+  while (forest_parent_[root] >= 0) root = forest_parent_[root];
+  graft_checked_ = !s_.branch_and_bound ||
+                   g_connect + Disp(p_.hull(), end_X_WT_,
+                                    TcpPoseAt(robot_, ws_.collision.kin, ForestQ(root))) <
+                       best_cost_;
+  if (graft_checked_ && !SteerFreeFine(from)) {
+    ++result.counters.rejected_collision;
+    return -1;
+  }
   int node = -1;
-  for (int v = f; v >= 0 && !*stop; v = forest_parent_[v]) {
+  grafting_ = true;
+  graft_edge_ = -1;  // the connection is the tree's own edge
+  for (int v = f, child = -1; v >= 0 && !*stop; child = v, v = forest_parent_[v]) {
+    double g = g_connect;
     if (node >= 0) {
       ws_.steer.clear();
       ws_.steer_poses.clear();
       AppendInterpolation(ws_.Q(from), ForestQ(v));
+      graft_edge_ = child;
+      g = ws_.g[from] + EdgeCostAndEnd(from);
     }
-    const double g = ws_.g[from] + EdgeCostAndEnd(from);
     if (s_.branch_and_bound && g >= best_cost_) break;
     node = AddEdgeNode(from, g, result, iteration, stop);
     from = node;
   }
+  grafting_ = false;
   return node;
 }
 
@@ -700,6 +847,9 @@ void JistWorkspace::Clear() {
   goal_of_node.clear();
   node_iteration.clear();
   failures.clear();
+  fine.clear();
+  forest_edge.clear();
+  chain.clear();
   steer.clear();
   steer_poses.clear();
 }
@@ -729,6 +879,7 @@ JistSettings ParseJistSettings(const PlannerOptions& options) {
   s.direct_connect = r.Flag("direct_connect", s.direct_connect);
   s.direct_first = r.Integer("direct_first", s.direct_first, 0, 1000000);
   s.shortcut.attempts = r.Integer("shortcut", s.shortcut.attempts, 0, 1000000);
+  s.retarget.starts = r.Integer("retarget", s.retarget.starts, 0, 100000);
   s.heuristic.check_stride = r.Integer("astar_stride", s.heuristic.check_stride, 1, 1000);
   r.Finish();
   return s;
@@ -748,7 +899,9 @@ PlannerInfo JistPlannerInfo() {
       "IK root once the pool is full; 0: never), forest_step=1.0, direct_connect=true (that "
       "sweep), direct_first=8 (goals it tries before the heuristic's A*), astar_stride=1 (the A* "
       "checks every k-th pose along a roadmap edge; 1: every pose, the paper's), "
-      "shortcut=100 (shortcut attempts on each new solution; 0: none, as in the paper)";
+      "shortcut=100 (shortcut attempts on each new solution; 0: none, as in the paper), "
+      "retarget=16 (waypoints a solution ending in a grafted forest branch steers to its goal "
+      "pose again from; 0: none)";
   info.needs_roadmap = true;
   info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
                   const Termination& termination, Rng& rng) {

@@ -19,7 +19,13 @@
 // a shelf board), the forest brings the other postures, and a connection grafts the forest
 // branch onto the tree, which then optimises it like any other. The pool of IK roots keeps
 // growing slowly once full (ik_goal_growth): roots that all sit where the forest cannot leave
-// would otherwise hold the search for good.
+// would otherwise hold the search for good. A solution ending in a grafted branch is also
+// re-targeted (RetargetPath: the goal pose steered to again from waypoints still in the start's
+// posture) and reported when that is cheaper.
+// Edges are checked at collision_resolution as they are grown, a solution once more at the
+// problem's finer solution_resolution before it counts. That verdict is kept per edge (and
+// per forest edge), so a path is checked only where it is new; the nodes below an edge that
+// fails are not drawn again, and a forest branch that fails is not grafted or grown again.
 // The sweep's first goals are tried before the A*, the rest in half of those iterations:
 // the goals once each, nearest (DISP from the start) first:
 // IK seeded at the start configuration, and the straight joint-space segment from the root
@@ -34,6 +40,7 @@
 #include "collision/collision_model.h"
 #include "common/rng.h"
 #include "jist/ee_heuristic.h"
+#include "jist/path_retarget.h"
 #include "jist/path_shortcut.h"
 #include "jist/plan_result.h"
 #include "jist/planner_registry.h"
@@ -84,6 +91,10 @@ struct JistSettings {
   /// when cheaper and free) and reported when that beats the best; the tree and its branch and
   /// bound go on with their own costs. attempts = 0: the paper's plain tree path.
   ShortcutSettings shortcut;
+  /// Each new solution that ends in a grafted goal-forest branch is also re-targeted (the goal
+  /// pose steered to again from waypoints still in the start's arm posture) and reported when
+  /// that is cheaper; starts = 0: never.
+  RetargetSettings retarget;
   IkSettings ik{.restarts = 0};
   EeHeuristicSettings heuristic;
 };
@@ -91,7 +102,7 @@ struct JistSettings {
 /// Parses `--set name=value` overrides (kappa, resolution, steer_steps, joint_step,
 /// selection_power, uniform_selection, failure_decay, limit_avoidance, truncate_after, bab,
 /// ik_goal_bias, ik_goal_pool, ik_goal_growth, forest_step, direct_connect, direct_first,
-/// shortcut, astar_stride);
+/// shortcut, retarget, astar_stride);
 /// throws InputError for unknown names.
 JistSettings ParseJistSettings(const PlannerOptions& options);
 
@@ -129,9 +140,17 @@ struct JistWorkspace {
   std::vector<int> goal_of_node;  ///< goal index per node, -1 if none
   std::vector<uint64_t> node_iteration;  ///< the iteration that added each node
   std::vector<int> failures;      ///< failed expansions per node
+  /// The edge from the parent under the fine check of solutions (problem.solution_resolution):
+  /// 0 not checked yet, 1 free, -1 colliding. Each edge is checked once, however many
+  /// solutions pass through it.
+  std::vector<int8_t> fine;
+  /// For an edge copied from the goal forest, the forest node whose edge to its parent it is
+  /// (the verdict of the fine check is shared with the forest's), else -1.
+  std::vector<int> forest_edge;
 
   // Scratch, reused every iteration.
   std::vector<double> steer;      ///< waypoints of the edge being tried
+  std::vector<int> chain;         ///< nodes of a path whose edges are to be checked
   /// TCP poses at the first steer_poses.size() of them, when the steering computed them.
   std::vector<Transform> steer_poses;
   VecX q_a, q_b, q_c;

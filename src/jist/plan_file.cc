@@ -206,6 +206,8 @@ nlohmann::json PlanCountersJson(const PlanCounters& c) {
           {"ik_attempts", c.ik_attempts},
           {"ik_goals", c.ik_goals},
           {"shortcuts", c.shortcuts},
+          {"retargets", c.retargets},
+          {"retargeted", c.retargeted},
           {"time_astar", c.time_astar},
           {"time_tree", c.time_tree},
           {"time_total", c.time_total}};

@@ -47,6 +47,8 @@ struct PlanCounters {
   uint64_t ik_attempts = 0;           ///< JIST: IK tries for goal configurations
   uint64_t ik_goals = 0;              ///< JIST: collision-free IK goal configurations found
   uint64_t shortcuts = 0;             ///< JIST: solutions shortcut (ShortcutPath runs)
+  uint64_t retargets = 0;             ///< JIST: grafted solutions re-targeted (RetargetPath runs)
+  uint64_t retargeted = 0;            ///< JIST: of those, made cheaper
   double time_astar = 0;              ///< seconds in the end-effector roadmap search
   double time_tree = 0;               ///< seconds growing the arm's tree
   double time_total = 0;

@@ -137,6 +137,11 @@ void RegisterPlan(CLI::App& app) {
       std::printf("  %llu solutions of the tree shortcut\n",
                   static_cast<unsigned long long>(c.shortcuts));
     }
+    if (c.retargets > 0) {
+      std::printf("  %llu grafted solutions re-targeted, %llu of them made cheaper\n",
+                  static_cast<unsigned long long>(c.retargets),
+                  static_cast<unsigned long long>(c.retargeted));
+    }
     if (c.rejected_follow_up > 0) {
       std::printf("  %llu configurations at a goal pose rejected: the approach or the lift from "
                   "them collides\n",
