@@ -308,16 +308,26 @@ INSTANTIATE_TEST_SUITE_P(
 
 class Jist : public testing::MujocoTest {};
 
+// JIST on the goal forest alone (no tree steering, no sweep), re-targeting from `starts`
+// waypoints; `ws`, when given, keeps the search's tree.
+PlanResult SolveOnTheForest(const TestProblem& s, int starts, uint64_t seed, uint64_t iterations,
+                            JistWorkspace* ws = nullptr) {
+  JistSettings settings;
+  settings.ik_goal_bias = 1.0;
+  settings.direct_connect = false;
+  settings.retarget.starts = starts;
+  JistWorkspace own(s.planning);
+  Rng rng(seed);
+  return SolveJist(s.planning, settings, Termination::AfterIterations(iterations),
+                   ws ? *ws : own, rng);
+}
+
 // Every iteration on the goal forest (RRT-Connect between the tree and IK goal
 // configurations): the grafted branches form a valid path that ends at a goal posture IK found.
 TEST_F(Jist, TheGoalForestAloneGraftsAValidPath) {
   TestProblem s = MakeSetup("iiwa14", "reflex", "table", 1);
-  JistSettings settings;
-  settings.ik_goal_bias = 1.0;
-  settings.direct_connect = false;
-  JistWorkspace ws(s.planning);
-  Rng rng(1);
-  const PlanResult r = SolveJist(s.planning, settings, Termination::AfterIterations(4000), ws, rng);
+  const JistSettings settings;
+  const PlanResult r = SolveOnTheForest(s, settings.retarget.starts, 1, 4000);
   ASSERT_TRUE(r.solved()) << r.message;
   EXPECT_GT(r.counters.ik_goals, 0u);
   EXPECT_GE(r.counters.ik_attempts, r.counters.ik_goals);
@@ -356,12 +366,8 @@ TEST_F(Jist, TheGoalForestsPoolGrowsOneRootPerGrowthPeriod) {
 // and the nodes below it are not drawn or connected from again.
 TEST_F(Jist, AnEdgeThatFailsTheFineCheckIsNotGraftedOrGrownFromAgain) {
   TestProblem s = MakeSetup("baxter", "parallel", "shelf", 1);
-  JistSettings settings;
-  settings.ik_goal_bias = 1.0;
-  settings.direct_connect = false;
   JistWorkspace ws(s.planning);
-  Rng rng(1);
-  const PlanResult r = SolveJist(s.planning, settings, Termination::AfterIterations(3000), ws, rng);
+  const PlanResult r = SolveOnTheForest(s, JistSettings{}.retarget.starts, 1, 3000, &ws);
   ASSERT_TRUE(r.solved()) << r.message;
   EXPECT_LE(r.counters.rejected_solutions, 5u);
   ExpectValidSolution(s, r, 0.02 * r.cost);
@@ -407,18 +413,6 @@ TEST_F(Jist, ShortcutsLowerTheCostAndLeaveTheTreeAsItWas) {
 // solution a grafted branch that ends in the posture IK found from a random start) the tree is
 // the same with and without it, and the reported path reaches the goal pose again from a
 // waypoint in the start's posture at well under the cost, still valid with a free follow-up.
-// JIST on the goal forest alone (no tree steering, no sweep), re-targeting from `starts`
-// waypoints.
-PlanResult SolveOnTheForest(const TestProblem& s, int starts, uint64_t seed, uint64_t iterations) {
-  JistSettings settings;
-  settings.ik_goal_bias = 1.0;
-  settings.direct_connect = false;
-  settings.retarget.starts = starts;
-  JistWorkspace ws(s.planning);
-  Rng rng(seed);
-  return SolveJist(s.planning, settings, Termination::AfterIterations(iterations), ws, rng);
-}
-
 TEST_F(Jist, ReTargetingAGraftedSolutionReachesItsGoalForLess) {
   TestProblem s = MakeSetup("iiwa14", "reflex", "table", 4);
   const PlanResult plain = SolveOnTheForest(s, 0, 4, 1500);
