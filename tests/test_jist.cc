@@ -378,6 +378,18 @@ TEST_F(Jist, AnEdgeThatFailsTheFineCheckIsNotGraftedOrGrownFromAgain) {
   }
 }
 
+// An improvement that is reported, not grown from (shortcuts, re-targeting): both runs solve,
+// the tree is the same with and without it, and each reported cost is below the one before.
+void ExpectReportedNotGrownFrom(const PlanResult& plain, const PlanResult& improved) {
+  ASSERT_TRUE(plain.solved()) << plain.message;
+  ASSERT_TRUE(improved.solved()) << improved.message;
+  EXPECT_EQ(improved.counters.tree_size, plain.counters.tree_size);
+  EXPECT_EQ(improved.counters.iterations, plain.counters.iterations);
+  for (size_t i = 1; i < improved.history.size(); ++i) {
+    EXPECT_LT(improved.history[i].cost, improved.history[i - 1].cost);
+  }
+}
+
 // Shortcuts are reported, not grown from: the tree (its own random stream untouched) is the
 // same with and without them, and the reported path is no dearer, here clearly cheaper, and
 // still valid and ending at the same kind of goal.
@@ -392,17 +404,12 @@ TEST_F(Jist, ShortcutsLowerTheCostAndLeaveTheTreeAsItWas) {
   };
   const PlanResult plain = solve(0);
   const PlanResult shortcut = solve(100);
-  ASSERT_TRUE(plain.solved()) << plain.message;
-  ASSERT_TRUE(shortcut.solved()) << shortcut.message;
-  EXPECT_EQ(shortcut.counters.tree_size, plain.counters.tree_size);
-  EXPECT_EQ(shortcut.counters.iterations, plain.counters.iterations);
+  ExpectReportedNotGrownFrom(plain, shortcut);
+  if (HasFatalFailure()) return;
   EXPECT_EQ(plain.counters.shortcuts, 0u);
   EXPECT_GT(shortcut.counters.shortcuts, 0u);
   EXPECT_LT(shortcut.cost, 0.97 * plain.cost);
   EXPECT_LT(shortcut.path.size(), plain.path.size());
-  for (size_t i = 1; i < shortcut.history.size(); ++i) {
-    EXPECT_LT(shortcut.history[i].cost, shortcut.history[i - 1].cost);
-  }
   EXPECT_DOUBLE_EQ(shortcut.history.back().cost, shortcut.cost);
   ExpectValidSolution(s, shortcut, 1e-9);
   CollisionWorkspace cws(*s.planning.collision);
@@ -417,18 +424,13 @@ TEST_F(Jist, ReTargetingAGraftedSolutionReachesItsGoalForLess) {
   TestProblem s = MakeSetup("iiwa14", "reflex", "table", 4);
   const PlanResult plain = SolveOnTheForest(s, 0, 4, 1500);
   const PlanResult retargeted = SolveOnTheForest(s, 16, 4, 1500);
-  ASSERT_TRUE(plain.solved()) << plain.message;
-  ASSERT_TRUE(retargeted.solved()) << retargeted.message;
-  EXPECT_EQ(retargeted.counters.tree_size, plain.counters.tree_size);
-  EXPECT_EQ(retargeted.counters.iterations, plain.counters.iterations);
+  ExpectReportedNotGrownFrom(plain, retargeted);
+  if (HasFatalFailure()) return;
   EXPECT_EQ(plain.counters.retargets, 0u);
   EXPECT_GT(retargeted.counters.retargets, 0u);
   EXPECT_GT(retargeted.counters.retargeted, 0u);
   EXPECT_LE(retargeted.counters.retargeted, retargeted.counters.retargets);
   EXPECT_LT(retargeted.cost, 0.7 * plain.cost);
-  for (size_t i = 1; i < retargeted.history.size(); ++i) {
-    EXPECT_LT(retargeted.history[i].cost, retargeted.history[i - 1].cost);
-  }
   ExpectValidSolution(s, retargeted, 0.02 * retargeted.cost);
   CollisionWorkspace cws(*s.planning.collision);
   EXPECT_EQ(AcceptedGoal(s.planning, cws, retargeted.path.back()), retargeted.goal_index);
