@@ -241,6 +241,34 @@ TEST_F(Heuristic, CheckingEverySecondPoseHalvesTheChecksAndStillReachesTheStart)
   EXPECT_THROW(compute(0, bad), InputError);
 }
 
+// With a subset of the goals the A* starts from those only: h is zero at their poses and
+// positive at the others', and the tree's goal targets are theirs.
+TEST_F(Heuristic, ASearchFromSomeGoalsLeadsToThoseOnly) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 1);
+  const int goals = static_cast<int>(s.planning.goals.size());
+  ASSERT_GE(goals, 2);
+  CollisionWorkspace ws(*s.planning.collision);
+  EeHeuristic all, some;
+  all.Compute(s.planning, ws, {});
+  std::vector<char> first_only(goals, 0);
+  first_only[0] = 1;
+  some.Compute(s.planning, ws, {}, &first_only);
+  ASSERT_TRUE(some.reached_start());
+  EXPECT_EQ(all.source_goals().size(), static_cast<size_t>(goals));
+  EXPECT_EQ(some.source_goals(), std::vector<int>{0});
+  EXPECT_NEAR(some.Value(some.hull(some.goal_vertex(0))), 0.0, 1e-12);
+  int compared = 0;
+  for (int g = 1; g < goals; ++g) {
+    const double apart = DispStacked(some.hull(some.goal_vertex(g)), some.hull(some.goal_vertex(0)),
+                                     static_cast<int>(s.planning.hull().cols()));
+    if (apart < 1e-3) continue;  // the same pose as goal 0
+    ++compared;
+    EXPECT_NEAR(all.Value(all.hull(all.goal_vertex(g))), 0.0, 1e-12) << "goal " << g;
+    EXPECT_GT(some.Value(some.hull(some.goal_vertex(g))), 1e-3) << "goal " << g;
+  }
+  EXPECT_GT(compared, 0);
+}
+
 struct PlanCase {
   std::string robot, gripper, scene;
   uint64_t seed;
@@ -545,6 +573,23 @@ TEST_F(Jist, TheGoalForestBringsTheArmPostureSteeringCannotReach) {
   EXPECT_TRUE(v.valid) << v.reason;
 }
 
+// iiwa14 + ReFlex shelf seed 13: the hand gets within a centimetre of goal poses the arm
+// cannot take, and stays there; IK finds roots at other goals only. Without refocusing the
+// search has no solution in 8,000 iterations; with it (from iteration 2,000) it has one.
+TEST_F(Jist, RefocusingOnTheGoalsWithIkRootsLeadsTheTreeToThem) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 13);
+  JistSettings never;
+  never.refocus_after = 0;
+  const PlanResult plain = SolveToFirstSolution(s, never, 13, 8000);
+  EXPECT_FALSE(plain.solved());
+  EXPECT_EQ(plain.counters.refocuses, 0u);
+  const PlanResult refocused = SolveToFirstSolution(s, JistSettings{}, 13, 8000);
+  ASSERT_TRUE(refocused.solved()) << refocused.message;
+  EXPECT_GE(refocused.counters.refocuses, 1u);
+  EXPECT_GE(refocused.history.front().iteration, 2000u);  // the same search until then
+  ExpectValidSolution(s, refocused, 0.02 * refocused.cost);
+}
+
 TEST_F(Jist, TheSameSeedGivesTheSamePath) {
   TestProblem s = MakeSetup("iiwa14", "parallel", "table", 4);
   auto solve = [&](uint64_t seed) {
@@ -648,6 +693,10 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_EQ(ParseJistSettings({{"retarget", "0"}}).retarget.starts, 0);
   EXPECT_EQ(ParseJistSettings({}).retarget.starts, 16);
   EXPECT_THROW(ParseJistSettings({{"retarget", "-1"}}), InputError);
+  EXPECT_EQ(ParseJistSettings({{"refocus", "0"}}).refocus_after, 0);
+  EXPECT_EQ(ParseJistSettings({}).refocus_after, 2000);
+  EXPECT_EQ(ParseJistSettings({{"refocus_tries", "25"}}).refocus_tries, 25);
+  EXPECT_THROW(ParseJistSettings({{"refocus_tries", "0"}}), InputError);
   EXPECT_THROW(ParseJistSettings({{"ik_goal_bias", "1.5"}}), InputError);
   EXPECT_THROW(ParseJistSettings({{"ik_goal_pool", "0"}}), InputError);
   EXPECT_EQ(ParseJistSettings({{"ik_goal_growth", "0"}}).ik_goal_growth, 0);

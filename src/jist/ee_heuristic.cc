@@ -92,7 +92,7 @@ Transform EeHeuristic::pose_world(int v) const {
 }
 
 void EeHeuristic::Compute(const PlanningProblem& problem, CollisionWorkspace& ws,
-                          const EeHeuristicSettings& settings) {
+                          const EeHeuristicSettings& settings, const std::vector<char>* goals) {
   JIST_DEMAND(problem.roadmap != nullptr, "JIST needs an end-effector roadmap");
   roadmap_ = problem.roadmap.get();
   X_WB_ = problem.X_WB;
@@ -172,8 +172,16 @@ void EeHeuristic::Compute(const PlanningProblem& problem, CollisionWorkspace& ws
 
   // 3. MSMO A* from every goal toward the start.
   collisions_.assign(roadmap_->num_edges() + links_.size(), -1);
+  JIST_DEMAND(goals == nullptr || goals->size() == static_cast<size_t>(G_),
+              "the goal flags are for another problem");
+  source_goals_.clear();
   std::vector<int> sources;
-  for (int g = 0; g < G_; ++g) sources.push_back(goal_vertex(g));
+  for (int g = 0; g < G_; ++g) {
+    if (goals != nullptr && !(*goals)[g]) continue;
+    source_goals_.push_back(g);
+    sources.push_back(goal_vertex(g));
+  }
+  JIST_DEMAND(goals == nullptr || !sources.empty(), "the heuristic needs at least one goal");
   if (settings.check_stride < 1) {
     throw InputError(StrCat("heuristic check_stride: ", settings.check_stride,
                             " (allowed: 1 or more poses)"));

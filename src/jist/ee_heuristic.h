@@ -37,9 +37,11 @@ struct EeHeuristicSettings {
 class EeHeuristic {
  public:
   /// Attaches goals and start, runs the MSMO A*, indexes the closed list. Requires
-  /// problem.roadmap. Free-flying checks use ws (and count there).
+  /// problem.roadmap. Free-flying checks use ws (and count there). With `goals` (one flag per
+  /// problem goal, at least one set), the search starts from those goals only: h then guides
+  /// toward them, and the others are not vertices the tree is steered to.
   void Compute(const PlanningProblem& problem, CollisionWorkspace& ws,
-               const EeHeuristicSettings& settings);
+               const EeHeuristicSettings& settings, const std::vector<char>* goals = nullptr);
 
   // Vertex ids: [0, V) roadmap, [V, V + G) the goals, V + G the start, then the goals'
   // approach corridors.
@@ -48,6 +50,8 @@ class EeHeuristic {
   int goal_vertex(int g) const { return V_ + g; }
   int start_vertex() const { return V_ + G_; }
   bool is_goal(int v) const { return v >= V_ && v < V_ + G_; }
+  /// The goals the search started from (all of them unless Compute was given a subset).
+  const std::vector<int>& source_goals() const { return source_goals_; }
   int goal_index(int v) const { return v - V_; }
 
   bool closed(int v) const { return astar_.closed[v] != 0; }
@@ -105,6 +109,7 @@ class EeHeuristic {
   AStarResult result_;
   KdTree<BlockMaxMetric> closed_index_{3};
   std::vector<int> closed_ids_;
+  std::vector<int> source_goals_;
 };
 
 }  // namespace jist

@@ -76,6 +76,11 @@ class Search {
   int ConnectDirect(PlanResult& result, uint64_t iteration, bool* stop);
   int NearestTreeNode(const Eigen::Ref<const VecX>& q);
   void RandomConfigurationInto(VecX& q);
+  // Recomputes the heuristic from the goals the goal forest has IK roots at, when those are
+  // some of the goals but not all, and resets every node's heuristic, weight and actions.
+  void Refocus(PlanResult& result);
+  // Sets the node weights and the root's f_ref_ from the heuristic just computed.
+  void ReweighNodes();
 
   const PlanningProblem& p_;
   const JistSettings& s_;
@@ -125,6 +130,11 @@ class Search {
   int graft_edge_ = -1;  // the forest edge the tree edge being added copies, or -1
   bool graft_checked_ = false;  // the graft's connection passed the fine check
   int forest_roots_ = 0;
+  std::vector<int> roots_at_goal_;  // IK roots found per goal
+  std::vector<int> tries_at_goal_;  // IK tries of the goal forest per goal
+  std::vector<char> focus_;         // the goals the heuristic was last computed from
+  uint64_t next_refocus_ = 0;
+  double refocus_time_ = 0;  // s, counted as A* time
   Eigen::Map<const VecX> ForestQ(int f) const { return {forest_.point(f), ws_.n}; }
   // The tree's configurations for nearest-node queries, brought up to date when queried.
   KdTree<EuclideanMetric> tree_index_{1};
@@ -252,9 +262,9 @@ void Search::GreedyEdges(int node) {
     consider(v);
     v = eh.predecessor(v);
   }
-  const int goals = static_cast<int>(p_.goals.size());
+  const std::vector<int>& goals = eh.source_goals();
   for (int attempt = 0; ws_.action_count[node] < kappa_ && attempt < 4 * kappa_; ++attempt) {
-    const int w = eh.goal_vertex(static_cast<int>(rng_.UniformIndex(goals)));
+    const int w = eh.goal_vertex(goals[rng_.UniformIndex(goals.size())]);
     if (mark_[w] == stamp_) continue;
     mark_[w] = stamp_;
     PushAction(node, Kind::kPose, 0.0, w);
@@ -494,6 +504,7 @@ void Search::TryIkGoal(PlanCounters& counters) {
   const int goal = static_cast<int>(rng_.UniformIndex(p_.goals.size()));
   RandomConfigurationInto(ws_.q_c);
   ++counters.ik_attempts;
+  ++tries_at_goal_[goal];
   if (SteerToPose(robot_, ws_.collision.kin, p_.goals[goal], s_.ik.steering, ws_.q_c).status !=
       SteerStatus::kReached) {
     return;
@@ -502,6 +513,7 @@ void Search::TryIkGoal(PlanCounters& counters) {
       !FollowUpAt(p_, ws_.collision, ws_.q_c, goal)) {
     return;
   }
+  ++roots_at_goal_[goal];
   forest_.Insert(ws_.q_c.data());
   forest_parent_.push_back(-1);
   forest_fine_.push_back(1);
@@ -656,6 +668,46 @@ int Search::ExtendTowardIkGoal(PlanResult& result, uint64_t iteration, bool* sto
   return node;
 }
 
+void Search::ReweighNodes() {
+  f_ref_ = std::max(1e-3, ws_.h[0]);
+  for (int v = 0; v < ws_.size(); ++v) {
+    if (ws_.selection.weight(v) > 0) ws_.selection.Set(v, Weight(v));
+  }
+}
+
+void Search::Refocus(PlanResult& result) {
+  // The A* checks the free-flying hand only, so it also leads to goal poses that the arm
+  // cannot take (a top grasp under a shelf board): the tree then crowds the hand a centimetre
+  // from such a goal for good. IK from random configurations tells them apart: tens of tries
+  // at each goal, and only the ones the arm can take have roots. A goal is left out only
+  // after refocus_tries tries without one: with a hundred placements and a pool of eight
+  // roots, most goals have had no try at all.
+  std::vector<char> focus(p_.goals.size(), 0);
+  bool some = false, all = true;
+  for (size_t g = 0; g < focus.size(); ++g) {
+    some = some || roots_at_goal_[g] > 0;
+    focus[g] = roots_at_goal_[g] > 0 || tries_at_goal_[g] < s_.refocus_tries;
+    all = all && focus[g];
+  }
+  if (!some || focus == focus_) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  ws_.heuristic.Compute(p_, ws_.collision, s_.heuristic, all ? nullptr : &focus);
+  ++result.counters.refocuses;
+  result.counters.astar_expansions += ws_.heuristic.expansions();
+  focus_ = focus;
+  for (int v = 0; v < ws_.size(); ++v) {
+    if (ws_.goal_of_node[v] < 0) {
+      ws_.h[v] = ws_.heuristic.Value(ws_.hull.data() + static_cast<size_t>(v) * ws_.hull_dim);
+    }
+    // The targets of the old heuristic lead to the old goals.
+    ws_.candidates[v] = Candidates::kNone;
+    ws_.action_count[v] = 0;
+  }
+  ws_.actions.clear();
+  ReweighNodes();
+  refocus_time_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 PlanResult Search::Run() {
   using Clock = std::chrono::steady_clock;
   PlanResult result;
@@ -717,11 +769,12 @@ PlanResult Search::Run() {
     const int V = ws_.heuristic.num_roadmap_vertices();
     kappa_ = s_.kappa > 0 ? s_.kappa : 2 * static_cast<int>(std::ceil(std::log(double(V))));
     if (ws_.goal_of_node[0] < 0) ws_.h[0] = ws_.heuristic.Value(ws_.hull.data());
-    f_ref_ = std::max(1e-3, ws_.h[0]);
-    for (int v = 0; v < ws_.size(); ++v) {
-      if (ws_.selection.weight(v) > 0) ws_.selection.Set(v, Weight(v));
-    }
+    ReweighNodes();
   }
+  focus_.assign(p_.goals.size(), 1);
+  roots_at_goal_.assign(p_.goals.size(), 0);
+  tries_at_goal_.assign(p_.goals.size(), 0);
+  next_refocus_ = s_.refocus_after;
   const auto t1 = Clock::now();
   result.counters.time_astar = std::chrono::duration<double>(t1 - t_astar).count();
 
@@ -730,6 +783,10 @@ PlanResult Search::Run() {
   int new_node = -1;
   for (; !stopped_early && !term_.Done(iteration); ++iteration) {
     iteration_ = iteration;
+    if (iteration == next_refocus_ && s_.refocus_after > 0 && best_node_ < 0) {
+      next_refocus_ += s_.refocus_after;
+      Refocus(result);
+    }
     // Select: the node just added if it improved on its parent, else a weighted draw.
     int sel;
     if (new_node >= 0 && ws_.h[new_node] < ws_.h[ws_.parent[new_node]]) {
@@ -790,6 +847,7 @@ PlanResult Search::Run() {
 
   // 5. The result.
   const auto t2 = Clock::now();
+  result.counters.time_astar += refocus_time_;
   result.counters.time_tree =
       std::chrono::duration<double>(t2 - t0).count() - result.counters.time_astar;
   result.counters.time_total = std::chrono::duration<double>(t2 - t0).count();
@@ -880,6 +938,8 @@ JistSettings ParseJistSettings(const PlannerOptions& options) {
   s.direct_first = r.Integer("direct_first", s.direct_first, 0, 1000000);
   s.shortcut.attempts = r.Integer("shortcut", s.shortcut.attempts, 0, 1000000);
   s.retarget.starts = r.Integer("retarget", s.retarget.starts, 0, 100000);
+  s.refocus_after = r.Integer("refocus", s.refocus_after, 0, 1000000000);
+  s.refocus_tries = r.Integer("refocus_tries", s.refocus_tries, 1, 1000000);
   s.heuristic.check_stride = r.Integer("astar_stride", s.heuristic.check_stride, 1, 1000);
   r.Finish();
   return s;
@@ -901,7 +961,9 @@ PlannerInfo JistPlannerInfo() {
       "checks every k-th pose along a roadmap edge; 1: every pose, the paper's), "
       "shortcut=100 (shortcut attempts on each new solution; 0: none, as in the paper), "
       "retarget=16 (waypoints a solution ending in a grafted forest branch steers to its goal "
-      "pose again from; 0: none)";
+      "pose again from; 0: none), refocus=2000 (iterations without a solution after which the "
+      "heuristic is computed again without the goals IK found no root at in refocus_tries=10 "
+      "tries while others have roots; 0: never)";
   info.needs_roadmap = true;
   info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
                   const Termination& termination, Rng& rng) {

@@ -22,6 +22,9 @@
 // would otherwise hold the search for good. A solution ending in a grafted branch is also
 // re-targeted (RetargetPath: the goal pose steered to again from waypoints still in the start's
 // posture) and reported when that is cheaper.
+// The A* checks the free-flying hand only, so it may lead to goal poses the arm cannot take;
+// every refocus_after iterations without a solution, goals at which IK found no root in
+// refocus_tries tries, while others have roots, are left out of the heuristic (refocus).
 // Edges are checked at collision_resolution as they are grown, a solution once more at the
 // problem's finer solution_resolution before it counts. That verdict is kept per edge (and
 // per forest edge), so a path is checked only where it is new; the nodes below an edge that
@@ -95,6 +98,11 @@ struct JistSettings {
   /// pose steered to again from waypoints still in the start's arm posture) and reported when
   /// that is cheaper; starts = 0: never.
   RetargetSettings retarget;
+  /// Every this many iterations without a solution, when the goal forest has IK roots at
+  /// some goals and none at others after refocus_tries tries each, the heuristic is computed
+  /// again without the latter (and again when that set changes); 0: never.
+  int refocus_after = 2000;
+  int refocus_tries = 10;
   IkSettings ik{.restarts = 0};
   EeHeuristicSettings heuristic;
 };
@@ -102,7 +110,7 @@ struct JistSettings {
 /// Parses `--set name=value` overrides (kappa, resolution, steer_steps, joint_step,
 /// selection_power, uniform_selection, failure_decay, limit_avoidance, truncate_after, bab,
 /// ik_goal_bias, ik_goal_pool, ik_goal_growth, forest_step, direct_connect, direct_first,
-/// shortcut, retarget, astar_stride);
+/// shortcut, retarget, refocus, refocus_tries, astar_stride);
 /// throws InputError for unknown names.
 JistSettings ParseJistSettings(const PlannerOptions& options);
 

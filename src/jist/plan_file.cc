@@ -208,6 +208,7 @@ nlohmann::json PlanCountersJson(const PlanCounters& c) {
           {"shortcuts", c.shortcuts},
           {"retargets", c.retargets},
           {"retargeted", c.retargeted},
+          {"refocuses", c.refocuses},
           {"time_astar", c.time_astar},
           {"time_tree", c.time_tree},
           {"time_total", c.time_total}};

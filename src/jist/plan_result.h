@@ -49,6 +49,7 @@ struct PlanCounters {
   uint64_t shortcuts = 0;             ///< JIST: solutions shortcut (ShortcutPath runs)
   uint64_t retargets = 0;             ///< JIST: grafted solutions re-targeted (RetargetPath runs)
   uint64_t retargeted = 0;            ///< JIST: of those, made cheaper
+  uint64_t refocuses = 0;             ///< JIST: heuristics recomputed for the goals with IK roots
   double time_astar = 0;              ///< seconds in the end-effector roadmap search
   double time_tree = 0;               ///< seconds growing the arm's tree
   double time_total = 0;

@@ -142,6 +142,11 @@ void RegisterPlan(CLI::App& app) {
                   static_cast<unsigned long long>(c.retargets),
                   static_cast<unsigned long long>(c.retargeted));
     }
+    if (c.refocuses > 0) {
+      std::printf("  the heuristic recomputed %llu times for the goals the arm can take (IK "
+                  "roots)\n",
+                  static_cast<unsigned long long>(c.refocuses));
+    }
     if (c.rejected_follow_up > 0) {
       std::printf("  %llu configurations at a goal pose rejected: the approach or the lift from "
                   "them collides\n",
