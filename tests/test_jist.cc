@@ -578,16 +578,34 @@ TEST_F(Jist, TheGoalForestBringsTheArmPostureSteeringCannotReach) {
 // search has no solution in 8,000 iterations; with it (from iteration 2,000) it has one.
 TEST_F(Jist, RefocusingOnTheGoalsWithIkRootsLeadsTheTreeToThem) {
   TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 13);
-  JistSettings never;
+  JistSettings refocus;
+  refocus.forest_roadmap = 0;  // refocusing alone
+  JistSettings never = refocus;
   never.refocus_after = 0;
   const PlanResult plain = SolveToFirstSolution(s, never, 13, 8000);
   EXPECT_FALSE(plain.solved());
   EXPECT_EQ(plain.counters.refocuses, 0u);
-  const PlanResult refocused = SolveToFirstSolution(s, JistSettings{}, 13, 8000);
+  const PlanResult refocused = SolveToFirstSolution(s, refocus, 13, 8000);
   ASSERT_TRUE(refocused.solved()) << refocused.message;
   EXPECT_GE(refocused.counters.refocuses, 1u);
   EXPECT_GE(refocused.history.front().iteration, 2000u);  // the same search until then
   ExpectValidSolution(s, refocused, 0.02 * refocused.cost);
+}
+
+// iiwa14 + ReFlex shelf seed 4: the goal forest's random steps from the IK roots, the hand
+// among the objects, hardly leave the goals. Half of them steered out along R_ee instead
+// (after 2,000 iterations without a solution), the forest meets the tree: solved within
+// 8,000 iterations, which it is not without.
+TEST_F(Jist, TheForestGrownAlongTheRoadmapLeavesTheShelf) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 4);
+  JistSettings random_only;
+  random_only.forest_roadmap = 0;
+  const PlanResult plain = SolveToFirstSolution(s, random_only, 4, 8000);
+  EXPECT_FALSE(plain.solved());
+  const PlanResult grown = SolveToFirstSolution(s, JistSettings{}, 4, 8000);
+  ASSERT_TRUE(grown.solved()) << grown.message;
+  EXPECT_GE(grown.history.front().iteration, 2000u);  // the same search until then
+  ExpectValidSolution(s, grown, 0.02 * grown.cost);
 }
 
 TEST_F(Jist, TheSameSeedGivesTheSamePath) {
@@ -693,6 +711,10 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_EQ(ParseJistSettings({{"retarget", "0"}}).retarget.starts, 0);
   EXPECT_EQ(ParseJistSettings({}).retarget.starts, 16);
   EXPECT_THROW(ParseJistSettings({{"retarget", "-1"}}), InputError);
+  EXPECT_EQ(ParseJistSettings({{"forest_roadmap", "0"}}).forest_roadmap, 0.0);
+  EXPECT_EQ(ParseJistSettings({}).forest_roadmap, 0.5);
+  EXPECT_THROW(ParseJistSettings({{"forest_roadmap", "1.5"}}), InputError);
+  EXPECT_EQ(ParseJistSettings({{"forest_roadmap_after", "0"}}).forest_roadmap_after, 0);
   EXPECT_EQ(ParseJistSettings({{"refocus", "0"}}).refocus_after, 0);
   EXPECT_EQ(ParseJistSettings({}).refocus_after, 2000);
   EXPECT_EQ(ParseJistSettings({{"refocus_tries", "25"}}).refocus_tries, 25);

@@ -71,6 +71,10 @@ class Search {
   // Extends the forest's nearest node toward a random configuration by up to forest_step, as far
   // as the motion is free (at least two checks' worth); the new forest node or -1.
   int GrowForest();
+  // Steers a random forest node's hand to a neighbour of its nearest R_ee vertex that lies
+  // farther from the goals (the A*'s way to the goals, walked backwards), keeping the free
+  // part of the motion; the new forest node or -1.
+  int GrowForestAlongRoadmap();
   // The next goal of the direct sweep: IK from the start, then a straight edge from the root;
   // returns the node added or -1.
   int ConnectDirect(PlanResult& result, uint64_t iteration, bool* stop);
@@ -135,6 +139,7 @@ class Search {
   std::vector<char> focus_;         // the goals the heuristic was last computed from
   uint64_t next_refocus_ = 0;
   double refocus_time_ = 0;  // s, counted as A* time
+  bool roadmap_growth_ = false;  // the forest grows along R_ee too (forest_roadmap_after)
   Eigen::Map<const VecX> ForestQ(int f) const { return {forest_.point(f), ws_.n}; }
   // The tree's configurations for nearest-node queries, brought up to date when queried.
   KdTree<EuclideanMetric> tree_index_{1};
@@ -583,6 +588,40 @@ int Search::GrowForest() {
   return forest_.Insert(ws_.q_c.data());
 }
 
+int Search::GrowForestAlongRoadmap() {
+  const int f = static_cast<int>(rng_.UniformIndex(forest_parent_.size()));
+  if (ForestBlocked(f)) return -1;
+  ws_.q_b = ForestQ(f);
+  StackHullPoints(p_.hull(), X_BW_ * TcpPoseAt(robot_, ws_.collision.kin, ws_.q_b),
+                  end_hull_.data());
+  const EeHeuristic& eh = ws_.heuristic;
+  int v = -1;
+  eh.Value(end_hull_.data(), &v);
+  if (v < 0) return -1;
+  int target = -1, seen = 0;
+  eh.ForEachNeighbour(v, [&](int w) {
+    if (!eh.closed(w) || !(eh.g2(w) > eh.g2(v))) return;
+    if (rng_.UniformIndex(++seen) == 0) target = w;  // uniform over the candidates
+  });
+  if (target < 0) return -1;
+  ws_.steer.clear();
+  SteerToPose(robot_, ws_.collision.kin, eh.pose_world(target), s_.steering, ws_.q_b, &ws_.steer);
+  const int n = ws_.n;
+  const int count = static_cast<int>(ws_.steer.size()) / n;
+  ws_.q_a = ForestQ(f);
+  int free = 0;
+  for (; free < count; ++free) {
+    const Eigen::Map<const VecX> next(ws_.steer.data() + static_cast<size_t>(free) * n, n);
+    if (!MotionFree(*p_.collision, ws_.collision, ws_.q_a, next, s_.collision_resolution)) break;
+    ws_.q_a = next;
+  }
+  if (free == 0) return -1;
+  forest_parent_.push_back(f);
+  forest_fine_.push_back(0);
+  forest_blocked_.push_back(0);
+  return forest_.Insert(ws_.q_a.data());
+}
+
 bool Search::ForestBlocked(int f) {
   forest_walk_.clear();
   bool blocked = false;
@@ -612,7 +651,17 @@ int Search::ExtendTowardIkGoal(PlanResult& result, uint64_t iteration, bool* sto
   // RRT-Connect between the tree and the forest rooted at the IK goals: the forest extends
   // toward a random configuration as far as free, then the tree's nearest node tries to reach the new
   // forest node in a straight line; on success the forest branch is grafted onto the tree.
-  int f = GrowForest();
+  // The forest's growth: along R_ee out of the clutter, or toward a random configuration.
+  // The former only once the search has gone forest_roadmap_after iterations without a
+  // solution: its grafts bring other arm postures, dearer first solutions where the tree
+  // would soon have found its own.
+  if (!roadmap_growth_ && best_node_ < 0 && iteration_ >= s_.forest_roadmap_after) {
+    roadmap_growth_ = true;
+  }
+  int f = heuristic_ready_ && roadmap_growth_ && s_.forest_roadmap > 0 &&
+                  rng_.Bernoulli(s_.forest_roadmap)
+              ? GrowForestAlongRoadmap()
+              : GrowForest();
   if (f < 0) f = static_cast<int>(rng_.UniformIndex(forest_parent_.size()));
   if (ForestBlocked(f)) return -1;
   int from = NearestTreeNode(ForestQ(f));
@@ -934,6 +983,9 @@ JistSettings ParseJistSettings(const PlannerOptions& options) {
   s.ik_goal_pool = r.Integer("ik_goal_pool", s.ik_goal_pool, 1, 10000);
   s.ik_goal_growth = r.Integer("ik_goal_growth", s.ik_goal_growth, 0, 1000000000);
   s.forest_step = r.Number("forest_step", s.forest_step, 1e-3, 100);
+  s.forest_roadmap = r.Number("forest_roadmap", s.forest_roadmap, 0, 1);
+  s.forest_roadmap_after =
+      r.Integer("forest_roadmap_after", s.forest_roadmap_after, 0, 1000000000);
   s.direct_connect = r.Flag("direct_connect", s.direct_connect);
   s.direct_first = r.Integer("direct_first", s.direct_first, 0, 1000000);
   s.shortcut.attempts = r.Integer("shortcut", s.shortcut.attempts, 0, 1000000);
@@ -956,8 +1008,10 @@ PlannerInfo JistPlannerInfo() {
       "ik_goal_bias=0.2 (share of iterations spent on RRT-Connect with a forest rooted at IK "
       "goal configurations, after a sweep of straight edges from the start to IK goals; 0 is the "
       "paper's JIST), ik_goal_pool=8, ik_goal_growth=1000 (goal-forest iterations per extra "
-      "IK root once the pool is full; 0: never), forest_step=1.0, direct_connect=true (that "
-      "sweep), direct_first=8 (goals it tries before the heuristic's A*), astar_stride=1 (the A* "
+      "IK root once the pool is full; 0: never), forest_step=1.0, forest_roadmap=0.5 (share of "
+      "the forest's growth steps that steer its hand outward along the A*'s roadmap instead of "
+      "toward a random configuration, once forest_roadmap_after=2000 iterations passed without "
+      "a solution), direct_connect=true (that sweep), direct_first=8 (goals it tries before the heuristic's A*), astar_stride=1 (the A* "
       "checks every k-th pose along a roadmap edge; 1: every pose, the paper's), "
       "shortcut=100 (shortcut attempts on each new solution; 0: none, as in the paper), "
       "retarget=16 (waypoints a solution ending in a grafted forest branch steers to its goal "

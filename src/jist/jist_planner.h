@@ -86,6 +86,12 @@ struct JistSettings {
   /// Once the pool is full, one more root per this many goal-forest iterations (0: never).
   int ik_goal_growth = 1000;
   double forest_step = 1.0;  ///< largest joint-space step (rad, Euclidean) of the goal forest
+  /// Share of the forest's growth steps that steer a forest node's hand outward along R_ee
+  /// (to a roadmap neighbour the A* reached farther from the goals: the heuristic's way in,
+  /// walked backwards in the root's posture) instead of toward a random configuration, once
+  /// the search has gone forest_roadmap_after iterations without a solution.
+  double forest_roadmap = 0.5;
+  int forest_roadmap_after = 2000;
   bool direct_connect = true;  ///< sweep the goals with straight edges from the root first
   /// Goals the sweep tries before the heuristic is computed (the nearest ones): a straight
   /// line that works is a first solution before the A* has begun.
@@ -109,8 +115,9 @@ struct JistSettings {
 
 /// Parses `--set name=value` overrides (kappa, resolution, steer_steps, joint_step,
 /// selection_power, uniform_selection, failure_decay, limit_avoidance, truncate_after, bab,
-/// ik_goal_bias, ik_goal_pool, ik_goal_growth, forest_step, direct_connect, direct_first,
-/// shortcut, retarget, refocus, refocus_tries, astar_stride);
+/// ik_goal_bias, ik_goal_pool, ik_goal_growth, forest_step, forest_roadmap,
+/// forest_roadmap_after, direct_connect, direct_first, shortcut, retarget, refocus,
+/// refocus_tries, astar_stride);
 /// throws InputError for unknown names.
 JistSettings ParseJistSettings(const PlannerOptions& options);
 
