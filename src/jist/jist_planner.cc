@@ -655,7 +655,8 @@ int Search::ExtendTowardIkGoal(PlanResult& result, uint64_t iteration, bool* sto
   // The former only once the search has gone forest_roadmap_after iterations without a
   // solution: its grafts bring other arm postures, dearer first solutions where the tree
   // would soon have found its own.
-  if (!roadmap_growth_ && best_node_ < 0 && iteration_ >= s_.forest_roadmap_after) {
+  if (!roadmap_growth_ && best_node_ < 0 &&
+      iteration_ >= static_cast<uint64_t>(s_.forest_roadmap_after)) {
     roadmap_growth_ = true;
   }
   int f = heuristic_ready_ && roadmap_growth_ && s_.forest_roadmap > 0 &&

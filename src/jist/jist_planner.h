@@ -19,9 +19,12 @@
 // a shelf board), the forest brings the other postures, and a connection grafts the forest
 // branch onto the tree, which then optimises it like any other. The pool of IK roots keeps
 // growing slowly once full (ik_goal_growth): roots that all sit where the forest cannot leave
-// would otherwise hold the search for good. A solution ending in a grafted branch is also
-// re-targeted (RetargetPath: the goal pose steered to again from waypoints still in the start's
-// posture) and reported when that is cheaper.
+// would otherwise hold the search for good. Once a search has gone forest_roadmap_after
+// iterations without a solution, half the forest's steps steer a forest node's hand outward
+// along R_ee instead (the A*'s way in, walked backwards in the root's posture): random steps
+// from a root deep in a shelf mostly collide at once. A solution ending in a grafted branch
+// is also re-targeted (RetargetPath: the goal pose steered to again from waypoints still in
+// the start's posture) and reported when that is cheaper.
 // The A* checks the free-flying hand only, so it may lead to goal poses the arm cannot take;
 // every refocus_after iterations without a solution, goals at which IK found no root in
 // refocus_tries tries, while others have roots, are left out of the heuristic (refocus).
