@@ -80,8 +80,8 @@ class Search {
   int ConnectDirect(PlanResult& result, uint64_t iteration, bool* stop);
   int NearestTreeNode(const Eigen::Ref<const VecX>& q);
   void RandomConfigurationInto(VecX& q);
-  // Recomputes the heuristic from the goals the goal forest has IK roots at, when those are
-  // some of the goals but not all, and resets every node's heuristic, weight and actions.
+  // Recomputes the heuristic without the goals IK found no root at in refocus_tries tries,
+  // when other goals have roots, and resets every node's heuristic, weight and actions.
   void Refocus(PlanResult& result);
   // Sets the node weights and the root's f_ref_ from the heuristic just computed.
   void ReweighNodes();
