@@ -47,8 +47,10 @@ class Search {
   bool Steer(int from, const Action& action);
   void AppendInterpolation(const Eigen::Ref<const VecX>& a, const Eigen::Ref<const VecX>& b);
   double EdgeCostAndEnd(int from);
-  // How many of the edge's waypoints, from its start, are reached without collision.
+  // How many of the edge's waypoints (ws_.steer), from tree node `from` or from the
+  // configuration at `start`, are reached without collision.
   int FreePrefix(int from);
+  int FreePrefixFrom(const double* start);
   // The goal the node at (X_WT, q) reaches and can carry on from (its follow-up), or -1.
   int GoalAt(const Transform& X_WT, const Eigen::Ref<const VecX>& q, PlanCounters& counters);
   void PushAction(int node, Kind kind, double h, int target);
@@ -366,9 +368,13 @@ double Search::EdgeCostAndEnd(int from) {
 }
 
 int Search::FreePrefix(int from) {
+  return FreePrefixFrom(ws_.q.data() + static_cast<size_t>(from) * ws_.n);
+}
+
+int Search::FreePrefixFrom(const double* start) {
   const int n = ws_.n;
   const int count = static_cast<int>(ws_.steer.size()) / n;
-  const double* previous = ws_.q.data() + static_cast<size_t>(from) * n;
+  const double* previous = start;
   for (int i = 0; i < count; ++i) {
     const double* next = ws_.steer.data() + static_cast<size_t>(i) * n;
     if (!MotionFree(*p_.collision, ws_.collision, Eigen::Map<const VecX>(previous, n),
@@ -606,20 +612,12 @@ int Search::GrowForestAlongRoadmap() {
   if (target < 0) return -1;
   ws_.steer.clear();
   SteerToPose(robot_, ws_.collision.kin, eh.pose_world(target), s_.steering, ws_.q_b, &ws_.steer);
-  const int n = ws_.n;
-  const int count = static_cast<int>(ws_.steer.size()) / n;
-  ws_.q_a = ForestQ(f);
-  int free = 0;
-  for (; free < count; ++free) {
-    const Eigen::Map<const VecX> next(ws_.steer.data() + static_cast<size_t>(free) * n, n);
-    if (!MotionFree(*p_.collision, ws_.collision, ws_.q_a, next, s_.collision_resolution)) break;
-    ws_.q_a = next;
-  }
+  const int free = FreePrefixFrom(forest_.point(f));
   if (free == 0) return -1;
   forest_parent_.push_back(f);
   forest_fine_.push_back(0);
   forest_blocked_.push_back(0);
-  return forest_.Insert(ws_.q_a.data());
+  return forest_.Insert(ws_.steer.data() + static_cast<size_t>(free - 1) * ws_.n);
 }
 
 bool Search::ForestBlocked(int f) {
@@ -1012,8 +1010,9 @@ PlannerInfo JistPlannerInfo() {
       "IK root once the pool is full; 0: never), forest_step=1.0, forest_roadmap=0.5 (share of "
       "the forest's growth steps that steer its hand outward along the A*'s roadmap instead of "
       "toward a random configuration, once forest_roadmap_after=2000 iterations passed without "
-      "a solution), direct_connect=true (that sweep), direct_first=8 (goals it tries before the heuristic's A*), astar_stride=1 (the A* "
-      "checks every k-th pose along a roadmap edge; 1: every pose, the paper's), "
+      "a solution), direct_connect=true (that sweep), direct_first=8 (goals it tries before "
+      "the heuristic's A*), astar_stride=1 (the A* checks every k-th pose along a roadmap edge; "
+      "1: every pose, the paper's), "
       "shortcut=100 (shortcut attempts on each new solution; 0: none, as in the paper), "
       "retarget=16 (waypoints a solution ending in a grafted forest branch steers to its goal "
       "pose again from; 0: none), refocus=2000 (iterations without a solution after which the "
