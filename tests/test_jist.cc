@@ -389,7 +389,7 @@ TEST_F(Jist, TheGoalForestsPoolGrowsOneRootPerGrowthPeriod) {
 // The forest and the tree's edges are checked at the tree's resolution, solutions at the finer
 // one. On this shelf a graft's connection that passes the first and fails the second used to
 // leave a branch of the tree that every later graft went through, each ending in a rejected
-// solution (1,823 of them in these 3,000 iterations, none accepted): the connection is now
+// solution (1,823 of them in these 3,000 iterations, none accepted then): the connection is now
 // checked finely before a graft that can end in a solution, a failed edge's verdict is kept,
 // and the nodes below it are not drawn or connected from again.
 TEST_F(Jist, AnEdgeThatFailsTheFineCheckIsNotGraftedOrGrownFromAgain) {
@@ -397,7 +397,10 @@ TEST_F(Jist, AnEdgeThatFailsTheFineCheckIsNotGraftedOrGrownFromAgain) {
   JistWorkspace ws(s.planning);
   const PlanResult r = SolveOnTheForest(s, JistSettings{}.retarget.starts, 1, 3000, &ws);
   ASSERT_TRUE(r.solved()) << r.message;
-  EXPECT_LE(r.counters.rejected_solutions, 5u);
+  // Each rejected solution now fails on an edge of its own. The branches the forest grows
+  // along R_ee once the search stalls (from iteration 1,000) are new edges close to the
+  // shelf's boards: 10 rejected here, 1 with the stall at 2,000.
+  EXPECT_LE(r.counters.rejected_solutions, 20u);
   ExpectValidSolution(s, r, 0.02 * r.cost);
   for (int node = 0; node < ws.size(); ++node) {
     if (ws.fine[node] < 0) {
@@ -580,6 +583,7 @@ TEST_F(Jist, RefocusingOnTheGoalsWithIkRootsLeadsTheTreeToThem) {
   TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 13);
   JistSettings refocus;
   refocus.forest_roadmap = 0;  // refocusing alone
+  refocus.stalled_ik_goal_bias = 0;
   JistSettings never = refocus;
   never.refocus_after = 0;
   const PlanResult plain = SolveToFirstSolution(s, never, 13, 8000);
@@ -592,20 +596,38 @@ TEST_F(Jist, RefocusingOnTheGoalsWithIkRootsLeadsTheTreeToThem) {
   ExpectValidSolution(s, refocused, 0.02 * refocused.cost);
 }
 
-// iiwa14 + ReFlex shelf seed 4: the goal forest's random steps from the IK roots, the hand
+// SDA10F + ReFlex shelf seed 25: the goal forest's random steps from the IK roots, the hand
 // among the objects, hardly leave the goals. Half of them steered out along R_ee instead
-// (after 2,000 iterations without a solution), the forest meets the tree: solved within
-// 8,000 iterations, which it is not without.
+// (once the search stalls, after 1,000 iterations without a solution), the forest meets the
+// tree: solved within 10,000 iterations, which it is not without.
 TEST_F(Jist, TheForestGrownAlongTheRoadmapLeavesTheShelf) {
-  TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 4);
+  TestProblem s = MakeSetup("sda10f", "reflex", "shelf", 25);
   JistSettings random_only;
   random_only.forest_roadmap = 0;
-  const PlanResult plain = SolveToFirstSolution(s, random_only, 4, 8000);
+  const PlanResult plain = SolveToFirstSolution(s, random_only, 25, 10000);
   EXPECT_FALSE(plain.solved());
-  const PlanResult grown = SolveToFirstSolution(s, JistSettings{}, 4, 8000);
+  const PlanResult grown = SolveToFirstSolution(s, JistSettings{}, 25, 10000);
   ASSERT_TRUE(grown.solved()) << grown.message;
-  EXPECT_GE(grown.history.front().iteration, 2000u);  // the same search until then
+  EXPECT_GE(grown.history.front().iteration, 1000u);  // the same search until then
   ExpectValidSolution(s, grown, 0.02 * grown.cost);
+}
+
+// SDA10F + ReFlex shelf seed 2: the tree's steering stalls short of the goals. With the
+// goal forest at its usual 0.2 of the iterations the search has no solution in 10,000
+// iterations; with half of them once it stalls (after 1,000), it has one.
+TEST_F(Jist, AStalledSearchGivesTheGoalForestMoreIterations) {
+  TestProblem s = MakeSetup("sda10f", "reflex", "shelf", 2);
+  JistSettings usual;
+  usual.stalled_ik_goal_bias = 0;
+  const PlanResult plain = SolveToFirstSolution(s, usual, 2, 10000);
+  EXPECT_FALSE(plain.solved());
+  const PlanResult stalled = SolveToFirstSolution(s, JistSettings{}, 2, 10000);
+  ASSERT_TRUE(stalled.solved()) << stalled.message;
+  EXPECT_GE(stalled.history.front().iteration, 1000u);
+  // More forest steps, more forest IK tries (one per step until the pool is full).
+  EXPECT_GT(stalled.counters.ik_attempts * 10000, plain.counters.ik_attempts *
+                                                      stalled.history.front().iteration);
+  ExpectValidSolution(s, stalled, 0.02 * stalled.cost);
 }
 
 TEST_F(Jist, TheSameSeedGivesTheSamePath) {
@@ -714,7 +736,8 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_EQ(ParseJistSettings({{"forest_roadmap", "0"}}).forest_roadmap, 0.0);
   EXPECT_EQ(ParseJistSettings({}).forest_roadmap, 0.5);
   EXPECT_THROW(ParseJistSettings({{"forest_roadmap", "1.5"}}), InputError);
-  EXPECT_EQ(ParseJistSettings({{"forest_roadmap_after", "0"}}).forest_roadmap_after, 0);
+  EXPECT_EQ(ParseJistSettings({{"stall_after", "0"}}).stall_after, 0);
+  EXPECT_EQ(ParseJistSettings({{"stalled_ik_goal_bias", "0.9"}}).stalled_ik_goal_bias, 0.9);
   EXPECT_EQ(ParseJistSettings({{"refocus", "0"}}).refocus_after, 0);
   EXPECT_EQ(ParseJistSettings({}).refocus_after, 2000);
   EXPECT_EQ(ParseJistSettings({{"refocus_tries", "25"}}).refocus_tries, 25);

@@ -141,7 +141,9 @@ class Search {
   std::vector<char> focus_;         // the goals the heuristic was last computed from
   uint64_t next_refocus_ = 0;
   double refocus_time_ = 0;  // s, counted as A* time
-  bool roadmap_growth_ = false;  // the forest grows along R_ee too (forest_roadmap_after)
+  // The search has gone stall_after iterations without a solution: the forest grows along
+  // R_ee too, and takes stalled_ik_goal_bias of the iterations until a solution.
+  bool stalled_ = false;
   Eigen::Map<const VecX> ForestQ(int f) const { return {forest_.point(f), ws_.n}; }
   // The tree's configurations for nearest-node queries, brought up to date when queried.
   KdTree<EuclideanMetric> tree_index_{1};
@@ -650,14 +652,9 @@ int Search::ExtendTowardIkGoal(PlanResult& result, uint64_t iteration, bool* sto
   // toward a random configuration as far as free, then the tree's nearest node tries to reach the new
   // forest node in a straight line; on success the forest branch is grafted onto the tree.
   // The forest's growth: along R_ee out of the clutter, or toward a random configuration.
-  // The former only once the search has gone forest_roadmap_after iterations without a
-  // solution: its grafts bring other arm postures, dearer first solutions where the tree
-  // would soon have found its own.
-  if (!roadmap_growth_ && best_node_ < 0 &&
-      iteration_ >= static_cast<uint64_t>(s_.forest_roadmap_after)) {
-    roadmap_growth_ = true;
-  }
-  int f = heuristic_ready_ && roadmap_growth_ && s_.forest_roadmap > 0 &&
+  // The former only once the search has stalled: its grafts bring other arm postures, dearer
+  // first solutions where the tree would soon have found its own.
+  int f = heuristic_ready_ && stalled_ && s_.forest_roadmap > 0 &&
                   rng_.Bernoulli(s_.forest_roadmap)
               ? GrowForestAlongRoadmap()
               : GrowForest();
@@ -843,7 +840,15 @@ PlanResult Search::Run() {
       sel = Select();
     }
     new_node = -1;
-    if (s_.ik_goal_bias > 0 && rng_.Bernoulli(s_.ik_goal_bias)) {
+    // A search that stalls is one whose Jacobian steering keeps the tree in an arm posture
+    // that cannot reach the goals (a joint at its limit): the forest brings the others.
+    if (!stalled_ && best_node_ < 0 && iteration >= static_cast<uint64_t>(s_.stall_after)) {
+      stalled_ = true;
+    }
+    const double ik_goal_bias = s_.ik_goal_bias > 0 && stalled_ && best_node_ < 0
+                                    ? std::max(s_.ik_goal_bias, s_.stalled_ik_goal_bias)
+                                    : s_.ik_goal_bias;
+    if (ik_goal_bias > 0 && rng_.Bernoulli(ik_goal_bias)) {
       bool stop = false;
       if (direct_next_ < direct_order_.size() && forest_iterations_++ % 2 == 0) {
         ConnectDirect(result, iteration, &stop);
@@ -983,8 +988,8 @@ JistSettings ParseJistSettings(const PlannerOptions& options) {
   s.ik_goal_growth = r.Integer("ik_goal_growth", s.ik_goal_growth, 0, 1000000000);
   s.forest_step = r.Number("forest_step", s.forest_step, 1e-3, 100);
   s.forest_roadmap = r.Number("forest_roadmap", s.forest_roadmap, 0, 1);
-  s.forest_roadmap_after =
-      r.Integer("forest_roadmap_after", s.forest_roadmap_after, 0, 1000000000);
+  s.stall_after = r.Integer("stall_after", s.stall_after, 0, 1000000000);
+  s.stalled_ik_goal_bias = r.Number("stalled_ik_goal_bias", s.stalled_ik_goal_bias, 0, 1);
   s.direct_connect = r.Flag("direct_connect", s.direct_connect);
   s.direct_first = r.Integer("direct_first", s.direct_first, 0, 1000000);
   s.shortcut.attempts = r.Integer("shortcut", s.shortcut.attempts, 0, 1000000);
@@ -1009,8 +1014,9 @@ PlannerInfo JistPlannerInfo() {
       "paper's JIST), ik_goal_pool=8, ik_goal_growth=1000 (goal-forest iterations per extra "
       "IK root once the pool is full; 0: never), forest_step=1.0, forest_roadmap=0.5 (share of "
       "the forest's growth steps that steer its hand outward along the A*'s roadmap instead of "
-      "toward a random configuration, once forest_roadmap_after=2000 iterations passed without "
-      "a solution), direct_connect=true (that sweep), direct_first=8 (goals it tries before "
+      "toward a random configuration, once the search stalled: stall_after=1000 iterations "
+      "without a solution), stalled_ik_goal_bias=0.5 (the forest's share of the iterations "
+      "then, until a solution), direct_connect=true (that sweep), direct_first=8 (goals it tries before "
       "the heuristic's A*), astar_stride=1 (the A* checks every k-th pose along a roadmap edge; "
       "1: every pose, the paper's), "
       "shortcut=100 (shortcut attempts on each new solution; 0: none, as in the paper), "

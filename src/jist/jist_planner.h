@@ -19,8 +19,9 @@
 // a shelf board), the forest brings the other postures, and a connection grafts the forest
 // branch onto the tree, which then optimises it like any other. The pool of IK roots keeps
 // growing slowly once full (ik_goal_growth): roots that all sit where the forest cannot leave
-// would otherwise hold the search for good. Once a search has gone forest_roadmap_after
-// iterations without a solution, half the forest's steps steer a forest node's hand outward
+// would otherwise hold the search for good. Once a search has stalled (stall_after
+// iterations without a solution), the forest takes more of the iterations
+// (stalled_ik_goal_bias) and half its steps steer a forest node's hand outward
 // along R_ee instead (the A*'s way in, walked backwards in the root's posture): random steps
 // from a root deep in a shelf mostly collide at once. A solution ending in a grafted branch
 // is also re-targeted (RetargetPath: the goal pose steered to again from waypoints still in
@@ -92,9 +93,15 @@ struct JistSettings {
   /// Share of the forest's growth steps that steer a forest node's hand outward along R_ee
   /// (to a roadmap neighbour the A* reached farther from the goals: the heuristic's way in,
   /// walked backwards in the root's posture) instead of toward a random configuration, once
-  /// the search has gone forest_roadmap_after iterations without a solution.
+  /// the search has stalled.
   double forest_roadmap = 0.5;
-  int forest_roadmap_after = 2000;
+  /// A search stalls when it has gone this many iterations without a solution: the tree's
+  /// steering keeps an arm posture that does not reach the goals, so from then until a
+  /// solution the goal forest (other postures), when there is one (ik_goal_bias > 0), takes
+  /// stalled_ik_goal_bias of the iterations (at least ik_goal_bias) and grows along R_ee too
+  /// (forest_roadmap).
+  int stall_after = 1000;
+  double stalled_ik_goal_bias = 0.5;
   bool direct_connect = true;  ///< sweep the goals with straight edges from the root first
   /// Goals the sweep tries before the heuristic is computed (the nearest ones): a straight
   /// line that works is a first solution before the A* has begun.
@@ -119,7 +126,7 @@ struct JistSettings {
 /// Parses `--set name=value` overrides (kappa, resolution, steer_steps, joint_step,
 /// selection_power, uniform_selection, failure_decay, limit_avoidance, truncate_after, bab,
 /// ik_goal_bias, ik_goal_pool, ik_goal_growth, forest_step, forest_roadmap,
-/// forest_roadmap_after, direct_connect, direct_first, shortcut, retarget, refocus,
+/// stall_after, stalled_ik_goal_bias, direct_connect, direct_first, shortcut, retarget, refocus,
 /// refocus_tries, astar_stride);
 /// throws InputError for unknown names.
 JistSettings ParseJistSettings(const PlannerOptions& options);
