@@ -13,6 +13,7 @@
 #include "render/image.h"
 #include "render/renderer.h"
 #include "render/video.h"
+#include "support/e2e_request.h"
 #include "support/test_support.h"
 #include "testbed/trial.h"
 
@@ -128,6 +129,27 @@ TEST_F(Renders, VideoAndKeyFramesOfAPick) {
   EXPECT_LT(same, 0.01);
   EXPECT_GT(without_robot, 0.02) << "the robot should cover part of the image";
   EXPECT_GT(without_robot, 5 * same);
+}
+
+// The shelf scene's preset view looks into the cells from the robot's right; on the SDA10F
+// the idle left arm or the torso stands in that line for some seeds, and the key frames then
+// showed an arm and nothing of the grasp. The default view is turned until the target shows.
+TEST_F(Renders, TheDefaultViewSeesTheTargetPastTheRobot) {
+  int hidden_by_preset = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    const TrialRequest request =
+        testing::EndToEndRequest("sda10f", "reflex", "shelf", seed, Task::kPick, "e2e_view");
+    const ManipulationProblem p = PrepareTrial(request);
+    const SceneCamera& c = p.scene.spec.camera;
+    CameraSpec preset;
+    preset.lookat = c.lookat;
+    preset.distance = c.distance;
+    preset.azimuth = c.azimuth;
+    preset.elevation = c.elevation;
+    hidden_by_preset += TargetHidden(p, preset);
+    EXPECT_FALSE(TargetHidden(p, SceneCameraSpec(p))) << "seed " << seed;
+  }
+  EXPECT_GT(hidden_by_preset, 0);  // the case this is about
 }
 
 }  // namespace

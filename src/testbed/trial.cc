@@ -46,8 +46,10 @@ void CameraEye(const CameraSpec& c, Vec3& eye, Vec3& forward) {
   eye = c.lookat - c.distance * forward;
 }
 
-// True when the static scene (not the robot, not the objects) hides the target's centre.
-bool StaticSceneHidesTarget(const ManipulationProblem& problem, const CameraSpec& c) {
+}  // namespace
+
+// The SDA10F's idle arm or torso in front of a shelf cell hides it as the shelf's back does.
+bool TargetHidden(const ManipulationProblem& problem, const CameraSpec& c) {
   const mjModel* m = problem.robot->mj();
   MjDataPtr d(mj_makeData(m));
   mju_copy(d->qpos, problem.start_qpos.data(), m->nq);
@@ -62,10 +64,12 @@ bool StaticSceneHidesTarget(const ManipulationProblem& problem, const CameraSpec
   int geom = -1;
   const double hit = mj_ray(m, d.get(), eye.data(), ray.data(), groups, 1, -1, &geom);
   if (geom < 0 || hit < 0 || hit >= 1) return false;
-  return m->body_weldid[m->geom_bodyid[geom]] == 0;  // the first thing hit is static geometry
+  const int body = m->geom_bodyid[geom];
+  for (const SceneObject& object : problem.scene.objects) {
+    if (mj_name2id(m, mjOBJ_BODY, object.name.c_str()) == body) return false;
+  }
+  return true;
 }
-
-}  // namespace
 
 CameraSpec SceneCameraSpec(const ManipulationProblem& problem) {
   const SceneCamera& c = problem.scene.spec.camera;
@@ -76,10 +80,12 @@ CameraSpec SceneCameraSpec(const ManipulationProblem& problem) {
   spec.elevation = c.elevation;
   if (!problem.robot || problem.scene.objects.empty()) return spec;
   // A preset that looks at the target through static geometry (e.g. the back of a shelf whose
-  // open side faces the robot) is mirrored to the robot's side (its viewing direction reflected
-  // across the vertical plane through the target square to the robot's approach), then turned
-  // toward the approach direction until the target is in view.
-  if (StaticSceneHidesTarget(problem, spec)) {
+  // open side faces the robot) or through the robot is mirrored to the robot's side (its
+  // viewing direction reflected across the vertical plane through the target square to the
+  // robot's approach), then turned toward the approach direction until the target is in view;
+  // if the robot stands in every such line (the SDA10F's idle arm and torso before a shelf
+  // cell), the same from higher up, over its shoulder.
+  if (TargetHidden(problem, spec)) {
     Vec3 toward = problem.scene.target().X_WO.translation() - problem.scene.X_WB.translation();
     toward.z() = 0;
     if (toward.norm() > 1e-6) {
@@ -91,10 +97,13 @@ CameraSpec SceneCameraSpec(const ManipulationProblem& problem) {
       const double mirrored = std::atan2(flat.y(), flat.x()) * 180 / M_PI;
       const double straight = std::atan2(toward.y(), toward.x()) * 180 / M_PI;
       double turn = std::remainder(straight - mirrored, 360.0);
-      for (int k = 0; k <= 8; ++k) {
-        CameraSpec candidate = spec;
-        candidate.azimuth = mirrored + turn * k / 8;
-        if (!StaticSceneHidesTarget(problem, candidate)) return candidate;
+      for (const double elevation : {spec.elevation, spec.elevation - 20, spec.elevation - 40}) {
+        for (int k = 0; k <= 8; ++k) {
+          CameraSpec candidate = spec;
+          candidate.azimuth = mirrored + turn * k / 8;
+          candidate.elevation = elevation;
+          if (!TargetHidden(problem, candidate)) return candidate;
+        }
       }
     }
   }

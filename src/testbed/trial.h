@@ -117,7 +117,14 @@ nlohmann::json TrialJson(const TrialResult& result);
 /// Writes TrialJson; throws InputError when the file cannot be written.
 void WriteTrialJson(const TrialResult& result, const std::string& path);
 
-/// The scene's default view as a renderer camera.
+/// The scene's default view as a renderer camera: the scene's preset, or, when the static
+/// scene or the robot at its start hides the target from it (TargetHidden), that view
+/// mirrored to the robot's side and turned toward the robot's approach until the target shows.
 CameraSpec SceneCameraSpec(const ManipulationProblem& problem);
+
+/// True when the first thing on the line from the camera to the target's centre, at the start
+/// state, is the static scene or the robot (an object in front counts as seen: it is the
+/// clutter the scene is about).
+bool TargetHidden(const ManipulationProblem& problem, const CameraSpec& camera);
 
 }  // namespace jist
