@@ -131,9 +131,10 @@ TEST_F(Renders, VideoAndKeyFramesOfAPick) {
   EXPECT_GT(without_robot, 5 * same);
 }
 
-// The shelf scene's preset view looks into the cells from the robot's right; on the SDA10F
-// the idle left arm or the torso stands in that line for some seeds, and the key frames then
-// showed an arm and nothing of the grasp. The default view is turned until the target shows.
+// On the SDA10F + ReFlex shelf the scene's preset view meets the shelf's side before the
+// target, and the views turned toward the robot's approach meet its idle left arm or torso:
+// the key frames showed an arm and nothing of the grasp. The default view now counts the
+// robot as in the way and looks from higher up until the target shows.
 TEST_F(Renders, TheDefaultViewSeesTheTargetPastTheRobot) {
   int hidden_by_preset = 0;
   for (uint64_t seed = 1; seed <= 6; ++seed) {
