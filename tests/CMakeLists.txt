@@ -19,3 +19,9 @@ endforeach()
 add_test(NAME slurm_bench
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_bench_test.sh $<TARGET_FILE:jist> ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_bench PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# `jist plan --bench-seed --paper-goal-test` replays a trial of `jist bench` (the same cost
+# under the same iteration cap).
+add_test(NAME bench_replay
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_replay_test.sh $<TARGET_FILE:jist>
+                 ${CMAKE_CURRENT_BINARY_DIR}/bench_replay)

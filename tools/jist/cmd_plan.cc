@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "benchmark/trial.h"
 #include "commands.h"
 #include "common/check.h"
 #include "common/data_dir.h"
@@ -75,20 +76,37 @@ void RegisterPlan(CLI::App& app) {
       "Writes PLAN.json (format jist-plan/1) and, next to it, PLAN.scene.xml: the composed scene\n"
       "whose keyframe 'start' is the start state. The path's waypoints are joint values of the\n"
       "planning joints (\"joints\"); straight joint-space segments between them are the motion.\n"
+      "A trial of `jist bench --suite paper` again, as a plan file (trial k: clutter seed k + 1):\n"
+      "  jist plan --robot iiwa14 --gripper reflex --scene shelf --seed 43 --paper-goal-test\n"
+      "    --bench-seed --set kappa=20 --time 5 --out trial43.json\n"
       "Exit status: 0 solved, 1 not solved (timeout, no goal, invalid start), 2 bad input.");
   auto request = std::make_shared<SceneRequest>();
   auto o = std::make_shared<PlanningOptions>();
   auto out = std::make_shared<std::string>();
+  auto paper_goal_test = std::make_shared<bool>(false);
+  auto bench_seed = std::make_shared<bool>(false);
   AddSceneOptions(cmd, *request);
   AddPlanningOptions(cmd, *o);
+  cmd->add_flag("--paper-goal-test", *paper_goal_test,
+                "The paper's goal test, as `jist bench` uses it unless --follow-up: the TCP at a "
+                "pre-grasp / pre-placement pose, without also requiring a collision-free "
+                "approach and lift from it");
+  cmd->add_flag("--bench-seed", *bench_seed,
+                "Seed the planner as `jist bench` does on this clutter seed (from --seed and "
+                "--planner) instead of with --seed itself: with --paper-goal-test and the "
+                "suite's settings (--set kappa=20 for jist) this is the benchmark's trial, the "
+                "same search iteration by iteration");
   cmd->add_option("--out", *out, "Output plan file (JSON)")->required();
   cmd->callback([=] {
-    const ManipulationProblem problem = MakeProblem(*request, ParseTask(o->task));
+    ProblemSettings settings;
+    settings.seed = request->seed;  // as `jist run` and `jist bench`: a place's start state
+    settings.check_follow_up = !*paper_goal_test;
+    const ManipulationProblem problem = MakeProblem(*request, ParseTask(o->task), settings);
     std::printf("%s + %s at the %s (seed %llu), %s: %zu goals; planning with %s for %.1f s\n",
                 problem.robot->robot_id().c_str(), problem.robot->gripper_id().c_str(),
                 problem.scene.spec.id.c_str(), static_cast<unsigned long long>(request->seed),
                 o->task.c_str(), problem.goals.size(), o->planner.c_str(), o->time);
-    Rng rng(request->seed);
+    Rng rng(*bench_seed ? bench::PlannerSeed(request->seed, o->planner) : request->seed);
     PlanningProblem planning;
     const PlanResult result = RunPlanner(problem, *o, rng, &planning);
     PathValidation validation;

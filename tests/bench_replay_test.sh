@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# `jist plan --bench-seed --paper-goal-test` replays a trial of `jist bench` as a plan file:
+# under the same iteration cap, the plan's cost equals the benchmark's record of that trial to
+# the last digit; seeded with the clutter seed instead, the same problem gives another search.
+#
+#   tests/bench_replay_test.sh path/to/jist work-dir
+set -euo pipefail
+
+jist="$(realpath "${1:?usage: bench_replay_test.sh path/to/jist work-dir}")"
+work="${2:?usage: bench_replay_test.sh path/to/jist work-dir}"
+python=/usr/bin/python3
+fail() { echo "bench_replay_test: FAIL: $*" >&2; exit 1; }
+
+rm -rf "$work"
+mkdir -p "$work"
+common=(--roadmap-vertices 2500 --cache-dir "$work/cache")
+seed=2
+its=1500
+"$jist" bench --suite paper --setups pick_iiwa14_reflex_shelf --planners jist --trials 1 \
+  --seed-base "$seed" --iterations "$its" --no-plots --quiet "${common[@]}" --out "$work/bench" \
+  > /dev/null
+replay() {
+  "$jist" plan --robot iiwa14 --gripper reflex --scene shelf --seed "$seed" --set kappa=20 \
+    --iterations "$its" --time 0 "${common[@]}" "$@" > /dev/null
+}
+replay --paper-goal-test --bench-seed --out "$work/replay.json"
+replay --paper-goal-test --out "$work/own_seed.json"
+
+"$python" - "$work" <<'PY' || fail "see above"
+import csv, json, sys
+work = sys.argv[1]
+row = next(csv.DictReader(open(f"{work}/bench/trials.csv")))
+replay = json.load(open(f"{work}/replay.json"))
+own = json.load(open(f"{work}/own_seed.json"))
+assert row["solved"] == "1", f"the bench trial is unsolved: {row['message']}"
+bench_cost = float(row["cost"])
+print(f"bench cost {bench_cost!r}, replay {replay['cost']!r}, own seed {own['cost']!r}")
+assert replay["cost"] == bench_cost, "the replay's cost differs from the bench trial's"
+assert int(row["goals"]) == len(replay["goals"]), "another goal set"
+assert own["cost"] != bench_cost, "the clutter seed as planner seed gave the same search"
+PY
+echo "bench_replay_test: OK"
