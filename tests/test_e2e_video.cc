@@ -141,13 +141,7 @@ TEST_F(Renders, TheDefaultViewSeesTheTargetPastTheRobot) {
     const TrialRequest request =
         testing::EndToEndRequest("sda10f", "reflex", "shelf", seed, Task::kPick, "e2e_view");
     const ManipulationProblem p = PrepareTrial(request);
-    const SceneCamera& c = p.scene.spec.camera;
-    CameraSpec preset;
-    preset.lookat = c.lookat;
-    preset.distance = c.distance;
-    preset.azimuth = c.azimuth;
-    preset.elevation = c.elevation;
-    hidden_by_preset += TargetHidden(p, preset);
+    hidden_by_preset += TargetHidden(p, ScenePresetCameraSpec(p));
     EXPECT_FALSE(TargetHidden(p, SceneCameraSpec(p))) << "seed " << seed;
   }
   EXPECT_GT(hidden_by_preset, 0);  // the case this is about

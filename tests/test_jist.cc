@@ -576,6 +576,25 @@ TEST_F(Jist, TheGoalForestBringsTheArmPostureSteeringCannotReach) {
   EXPECT_TRUE(v.valid) << v.reason;
 }
 
+// A slow search that the settings `without` leave unsolved in `iterations` and `with`
+// solve, validly, no earlier than `same_until` (the two searches are the same until then).
+struct SolvedOnlyWith {
+  PlanResult without, with;
+};
+SolvedOnlyWith ExpectSolvedOnlyWith(const TestProblem& s, const JistSettings& without,
+                                    const JistSettings& with, uint64_t seed,
+                                    uint64_t iterations, uint64_t same_until) {
+  SolvedOnlyWith r{SolveToFirstSolution(s, without, seed, iterations),
+                   SolveToFirstSolution(s, with, seed, iterations)};
+  EXPECT_FALSE(r.without.solved());
+  EXPECT_TRUE(r.with.solved()) << r.with.message;
+  if (r.with.solved()) {
+    EXPECT_GE(r.with.history.front().iteration, same_until);
+    ExpectValidSolution(s, r.with, 0.02 * r.with.cost);
+  }
+  return r;
+}
+
 // iiwa14 + ReFlex shelf seed 13: the hand gets within a centimetre of goal poses the arm
 // cannot take, and stays there; IK finds roots at other goals only. Without refocusing the
 // search has no solution in 8,000 iterations; with it (from iteration 2,000) it has one.
@@ -586,14 +605,9 @@ TEST_F(Jist, RefocusingOnTheGoalsWithIkRootsLeadsTheTreeToThem) {
   refocus.stalled_ik_goal_bias = 0;
   JistSettings never = refocus;
   never.refocus_after = 0;
-  const PlanResult plain = SolveToFirstSolution(s, never, 13, 8000);
-  EXPECT_FALSE(plain.solved());
-  EXPECT_EQ(plain.counters.refocuses, 0u);
-  const PlanResult refocused = SolveToFirstSolution(s, refocus, 13, 8000);
-  ASSERT_TRUE(refocused.solved()) << refocused.message;
-  EXPECT_GE(refocused.counters.refocuses, 1u);
-  EXPECT_GE(refocused.history.front().iteration, 2000u);  // the same search until then
-  ExpectValidSolution(s, refocused, 0.02 * refocused.cost);
+  const SolvedOnlyWith r = ExpectSolvedOnlyWith(s, never, refocus, 13, 8000, 2000);
+  EXPECT_EQ(r.without.counters.refocuses, 0u);
+  EXPECT_GE(r.with.counters.refocuses, 1u);
 }
 
 // SDA10F + ReFlex shelf seed 25: the goal forest's random steps from the IK roots, the hand
@@ -604,12 +618,7 @@ TEST_F(Jist, TheForestGrownAlongTheRoadmapLeavesTheShelf) {
   TestProblem s = MakeSetup("sda10f", "reflex", "shelf", 25);
   JistSettings random_only;
   random_only.forest_roadmap = 0;
-  const PlanResult plain = SolveToFirstSolution(s, random_only, 25, 10000);
-  EXPECT_FALSE(plain.solved());
-  const PlanResult grown = SolveToFirstSolution(s, JistSettings{}, 25, 10000);
-  ASSERT_TRUE(grown.solved()) << grown.message;
-  EXPECT_GE(grown.history.front().iteration, 1000u);  // the same search until then
-  ExpectValidSolution(s, grown, 0.02 * grown.cost);
+  ExpectSolvedOnlyWith(s, random_only, JistSettings{}, 25, 10000, 1000);
 }
 
 // SDA10F + ReFlex shelf seed 2: the tree's steering stalls short of the goals. With the
@@ -619,15 +628,11 @@ TEST_F(Jist, AStalledSearchGivesTheGoalForestMoreIterations) {
   TestProblem s = MakeSetup("sda10f", "reflex", "shelf", 2);
   JistSettings usual;
   usual.stalled_ik_goal_bias = 0;
-  const PlanResult plain = SolveToFirstSolution(s, usual, 2, 10000);
-  EXPECT_FALSE(plain.solved());
-  const PlanResult stalled = SolveToFirstSolution(s, JistSettings{}, 2, 10000);
-  ASSERT_TRUE(stalled.solved()) << stalled.message;
-  EXPECT_GE(stalled.history.front().iteration, 1000u);
+  const SolvedOnlyWith r = ExpectSolvedOnlyWith(s, usual, JistSettings{}, 2, 10000, 1000);
   // More forest steps, more forest IK tries (one per step until the pool is full).
-  EXPECT_GT(stalled.counters.ik_attempts * 10000, plain.counters.ik_attempts *
-                                                      stalled.history.front().iteration);
-  ExpectValidSolution(s, stalled, 0.02 * stalled.cost);
+  ASSERT_TRUE(r.with.solved());
+  EXPECT_GT(r.with.counters.ik_attempts * 10000,
+            r.without.counters.ik_attempts * r.with.history.front().iteration);
 }
 
 TEST_F(Jist, TheSameSeedGivesTheSamePath) {

@@ -71,13 +71,18 @@ bool TargetHidden(const ManipulationProblem& problem, const CameraSpec& c) {
   return true;
 }
 
-CameraSpec SceneCameraSpec(const ManipulationProblem& problem) {
+CameraSpec ScenePresetCameraSpec(const ManipulationProblem& problem) {
   const SceneCamera& c = problem.scene.spec.camera;
   CameraSpec spec;
   spec.lookat = c.lookat;
   spec.distance = c.distance;
   spec.azimuth = c.azimuth;
   spec.elevation = c.elevation;
+  return spec;
+}
+
+CameraSpec SceneCameraSpec(const ManipulationProblem& problem) {
+  const CameraSpec spec = ScenePresetCameraSpec(problem);
   if (!problem.robot || problem.scene.objects.empty()) return spec;
   // A preset that looks at the target through static geometry (e.g. the back of a shelf whose
   // open side faces the robot) or through the robot is mirrored to the robot's side (its

@@ -117,6 +117,9 @@ nlohmann::json TrialJson(const TrialResult& result);
 /// Writes TrialJson; throws InputError when the file cannot be written.
 void WriteTrialJson(const TrialResult& result, const std::string& path);
 
+/// The scene's preset view (scene JSON "camera") as a renderer camera, as it is.
+CameraSpec ScenePresetCameraSpec(const ManipulationProblem& problem);
+
 /// The scene's default view as a renderer camera: the scene's preset, or, when the static
 /// scene or the robot at its start hides the target from it (TargetHidden), that view
 /// mirrored to the robot's side and turned toward the robot's approach until the target shows.
