@@ -48,7 +48,8 @@ void CameraEye(const CameraSpec& c, Vec3& eye, Vec3& forward) {
 
 }  // namespace
 
-// The SDA10F's idle arm or torso in front of a shelf cell hides it as the shelf's back does.
+// The robot counts as in the way: the SDA10F's idle arm or torso before a shelf cell hides
+// the grasp as the shelf's back does.
 bool TargetHidden(const ManipulationProblem& problem, const CameraSpec& c) {
   const mjModel* m = problem.robot->mj();
   MjDataPtr d(mj_makeData(m));

@@ -122,7 +122,8 @@ CameraSpec ScenePresetCameraSpec(const ManipulationProblem& problem);
 
 /// The scene's default view as a renderer camera: the scene's preset, or, when the static
 /// scene or the robot at its start hides the target from it (TargetHidden), that view
-/// mirrored to the robot's side and turned toward the robot's approach until the target shows.
+/// mirrored to the robot's side and turned toward the robot's approach until the target shows,
+/// from 20 and then 40 degrees higher when the robot is in the way of every such view.
 CameraSpec SceneCameraSpec(const ManipulationProblem& problem);
 
 /// True when the first thing on the line from the camera to the target's centre, at the start
