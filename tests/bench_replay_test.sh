@@ -14,7 +14,7 @@ fail() { echo "bench_replay_test: FAIL: $*" >&2; exit 1; }
 rm -rf "$work"
 mkdir -p "$work"
 common=(--roadmap-vertices 2500 --cache-dir "$work/cache")
-seed=2
+seed=3
 its=1500
 "$jist" bench --suite paper --setups pick_iiwa14_reflex_shelf --planners jist --trials 1 \
   --seed-base "$seed" --iterations "$its" --no-plots --quiet "${common[@]}" --out "$work/bench" \

@@ -343,6 +343,7 @@ PlanResult SolveOnTheForest(const TestProblem& s, int starts, uint64_t seed, uin
   JistSettings settings;
   settings.ik_goal_bias = 1.0;
   settings.direct_connect = false;
+  settings.ik_seed_tree = 0;  // RRT-Connect's own roots: IK from random configurations
   settings.retarget.starts = starts;
   JistWorkspace own(s.planning);
   Rng rng(seed);
@@ -610,29 +611,65 @@ TEST_F(Jist, RefocusingOnTheGoalsWithIkRootsLeadsTheTreeToThem) {
   EXPECT_GE(r.with.counters.refocuses, 1u);
 }
 
-// SDA10F + ReFlex shelf seed 25: the goal forest's random steps from the IK roots, the hand
+// SDA10F + ReFlex shelf seed 33: the goal forest's random steps from the IK roots, the hand
 // among the objects, hardly leave the goals. Half of them steered out along R_ee instead
 // (once the search stalls, after 1,000 iterations without a solution), the forest meets the
 // tree: solved within 10,000 iterations, which it is not without.
 TEST_F(Jist, TheForestGrownAlongTheRoadmapLeavesTheShelf) {
-  TestProblem s = MakeSetup("sda10f", "reflex", "shelf", 25);
+  TestProblem s = MakeSetup("sda10f", "reflex", "shelf", 33);
   JistSettings random_only;
   random_only.forest_roadmap = 0;
-  ExpectSolvedOnlyWith(s, random_only, JistSettings{}, 25, 10000, 1000);
+  ExpectSolvedOnlyWith(s, random_only, JistSettings{}, 33, 10000, 1000);
 }
 
-// SDA10F + ReFlex shelf seed 2: the tree's steering stalls short of the goals. With the
+// iiwa14 + ReFlex shelf seed 36: the tree's steering stalls short of the goals. With the
 // goal forest at its usual 0.2 of the iterations the search has no solution in 10,000
 // iterations; with half of them once it stalls (after 1,000), it has one.
 TEST_F(Jist, AStalledSearchGivesTheGoalForestMoreIterations) {
-  TestProblem s = MakeSetup("sda10f", "reflex", "shelf", 2);
+  TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 36);
   JistSettings usual;
   usual.stalled_ik_goal_bias = 0;
-  const SolvedOnlyWith r = ExpectSolvedOnlyWith(s, usual, JistSettings{}, 2, 10000, 1000);
+  const SolvedOnlyWith r = ExpectSolvedOnlyWith(s, usual, JistSettings{}, 36, 10000, 1000);
   // More forest steps, more forest IK tries (one per step until the pool is full).
   ASSERT_TRUE(r.with.solved());
   EXPECT_GT(r.with.counters.ik_attempts * 10000,
             r.without.counters.ik_attempts * r.with.history.front().iteration);
+}
+
+// iiwa14 + ReFlex shelf seed 36 again: the tree node nearest to the forest is pressed against
+// the shelf, and every straight edge from it toward the forest collides at once. Always
+// connecting from the nearest node, the search has no solution in 10,000 iterations; from
+// the nearest of the 16 nearest that has not failed 4 times, it has one.
+TEST_F(Jist, AConnectionThatKeepsCollidingAtOnceMovesToAnotherTreeNode) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 36);
+  JistSettings nearest;
+  nearest.connect_tries = 0;
+  ExpectSolvedOnlyWith(s, nearest, JistSettings{}, 36, 10000, 1000);
+}
+
+// iiwa14 + ReFlex shelf seed 2: IK seeded from tree nodes gives goal roots in the tree's arm
+// posture, a short edge from it; from random configurations alone the search has no solution
+// in 3,000 iterations, and with half its tries seeded from the tree it has one.
+TEST_F(Jist, IkSeededFromTheTreeGivesRootsTheTreeReaches) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 2);
+  JistSettings random_seeds;
+  random_seeds.ik_seed_tree = 0;
+  ExpectSolvedOnlyWith(s, random_seeds, JistSettings{}, 2, 3000, 1);
+}
+
+// SDA10F + ReFlex shelf seed 25: with the forest's edges checked at the tree's coarse
+// resolution, 68 grafted branches reach a goal and fail the fine check of solutions there;
+// checked at the solutions' resolution as they grow, no graft does, and the search is solved.
+TEST_F(Jist, ForestEdgesCheckedFinelyAsTheyGrowPassTheFineCheckOfSolutions) {
+  TestProblem s = MakeSetup("sda10f", "reflex", "shelf", 25);
+  JistSettings coarse;
+  coarse.forest_fine = false;
+  const PlanResult c = SolveToFirstSolution(s, coarse, 25, 10000);
+  const PlanResult f = SolveToFirstSolution(s, JistSettings{}, 25, 10000);
+  EXPECT_GT(c.counters.rejected_solutions, 0u);
+  ASSERT_TRUE(f.solved()) << f.message;
+  EXPECT_EQ(f.counters.rejected_solutions, 0u);
+  ExpectValidSolution(s, f, 0.02 * f.cost);
 }
 
 TEST_F(Jist, TheSameSeedGivesTheSamePath) {
@@ -743,6 +780,14 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_THROW(ParseJistSettings({{"forest_roadmap", "1.5"}}), InputError);
   EXPECT_EQ(ParseJistSettings({{"stall_after", "0"}}).stall_after, 0);
   EXPECT_EQ(ParseJistSettings({{"stalled_ik_goal_bias", "0.9"}}).stalled_ik_goal_bias, 0.9);
+  EXPECT_EQ(ParseJistSettings({{"connect_tries", "0"}}).connect_tries, 0);
+  EXPECT_EQ(ParseJistSettings({}).connect_tries, 4);
+  EXPECT_THROW(ParseJistSettings({{"connect_tries", "-1"}}), InputError);
+  EXPECT_EQ(ParseJistSettings({{"ik_seed_tree", "0"}}).ik_seed_tree, 0.0);
+  EXPECT_EQ(ParseJistSettings({}).ik_seed_tree, 0.5);
+  EXPECT_THROW(ParseJistSettings({{"ik_seed_tree", "2"}}), InputError);
+  EXPECT_FALSE(ParseJistSettings({{"forest_fine", "false"}}).forest_fine);
+  EXPECT_TRUE(ParseJistSettings({}).forest_fine);
   EXPECT_EQ(ParseJistSettings({{"refocus", "0"}}).refocus_after, 0);
   EXPECT_EQ(ParseJistSettings({}).refocus_after, 2000);
   EXPECT_EQ(ParseJistSettings({{"refocus_tries", "25"}}).refocus_tries, 25);

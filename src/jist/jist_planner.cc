@@ -64,8 +64,9 @@ class Search {
   // Adds the node at the end of ws_.steer (edge cost g from sel) and records a solution when
   // it reaches a goal; returns the node. Sets *stop when the search should end.
   int AddEdgeNode(int sel, double g, PlanResult& result, uint64_t iteration, bool* stop);
-  // One try of IK at a random goal pose from a random configuration; a collision-free result
-  // whose follow-up is free becomes a root of the goal forest.
+  // One try of IK at a random goal pose from a random configuration, or from a tree node
+  // (ik_seed_tree); a collision-free result whose follow-up is free becomes a root of the
+  // goal forest.
   void TryIkGoal(PlanCounters& counters);
   // One step of RRT-Connect between the tree and the IK goal forest; returns the last node
   // added to the tree or -1.
@@ -73,14 +74,25 @@ class Search {
   // Extends the forest's nearest node toward a random configuration by up to forest_step, as far
   // as the motion is free (at least two checks' worth); the new forest node or -1.
   int GrowForest();
+  // The forest's edge from node `from` toward ws_.q_c: the straight line as far as it is
+  // free (at least two coarse steps); the new forest node or -1.
+  int ExtendForest(int from);
   // Steers a random forest node's hand to a neighbour of its nearest R_ee vertex that lies
-  // farther from the goals (the A*'s way to the goals, walked backwards), keeping the free
-  // part of the motion; the new forest node or -1.
+  // farther from the goals (the A*'s way to the goals, walked backwards), and extends the
+  // node toward the configuration reached; the new forest node or -1.
   int GrowForestAlongRoadmap();
   // The next goal of the direct sweep: IK from the start, then a straight edge from the root;
   // returns the node added or -1.
   int ConnectDirect(PlanResult& result, uint64_t iteration, bool* stop);
+  // The tree node a straight edge toward the forest node at q starts from: the nearest one,
+  // unless connect_tries edges from it collided at once; then the nearest of the 16 nearest
+  // that has not, else the one of them with the fewest such failures.
   int NearestTreeNode(const Eigen::Ref<const VecX>& q);
+  // The goal forest's edges are checked at the fine resolution of solutions (forest_fine):
+  // grown near the goals, among the clutter, they are the edges that graze something.
+  double ForestResolution() const {
+    return s_.forest_fine ? p_.solution_resolution : s_.collision_resolution;
+  }
   void RandomConfigurationInto(VecX& q);
   // Recomputes the heuristic without the goals IK found no root at in refocus_tries tries,
   // when other goals have roots, and resets every node's heuristic, weight and actions.
@@ -212,6 +224,7 @@ int Search::AddNode(int parent, double g, int goal) {
   ws_.goal_of_node.push_back(goal);
   ws_.node_iteration.push_back(iteration_);
   ws_.failures.push_back(0);
+  ws_.connect_failures.push_back(0);
   // A graft's connection passed the fine check already; its forest edges share the forest's.
   ws_.fine.push_back(parent < 0 || (grafting_ && graft_edge_ < 0 && graft_checked_) ? 1 : 0);
   ws_.forest_edge.push_back(grafting_ ? graft_edge_ : -1);
@@ -515,7 +528,14 @@ void Search::RandomConfigurationInto(VecX& q) {
 
 void Search::TryIkGoal(PlanCounters& counters) {
   const int goal = static_cast<int>(rng_.UniformIndex(p_.goals.size()));
-  RandomConfigurationInto(ws_.q_c);
+  if (s_.ik_seed_tree > 0 && rng_.Bernoulli(s_.ik_seed_tree)) {
+    // A node drawn as the tree draws the ones it expands: a root found from it is in the
+    // tree's arm posture, a short way from the tree, where a random seed's is anywhere.
+    const int seed = ws_.selection.Sample(rng_);
+    ws_.q_c = ws_.Q(std::max(seed, 0));
+  } else {
+    RandomConfigurationInto(ws_.q_c);
+  }
   ++counters.ik_attempts;
   ++tries_at_goal_[goal];
   if (SteerToPose(robot_, ws_.collision.kin, p_.goals[goal], s_.ik.steering, ws_.q_c).status !=
@@ -564,7 +584,18 @@ int Search::ConnectDirect(PlanResult& result, uint64_t iteration, bool* stop) {
 
 int Search::NearestTreeNode(const Eigen::Ref<const VecX>& q) {
   for (int v = tree_index_.size(); v < ws_.size(); ++v) tree_index_.Insert(ws_.Q(v).data());
-  return tree_index_.NearestOne(q.data());
+  if (s_.connect_tries <= 0) return tree_index_.NearestOne(q.data());
+  constexpr int kCandidates = 16;
+  int ids[kCandidates];
+  double dists[kCandidates];
+  const int count = tree_index_.Nearest(q.data(), kCandidates, ids, dists);
+  int least = -1;
+  for (int i = 0; i < count; ++i) {
+    const int v = ids[i];
+    if (ws_.connect_failures[v] < s_.connect_tries) return v;
+    if (least < 0 || ws_.connect_failures[v] < ws_.connect_failures[least]) least = v;
+  }
+  return least;
 }
 
 int Search::GrowForest() {
@@ -576,22 +607,29 @@ int Search::GrowForest() {
   if (ForestBlocked(nearest)) return -1;
   const Eigen::Map<const VecX> q_near = ForestQ(nearest);
   if (d > s_.forest_step) ws_.q_c = q_near + (ws_.q_c - q_near) * (s_.forest_step / d);
-  // RRT's extend: as far toward the sample as the motion is free. Near an IK goal in clutter
-  // (the hand between objects on a shelf) nearly every full step collides somewhere.
+  return ExtendForest(nearest);
+}
+
+int Search::ExtendForest(int from) {
+  const Eigen::Map<const VecX> q_from = ForestQ(from);
   VecX& delta = ws_.q_a;
-  delta = ws_.q_c - q_near;  // sized scratch: no allocation
-  const int steps = std::max(1, static_cast<int>(std::ceil(delta.cwiseAbs().maxCoeff() /
-                                                           s_.collision_resolution)));
+  delta = ws_.q_c - q_from;  // sized scratch: no allocation
+  const double resolution = ForestResolution();
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(delta.cwiseAbs().maxCoeff() / resolution)));
+  // RRT's extend: as far toward the target as the motion is free. Near an IK goal in clutter
+  // (the hand between objects on a shelf) nearly every full step collides somewhere.
   int free = 0;
   for (int i = 1; i <= steps; ++i) {
-    ws_.q_b = q_near + delta * (double(i) / steps);
+    ws_.q_b = q_from + delta * (double(i) / steps);
     if (!ConfigurationFree(*p_.collision, ws_.collision, ws_.q_b)) break;
     free = i;
   }
-  if (free < 2) return -1;
-  ws_.q_c = q_near + delta * (double(free) / steps);
-  forest_parent_.push_back(nearest);
-  forest_fine_.push_back(0);
+  // At least two of the tree's coarse steps: shorter ones only crowd the same spot.
+  if (free * resolution < 2 * s_.collision_resolution - 1e-12) return -1;
+  ws_.q_c = q_from + delta * (double(free) / steps);
+  forest_parent_.push_back(from);
+  forest_fine_.push_back(s_.forest_fine ? 1 : 0);
   forest_blocked_.push_back(0);
   return forest_.Insert(ws_.q_c.data());
 }
@@ -599,8 +637,8 @@ int Search::GrowForest() {
 int Search::GrowForestAlongRoadmap() {
   const int f = static_cast<int>(rng_.UniformIndex(forest_parent_.size()));
   if (ForestBlocked(f)) return -1;
-  ws_.q_b = ForestQ(f);
-  StackHullPoints(p_.hull(), X_BW_ * TcpPoseAt(robot_, ws_.collision.kin, ws_.q_b),
+  ws_.q_c = ForestQ(f);
+  StackHullPoints(p_.hull(), X_BW_ * TcpPoseAt(robot_, ws_.collision.kin, ws_.q_c),
                   end_hull_.data());
   const EeHeuristic& eh = ws_.heuristic;
   int v = -1;
@@ -612,14 +650,10 @@ int Search::GrowForestAlongRoadmap() {
     if (rng_.UniformIndex(++seen) == 0) target = w;  // uniform over the candidates
   });
   if (target < 0) return -1;
-  ws_.steer.clear();
-  SteerToPose(robot_, ws_.collision.kin, eh.pose_world(target), s_.steering, ws_.q_b, &ws_.steer);
-  const int free = FreePrefixFrom(forest_.point(f));
-  if (free == 0) return -1;
-  forest_parent_.push_back(f);
-  forest_fine_.push_back(0);
-  forest_blocked_.push_back(0);
-  return forest_.Insert(ws_.steer.data() + static_cast<size_t>(free - 1) * ws_.n);
+  // The steering gives the configuration with the hand at the neighbour (in the node's arm
+  // posture); the forest's edge to it is the straight line the tree would copy in a graft.
+  SteerToPose(robot_, ws_.collision.kin, eh.pose_world(target), s_.steering, ws_.q_c);
+  return ExtendForest(f);
 }
 
 bool Search::ForestBlocked(int f) {
@@ -671,7 +705,10 @@ int Search::ExtendTowardIkGoal(PlanResult& result, uint64_t iteration, bool* sto
   const int free = FreePrefix(from);
   if (free < waypoints) {
     ++result.counters.rejected_collision;
-    if (free == 0) return -1;
+    if (free == 0) {
+      ++ws_.connect_failures[from];  // see NearestTreeNode
+      return -1;
+    }
     ws_.steer.resize(static_cast<size_t>(free) * n);
     const double g = ws_.g[from] + EdgeCostAndEnd(from);
     if (s_.branch_and_bound && g >= best_cost_) return -1;
@@ -958,6 +995,7 @@ void JistWorkspace::Clear() {
   goal_of_node.clear();
   node_iteration.clear();
   failures.clear();
+  connect_failures.clear();
   fine.clear();
   forest_edge.clear();
   chain.clear();
@@ -990,6 +1028,9 @@ JistSettings ParseJistSettings(const PlannerOptions& options) {
   s.forest_roadmap = r.Number("forest_roadmap", s.forest_roadmap, 0, 1);
   s.stall_after = r.Integer("stall_after", s.stall_after, 0, 1000000000);
   s.stalled_ik_goal_bias = r.Number("stalled_ik_goal_bias", s.stalled_ik_goal_bias, 0, 1);
+  s.ik_seed_tree = r.Number("ik_seed_tree", s.ik_seed_tree, 0, 1);
+  s.forest_fine = r.Flag("forest_fine", s.forest_fine);
+  s.connect_tries = r.Integer("connect_tries", s.connect_tries, 0, 1000000000);
   s.direct_connect = r.Flag("direct_connect", s.direct_connect);
   s.direct_first = r.Integer("direct_first", s.direct_first, 0, 1000000);
   s.shortcut.attempts = r.Integer("shortcut", s.shortcut.attempts, 0, 1000000);
@@ -1016,7 +1057,9 @@ PlannerInfo JistPlannerInfo() {
       "the forest's growth steps that steer its hand outward along the A*'s roadmap instead of "
       "toward a random configuration, once the search stalled: stall_after=1000 iterations "
       "without a solution), stalled_ik_goal_bias=0.5 (the forest's share of the iterations "
-      "then, until a solution), direct_connect=true (that sweep), direct_first=8 (goals it "
+      "then, until a solution), connect_tries=4 (straight edges toward the forest that may "
+      "collide at once from a tree node before one of its 16 nearest neighbours is tried "
+      "instead; 0: always the nearest), direct_connect=true (that sweep), direct_first=8 (goals it "
       "tries before the heuristic's A*), astar_stride=1 (the A* checks every k-th pose along a roadmap edge; "
       "1: every pose, the paper's), "
       "shortcut=100 (shortcut attempts on each new solution; 0: none, as in the paper), "

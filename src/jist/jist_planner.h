@@ -102,6 +102,20 @@ struct JistSettings {
   /// (forest_roadmap).
   int stall_after = 1000;
   double stalled_ik_goal_bias = 0.5;
+  /// A tree node whose straight edges toward the goal forest collided at their first waypoint
+  /// this many times is no longer their source while one of the 16 nearest is fresher: the
+  /// node nearest to a forest grown out of the clutter is often one pressed against it, and
+  /// the same edges from it collide again and again (0: always the nearest).
+  int connect_tries = 4;
+  /// Share of the goal forest's IK tries seeded from a tree node (drawn as the tree draws the
+  /// nodes it expands) instead of a random configuration: a root in the tree's arm posture,
+  /// a short way from the tree, where the tree's own steering stalled short of the goal.
+  double ik_seed_tree = 0.5;
+  /// The forest's edges are checked at problem.solution_resolution as they grow (else at
+  /// collision_resolution, and finely only when a graft of them ends in a solution): grown
+  /// among the clutter near the goals, coarse-checked forest edges failed the fine check of
+  /// nearly every graft of a stalled search, each failure one more branch lost.
+  bool forest_fine = true;
   bool direct_connect = true;  ///< sweep the goals with straight edges from the root first
   /// Goals the sweep tries before the heuristic is computed (the nearest ones): a straight
   /// line that works is a first solution before the A* has begun.
@@ -125,9 +139,9 @@ struct JistSettings {
 
 /// Parses `--set name=value` overrides (kappa, resolution, steer_steps, joint_step,
 /// selection_power, uniform_selection, failure_decay, limit_avoidance, truncate_after, bab,
-/// ik_goal_bias, ik_goal_pool, ik_goal_growth, forest_step, forest_roadmap,
-/// stall_after, stalled_ik_goal_bias, direct_connect, direct_first, shortcut, retarget, refocus,
-/// refocus_tries, astar_stride);
+/// ik_goal_bias, ik_goal_pool, ik_goal_growth, forest_step, forest_roadmap, stall_after,
+/// stalled_ik_goal_bias, connect_tries, ik_seed_tree, forest_fine, direct_connect,
+/// direct_first, shortcut, retarget, refocus, refocus_tries, astar_stride);
 /// throws InputError for unknown names.
 JistSettings ParseJistSettings(const PlannerOptions& options);
 
@@ -165,6 +179,8 @@ struct JistWorkspace {
   std::vector<int> goal_of_node;  ///< goal index per node, -1 if none
   std::vector<uint64_t> node_iteration;  ///< the iteration that added each node
   std::vector<int> failures;      ///< failed expansions per node
+  /// Straight edges toward the goal forest that collided at once, per node.
+  std::vector<int> connect_failures;
   /// The edge from the parent under the fine check of solutions (problem.solution_resolution):
   /// 0 not checked yet, 1 free, -1 colliding. Each edge is checked once, however many
   /// solutions pass through it.
