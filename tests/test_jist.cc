@@ -3,11 +3,13 @@
 // valid under MuJoCo's contacts, anytime, branch and bound, deterministic), plus bad input.
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "collision/checks.h"
 #include "common/check.h"
+#include "jist/builtin_planners.h"
 #include "jist/ee_heuristic.h"
 #include "jist/ee_roadmap.h"
 #include "jist/jist_planner.h"
@@ -796,6 +798,31 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_THROW(ParseJistSettings({{"ik_goal_pool", "0"}}), InputError);
   EXPECT_EQ(ParseJistSettings({{"ik_goal_growth", "0"}}).ik_goal_growth, 0);
   EXPECT_THROW(ParseJistSettings({{"ik_goal_growth", "-1"}}), InputError);
+}
+
+// The planner's help names every setting the parser takes (the names listed by the error for
+// an unknown one), each with its default: a setting added to one and not the other fails here.
+TEST(JistSettingsHelp, NamesEverySettingWithItsDefault) {
+  std::string names;
+  try {
+    ParseJistSettings({{"no_such_setting", "1"}});
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    const size_t colon = what.find("its settings: ");
+    ASSERT_NE(colon, std::string::npos) << what;
+    names = what.substr(colon + std::string("its settings: ").size());
+  }
+  const std::string help = JistPlannerInfo().description;
+  std::stringstream list(names);
+  std::string name;
+  int count = 0;
+  while (std::getline(list, name, ',')) {
+    name.erase(0, name.find_first_not_of(' '));
+    EXPECT_NE(help.find(name + "="), std::string::npos) << name << " is not in the help";
+    ++count;
+  }
+  EXPECT_GE(count, 27);
 }
 
 TEST_F(Jist, PlanFilesRoundTrip) {

@@ -14,7 +14,7 @@
 //
 // Beyond the paper (ik_goal_bias > 0): a fraction of iterations instead runs one step of
 // RRT-Connect between the tree and a forest in joint space rooted at goal configurations
-// found by IK from random starts. The tree's Jacobian steering keeps the arm posture it
+// found by IK from random starts or from tree nodes (ik_seed_tree). The tree's Jacobian steering keeps the arm posture it
 // starts with; where that posture cannot reach a goal (a joint at its limit, the elbow against
 // a shelf board), the forest brings the other postures, and a connection grafts the forest
 // branch onto the tree, which then optimises it like any other. The pool of IK roots keeps
@@ -23,14 +23,17 @@
 // iterations without a solution), the forest takes more of the iterations
 // (stalled_ik_goal_bias) and half its steps steer a forest node's hand outward
 // along R_ee instead (the A*'s way in, walked backwards in the root's posture): random steps
-// from a root deep in a shelf mostly collide at once. A solution ending in a grafted branch
+// from a root deep in a shelf mostly collide at once. A tree node whose edges toward the
+// forest keep colliding at once (pressed against the clutter) gives way to a neighbour as
+// their source (connect_tries). A solution ending in a grafted branch
 // is also re-targeted (RetargetPath: the goal pose steered to again from waypoints still in
 // the start's posture) and reported when that is cheaper.
 // The A* checks the free-flying hand only, so it may lead to goal poses the arm cannot take;
 // every refocus_after iterations without a solution, goals at which IK found no root in
 // refocus_tries tries, while others have roots, are left out of the heuristic (refocus).
-// Edges are checked at collision_resolution as they are grown, a solution once more at the
-// problem's finer solution_resolution before it counts. That verdict is kept per edge (and
+// Edges are checked at collision_resolution as they are grown (the forest's, straight
+// lines among the clutter near the goals, at solution_resolution: forest_fine), a solution
+// once more at the problem's finer solution_resolution before it counts. That verdict is kept per edge (and
 // per forest edge), so a path is checked only where it is new; the nodes below an edge that
 // fails are not drawn again, and a forest branch that fails is not grafted or grown again.
 // The sweep's first goals are tried before the A*, the rest in half of those iterations:
