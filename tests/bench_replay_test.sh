@@ -2,6 +2,8 @@
 # `jist plan --bench-seed --paper-goal-test` replays a trial of `jist bench` as a plan file:
 # under the same iteration cap, the plan's cost equals the benchmark's record of that trial to
 # the last digit; seeded with the clutter seed instead, the same problem gives another search.
+# `jist run --bench-seed` replays a trial of `jist bench --follow-up --execute` the same way:
+# the same plan's cost and the executor's same verdict.
 #
 #   tests/bench_replay_test.sh path/to/jist work-dir
 set -euo pipefail
@@ -24,6 +26,12 @@ replay() {
     --iterations "$its" --time 0 "${common[@]}" "$@" > /dev/null
 }
 replay --paper-goal-test --bench-seed --out "$work/replay.json"
+"$jist" bench --suite paper --setups pick_iiwa14_reflex_shelf --planners jist --trials 1 \
+  --seed-base "$seed" --iterations "$its" --follow-up --execute --no-plots --quiet \
+  "${common[@]}" --out "$work/bench_exec" > /dev/null
+"$jist" run --robot iiwa14 --gripper reflex --scene shelf --seed "$seed" --bench-seed \
+  --set kappa=20 --iterations "$its" --time 100 "${common[@]}" --json "$work/run.json" \
+  > /dev/null || true  # exit status 1 when the execution fails: compared below
 replay --paper-goal-test --out "$work/own_seed.json"
 
 "$python" - "$work" <<'PY' || fail "see above"
@@ -38,5 +46,12 @@ print(f"bench cost {bench_cost!r}, replay {replay['cost']!r}, own seed {own['cos
 assert replay["cost"] == bench_cost, "the replay's cost differs from the bench trial's"
 assert int(row["goals"]) == len(replay["goals"]), "another goal set"
 assert own["cost"] != bench_cost, "the clutter seed as planner seed gave the same search"
+exec_row = next(csv.DictReader(open(f"{work}/bench_exec/trials.csv")))
+run = json.load(open(f"{work}/run.json"))
+assert exec_row["solved"] == "1", f"the executed bench trial is unsolved: {exec_row['message']}"
+print(f"bench --execute cost {float(exec_row['cost'])!r} verdict {exec_row['execution']}, "
+      f"run cost {run['plan']['cost']!r} success {run['success']}")
+assert run["plan"]["cost"] == float(exec_row["cost"]), "jist run planned another path"
+assert run["success"] == (exec_row["execution"] == "success"), "another verdict"
 PY
 echo "bench_replay_test: OK"

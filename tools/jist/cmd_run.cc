@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "benchmark/trial.h"
 #include "commands.h"
 #include "common/check.h"
 #include "testbed/trial.h"
@@ -109,8 +110,14 @@ void RegisterRun(CLI::App& app) {
   auto json_path = std::make_shared<std::string>();
   auto camera = std::make_shared<std::string>();
   auto size = std::make_shared<std::vector<int>>(std::vector<int>{640, 480});
+  auto bench_seed = std::make_shared<bool>(false);
   AddSceneOptions(cmd, *request);
   AddPlanningOptions(cmd, *o);
+  cmd->add_flag("--bench-seed", *bench_seed,
+                "Seed the planner as `jist bench` does on this clutter seed (from --seed and "
+                "--planner) instead of with --seed itself: with the suite's settings (--set "
+                "kappa=20 for jist) and the trial's --iterations (its record's) this replays a "
+                "trial of `jist bench --follow-up --execute`");
   cmd->add_option("--render", *video, "Write an MP4 video of the run (H.264, 30 fps)");
   cmd->add_option("--frames", *frames, "Write key-frame PNGs (start, pre-grasp, grasp, lift / "
                                        "release, end) into this directory");
@@ -158,7 +165,7 @@ void RegisterRun(CLI::App& app) {
     if (!camera->empty()) {
       result.request.camera = ParseCamera(*camera, SceneCameraSpec(result.problem));
     }
-    Rng rng(r.seed);
+    Rng rng(*bench_seed ? bench::PlannerSeed(r.seed, r.planner) : r.seed);
     result.plan = PlanTrial(result.problem, result.request, rng, &result.timings,
                             &result.validation);
     ExecuteTrial(result);
