@@ -638,10 +638,11 @@ TEST_F(Jist, AStalledSearchGivesTheGoalForestMoreIterations) {
             r.without.counters.ik_attempts * r.with.history.front().iteration);
 }
 
-// iiwa14 + ReFlex shelf seed 36 again: the tree node nearest to the forest is pressed against
-// the shelf, and every straight edge from it toward the forest collides at once. Always
-// connecting from the nearest node, the search has no solution in 10,000 iterations; from
-// the nearest of the 16 nearest that has not failed 4 times, it has one.
+// iiwa14 + ReFlex shelf seed 36 again. The tree node nearest to a forest node is often one
+// pressed against the clutter, whose straight edges toward the forest collide at once (on the
+// benchmark's iiwa14 shelf seed 38, one node was the source of 2,275 such edges). Always
+// connecting from the nearest node, this search has no solution in 10,000 iterations; from
+// the nearest of the 16 nearest that has not failed so 4 times, it has one.
 TEST_F(Jist, AConnectionThatKeepsCollidingAtOnceMovesToAnotherTreeNode) {
   TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 36);
   JistSettings nearest;
