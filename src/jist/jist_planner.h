@@ -14,8 +14,8 @@
 //
 // Beyond the paper (ik_goal_bias > 0): a fraction of iterations instead runs one step of
 // RRT-Connect between the tree and a forest in joint space rooted at goal configurations
-// found by IK from random starts or from tree nodes (ik_seed_tree). The tree's Jacobian steering keeps the arm posture it
-// starts with; where that posture cannot reach a goal (a joint at its limit, the elbow against
+// found by IK from random starts or from tree nodes (ik_seed_tree). The tree's Jacobian
+// steering keeps the arm posture it starts with; where that posture cannot reach a goal (a joint at its limit, the elbow against
 // a shelf board), the forest brings the other postures, and a connection grafts the forest
 // branch onto the tree, which then optimises it like any other. The pool of IK roots keeps
 // growing slowly once full (ik_goal_growth): roots that all sit where the forest cannot leave
@@ -33,8 +33,8 @@
 // refocus_tries tries, while others have roots, are left out of the heuristic (refocus).
 // Edges are checked at collision_resolution as they are grown (the forest's, straight
 // lines among the clutter near the goals, at solution_resolution: forest_fine), a solution
-// once more at the problem's finer solution_resolution before it counts. That verdict is kept per edge (and
-// per forest edge), so a path is checked only where it is new; the nodes below an edge that
+// once more at the problem's finer solution_resolution before it counts. That verdict is kept
+// per edge (and per forest edge), so a path is checked only where it is new; the nodes below an edge that
 // fails are not drawn again, and a forest branch that fails is not grafted or grown again.
 // The sweep's first goals are tried before the A*, the rest in half of those iterations:
 // the goals once each, nearest (DISP from the start) first:

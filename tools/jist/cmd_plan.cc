@@ -15,6 +15,13 @@
 
 namespace jist::cli {
 
+void AddBenchSeedFlag(CLI::App* cmd, bool& flag, const std::string& replays) {
+  cmd->add_flag("--bench-seed", flag,
+                "Seed the planner as `jist bench` does on this clutter seed (from --seed and "
+                "--planner) instead of with --seed itself; with the suite's settings (--set "
+                "kappa=20 for jist) " + replays);
+}
+
 void AddPlanningOptions(CLI::App* cmd, PlanningOptions& o) {
   cmd->add_option("--task", o.task, "pick (reach a pre-grasp) or place (reach a pre-placement "
                                     "with the object in hand)")->capture_default_str();
@@ -91,11 +98,9 @@ void RegisterPlan(CLI::App& app) {
                 "The paper's goal test, as `jist bench` uses it unless --follow-up: the TCP at a "
                 "pre-grasp / pre-placement pose, without also requiring a collision-free "
                 "approach and lift from it");
-  cmd->add_flag("--bench-seed", *bench_seed,
-                "Seed the planner as `jist bench` does on this clutter seed (from --seed and "
-                "--planner) instead of with --seed itself: with --paper-goal-test and the "
-                "suite's settings (--set kappa=20 for jist) this is the benchmark's trial, the "
-                "same search iteration by iteration");
+  AddBenchSeedFlag(cmd, *bench_seed,
+                   "and --paper-goal-test this is the benchmark's trial, the same search "
+                   "iteration by iteration");
   cmd->add_option("--out", *out, "Output plan file (JSON)")->required();
   cmd->callback([=] {
     ProblemSettings settings;

@@ -113,11 +113,9 @@ void RegisterRun(CLI::App& app) {
   auto bench_seed = std::make_shared<bool>(false);
   AddSceneOptions(cmd, *request);
   AddPlanningOptions(cmd, *o);
-  cmd->add_flag("--bench-seed", *bench_seed,
-                "Seed the planner as `jist bench` does on this clutter seed (from --seed and "
-                "--planner) instead of with --seed itself: with the suite's settings (--set "
-                "kappa=20 for jist) and the trial's --iterations (its record's) this replays a "
-                "trial of `jist bench --follow-up --execute`");
+  AddBenchSeedFlag(cmd, *bench_seed,
+                   "and the trial's --iterations (its record's) this replays a trial of "
+                   "`jist bench --follow-up --execute`");
   cmd->add_option("--render", *video, "Write an MP4 video of the run (H.264, 30 fps)");
   cmd->add_option("--frames", *frames, "Write key-frame PNGs (start, pre-grasp, grasp, lift / "
                                        "release, end) into this directory");

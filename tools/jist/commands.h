@@ -40,6 +40,9 @@ struct PlanningOptions {
   std::string cache_dir;
 };
 void AddPlanningOptions(CLI::App* cmd, PlanningOptions& options);
+/// --bench-seed: the planner seeded as `jist bench` seeds it (bench::PlannerSeed of --seed
+/// and --planner); `replays` says what the flag, with the suite's settings, then replays.
+void AddBenchSeedFlag(CLI::App* cmd, bool& flag, const std::string& replays);
 
 /// Runs the chosen planner on the problem (building or loading the roadmap it needs).
 PlanResult RunPlanner(const ManipulationProblem& problem, const PlanningOptions& options, Rng& rng,
