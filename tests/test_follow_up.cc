@@ -1,7 +1,9 @@
 // The follow-up check: a pick's goal configuration counts only when the executor's approach
-// (2 cm to the grasp) and lift (10 cm up) from it are collision-free for the arm.
+// (2 cm to the grasp) and lift (10 cm up) from it are collision-free for the arm, and the lift
+// for the target it carries.
 #include <gtest/gtest.h>
 
+#include "collision/checks.h"
 #include "collision/follow_up.h"
 #include "jist/path_tools.h"
 #include "jist/planning_problem.h"
@@ -13,12 +15,13 @@ namespace {
 
 class FollowUpTest : public testing::MujocoTest {
  protected:
-  static ManipulationProblem ShelfPick(bool check_follow_up) {
+  static ManipulationProblem ShelfPick(bool check_follow_up, const std::string& robot = "iiwa14",
+                                       const std::string& gripper = "reflex", uint64_t seed = 1) {
     SceneRequest request;
-    request.robot = "iiwa14";
-    request.gripper = "reflex";
+    request.robot = robot;
+    request.gripper = gripper;
     request.scene = "shelf";
-    request.seed = 1;
+    request.seed = seed;
     ProblemSettings settings;
     settings.check_follow_up = check_follow_up;
     return MakeProblem(request, Task::kPick, settings);
@@ -32,6 +35,7 @@ TEST_F(FollowUpTest, EveryPickGoalHasTheApproachAndTheLift) {
   EXPECT_GE(p.follow_up_ignore_body, 0);
   for (size_t g = 0; g < p.goals.size(); ++g) {
     ASSERT_EQ(p.follow_ups[g].poses.size(), 2u);
+    EXPECT_EQ(p.follow_ups[g].carry_from, 1) << "the lift carries the target";
     const Transform& grasp = p.follow_ups[g].poses[0];
     const Transform& lifted = p.follow_ups[g].poses[1];
     EXPECT_LT((grasp.translation() - p.goals[g].X_WG_final.translation()).norm(), 1e-12);
@@ -81,6 +85,52 @@ TEST_F(FollowUpTest, AGoalPoseWithABlockedFollowUpIsNotAGoal) {
   for (FollowUp& f : planning.follow_ups) f.poses[1].translation().z() += 0.30;
   EXPECT_EQ(AcceptedGoal(planning, ws, p.q_feasible_goal), -1);
   EXPECT_GE(ReachedGoal(planning, kin, p.q_feasible_goal), 0);
+}
+
+TEST_F(FollowUpTest, TheTargetMovedUpAFullBinMeetsTheBoardAboveAndACentimetreUpNothing) {
+  const ManipulationProblem p = ShelfPick(true);
+  const int target = p.follow_up_ignore_body;
+  ASSERT_GE(target, 0);
+  CollisionWorkspace ws(*p.collision);
+  const mjModel* m = p.robot->mj();
+  Transform up = Transform::Identity();
+  up.translation().z() = 0.01;
+  EXPECT_TRUE(MovedBodyContacts(*p.collision, ws, target, up).empty());
+  // The bins are 0.30 m high: raised that much, the target is inside the board above.
+  up.translation().z() = 0.30;
+  const auto contacts = MovedBodyContacts(*p.collision, ws, target, up);
+  ASSERT_FALSE(contacts.empty());
+  for (const auto& [a, b] : contacts) {
+    EXPECT_EQ(m->geom_bodyid[a], target);
+    EXPECT_NE(m->geom_bodyid[b], target);
+  }
+}
+
+// The held target moves with the hand on the lift. Baxter + parallel jaws, shelf seed 4: the
+// target's top stands above the jaws, so as the lift grows it meets the board above 1 cm
+// before the arm and the hand do. The arm's check alone passed such a lift.
+TEST_F(FollowUpTest, ALiftThatDrivesTheHeldTargetIntoTheBoardAboveIsNotFree) {
+  const ManipulationProblem p = ShelfPick(true, "baxter", "parallel", 4);
+  ASSERT_EQ(p.q_feasible_goal.size(), p.robot->num_joints()) << "no feasible goal was found";
+  const PlanningProblem planning = MakePlanningProblem(p);
+  CollisionWorkspace ws(*p.collision);
+  const int g = AcceptedGoal(planning, ws, p.q_feasible_goal);
+  ASSERT_GE(g, 0);
+  // The shortest lift, in whole centimetres, that collides: carrying the target or not.
+  auto first_blocked_lift = [&](bool carried) {
+    for (int cm = 1; cm <= 30; ++cm) {
+      FollowUp f = p.follow_ups[g];
+      f.poses[1].translation().z() = f.poses[0].translation().z() + 0.01 * cm;
+      if (!carried) f.carry_from = -1;
+      if (!FollowUpFree(*p.collision, ws, p.q_feasible_goal, f, p.follow_up_ignore_body)) return cm;
+    }
+    return -1;
+  };
+  const int arm_alone = first_blocked_lift(false);
+  const int with_target = first_blocked_lift(true);
+  ASSERT_GT(arm_alone, 10) << "the executor's 10 cm lift is free";
+  EXPECT_GT(with_target, 10);
+  EXPECT_LT(with_target, arm_alone);
 }
 
 }  // namespace

@@ -245,6 +245,30 @@ double Clearance(const CollisionModel& model, CollisionWorkspace& ws, const VecX
   return best;
 }
 
+std::vector<std::pair<int, int>> MovedBodyContacts(const CollisionModel& model,
+                                                   CollisionWorkspace& ws, int body,
+                                                   const Transform& X_delta) {
+  const mjModel* m = model.robot().mj();
+  const auto& statics = model.statics();
+  std::vector<std::pair<int, int>> out;
+  for (size_t k = 0; k < statics.size(); ++k) {
+    const CollisionModel::Geom& a = statics[k];
+    if (m->geom_bodyid[a.mj_geom] != body) continue;
+    const fcl::Transform3d X_a = X_delta * model.static_poses()[k];
+    auto near_static = [&](int j) {
+      const CollisionModel::Geom& b = statics[j];
+      if (m->geom_bodyid[b.mj_geom] != body &&
+          !CollisionModel::MujocoFilters(m, a.mj_geom, b.mj_geom) &&
+          Collide(ws, a, X_a, b, model.static_poses()[j])) {
+        out.emplace_back(a.mj_geom, b.mj_geom);
+      }
+      return false;
+    };
+    ForStaticsNear(model, X_a.translation(), a.rbound, near_static);
+  }
+  return out;
+}
+
 std::vector<std::pair<int, int>> CollidingGeomPairs(const CollisionModel& model,
                                                     CollisionWorkspace& ws, const VecX& q) {
   PoseArm(model, ws, q);

@@ -30,6 +30,14 @@ bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const 
 /// obstacle (the world, the objects, the rest of the robot); 0 when in collision.
 double Clearance(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q);
 
+/// The MuJoCo geom pairs that the geoms of static body `body` (an object of the scene) touch
+/// when moved rigidly by X_delta (world frame) from where the scene holds them, each pair as
+/// (the body's geom, a static geom of the world or another object); pairs MuJoCo filters are
+/// not tested, nor the arm. The carried target's check on a pick's lift (see follow_up.h).
+std::vector<std::pair<int, int>> MovedBodyContacts(const CollisionModel& model,
+                                                   CollisionWorkspace& ws, int body,
+                                                   const Transform& X_delta);
+
 /// Every colliding MuJoCo geom pair at q (for diagnostics and tests), in no particular order.
 std::vector<std::pair<int, int>> CollidingGeomPairs(const CollisionModel& model,
                                                     CollisionWorkspace& ws, const VecX& q);

@@ -13,16 +13,22 @@
 namespace jist {
 
 /// What follows a goal: the TCP moves on straight lines through `poses` (world frame), each
-/// from the previous one, as kinematics/straight_line.h solves them.
+/// from the previous one, as kinematics/straight_line.h solves them. The lines to poses[k] for
+/// k >= carry_from carry the ignored body (the target, grasped at poses[carry_from - 1]) with
+/// the hand; -1 carries nothing.
 struct FollowUp {
   std::vector<Transform> poses;
+  int carry_from = -1;
 };
 
 /// True when the TCP can move from its pose at q (n planning joints) through follow_up.poses on
 /// straight lines (StraightLinePath with `settings`), every waypoint within joint limits and
 /// touching nothing but `ignore_body` (the target: the gripper reaches it at the grasp and
-/// carries it on the lift; -1 ignores nothing). An empty follow-up is free. Leaves the
-/// kinematics of the last configuration it checked in ws.kin.
+/// carries it on the lift; -1 ignores nothing). On the carried lines the body moves rigidly
+/// with the TCP and must touch no static geom it did not already touch where the scene holds
+/// it (its support, a neighbour it leans on: the lift slides off them): a tall object lifted
+/// into the shelf board above fails. An empty follow-up is free. Leaves the kinematics of the
+/// last configuration it checked in ws.kin.
 /// The check's straight lines: waypoints 1 cm apart (the executor's are 2 mm apart for a
 /// smooth motion; a link moves about as far as the TCP between checks).
 inline constexpr StraightLineSettings kFollowUpLines{.step = 0.01};

@@ -224,7 +224,7 @@ ManipulationProblem MakeProblemOnce(const SceneRequest& request, Task task,
     for (const GoalPose& goal : p.goals) {
       Transform lifted = goal.X_WG_final;
       lifted.translation().z() += settings.follow_up_lift;
-      p.follow_ups.push_back({{goal.X_WG_final, lifted}});
+      p.follow_ups.push_back({{goal.X_WG_final, lifted}, /*carry_from=*/1});
     }
   }
   return p;
