@@ -118,6 +118,12 @@ class Run {
       if (b >= 0) clutter_bodies_.push_back({b, static_cast<int>(i)});
     }
     q_ref_ = robot_.ArmConfiguration(Eigen::Map<const VecX>(d_->qpos, m_->nq));
+    for (int j = 0; j < m_->njnt; ++j) {
+      if (robot_.BodyIsGripper(m_->jnt_bodyid[j]) &&
+          (m_->jnt_type[j] == mjJNT_HINGE || m_->jnt_type[j] == mjJNT_SLIDE)) {
+        gripper_dofs_.push_back(m_->jnt_dofadr[j]);
+      }
+    }
     report_.task = p_.task;
     next_frame_ = 0;
   }
@@ -146,7 +152,17 @@ class Run {
     controller_.Apply(d_, q_ref_, qd_ref_, qdd_ref_);
     ApplyGripper();
     if (observer_ != nullptr) observer_->OnControl(m_, d_, d_->time, phase_);
+    const bool was_sealed = seal_.sealed_body() >= 0;
     seal_.Apply(d_);
+    if (!was_sealed && seal_.sealed_body() >= 0 && phase_ == Phase::kClose) {
+      // The seal fixes the grip where the cup met the face, which may be off the approach's
+      // end: the lip's contact can push the hand (a box held by its side lifted it 1 cm). An
+      // arm still driving the cup back to that end would drag the sealed object against its
+      // support and stretch the seal, and the lift would start from there. The arm holds
+      // where it is from now on, as a real arm lifts from its state at the grasp.
+      ArmNow();
+      q_ref_ = q_now_;
+    }
     mj_step2(m_, d_);
     seal_.AfterStep(d_);
     if (pinned_) Pin();
@@ -247,6 +263,12 @@ class Run {
       if (a == g.suction_actuator) c = closed_ ? 1.0 : 0.0;
       d_->ctrl[a] = c;
     }
+    // A hand's finger motors are geared: they hold their joints against the fingers' weight
+    // and the arm's swing. MuJoCo's finger servos are soft (the ReFlex tendons' kp 3, to grasp
+    // gently), and without this feed-forward the ReFlex thumb sagged 7 degrees as the arm
+    // turned the hand in transit, 1 cm at its tip, and caught a shelf board that the planned
+    // path, with the thumb where the planner models it, cleared by 7.6 mm.
+    for (int dof : gripper_dofs_) d_->qfrc_applied[dof] = d_->qfrc_bias[dof];
   }
   // Keeps the held object at its pose in the TCP frame, at rest relative to the world.
   void Pin() {
@@ -442,6 +464,7 @@ class Run {
   Phase phase_ = Phase::kSettle;
   int object_body_ = -1, object_qpos_ = -1, object_dof_ = -1;
   std::vector<std::pair<int, int>> clutter_bodies_;  // body id, index into scene.objects
+  std::vector<int> gripper_dofs_;
   std::vector<Transform> rest_;
   Transform object_rest_ = Transform::Identity();
   std::vector<Vec3> planned_tcp_;
