@@ -50,13 +50,8 @@ class FingerSag : public ExecutionObserver {
 };
 
 double TransitSag(const char* robot, const char* scene, uint64_t seed, bool drop_feed_forward) {
-  TrialRequest request =
-      testing::EndToEndRequest(robot, "reflex", scene, seed, Task::kPick, "e2e_holds");
-  TrialResult result;
-  result.request = request;
-  result.problem = PrepareTrial(request);
-  Rng rng(request.seed);
-  result.plan = PlanTrial(result.problem, request, rng, &result.timings, &result.validation);
+  TrialResult result = testing::PlannedTrial(
+      testing::EndToEndRequest(robot, "reflex", scene, seed, Task::kPick, "e2e_holds"));
   EXPECT_TRUE(result.plan.solved());
   FingerSag observer(*result.problem.robot, drop_feed_forward);
   EXPECT_EQ(observer.joints(), 8u) << "the ReFlex hand's hinges";
@@ -100,13 +95,8 @@ class SealedLift : public testing::MujocoTest,
 // approach ended, 1 cm from where the lip had pushed it and the seal formed.
 TEST_P(SealedLift, TheTargetRisesWithTheHand) {
   const auto& [scene, seed] = GetParam();
-  TrialRequest request =
-      testing::EndToEndRequest("sda10f", "vacuum", scene, seed, Task::kPick, "e2e_holds");
-  TrialResult result;
-  result.request = request;
-  result.problem = PrepareTrial(request);
-  Rng rng(request.seed);
-  result.plan = PlanTrial(result.problem, request, rng, &result.timings, &result.validation);
+  TrialResult result = testing::PlannedTrial(
+      testing::EndToEndRequest("sda10f", "vacuum", scene, seed, Task::kPick, "e2e_holds"));
   ASSERT_TRUE(result.plan.solved());
   HandRise observer(result.problem.robot->tcp_site());
   result.request.observer = &observer;

@@ -50,12 +50,7 @@ class OpenDuringLift : public ExecutionObserver {
 class Verdict : public testing::MujocoTest, public ::testing::WithParamInterface<const char*> {};
 
 TEST_P(Verdict, OpeningTheGripperDuringTheLiftDropsTheTarget) {
-  TrialRequest request = Request("iiwa14", GetParam(), 1);
-  TrialResult result;
-  result.request = request;
-  result.problem = PrepareTrial(request);
-  Rng rng(request.seed);
-  result.plan = PlanTrial(result.problem, request, rng, &result.timings, &result.validation);
+  TrialResult result = testing::PlannedTrial(Request("iiwa14", GetParam(), 1));
   ASSERT_TRUE(result.plan.solved());
   OpenDuringLift fault(*result.problem.robot);
   result.request.observer = &fault;

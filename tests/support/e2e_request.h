@@ -24,4 +24,15 @@ inline TrialRequest EndToEndRequest(const std::string& robot, const std::string&
   return request;
 }
 
+/// The scene and JIST's plan of `request`, not yet executed: a test sets an observer on
+/// result.request and then calls ExecuteTrial(result).
+inline TrialResult PlannedTrial(const TrialRequest& request) {
+  TrialResult result;
+  result.request = request;
+  result.problem = PrepareTrial(request);
+  Rng rng(request.seed);
+  result.plan = PlanTrial(result.problem, request, rng, &result.timings, &result.validation);
+  return result;
+}
+
 }  // namespace jist::testing
