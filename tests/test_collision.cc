@@ -257,6 +257,33 @@ TEST_F(Distances, MotionChecksFindAThinWallAtFineResolutionOnly) {
   EXPECT_TRUE(MotionFree(*p.model, ws, a, b, 2.0));
 }
 
+TEST_F(Distances, AMotionsInteriorIsCheckedWithoutItsEnds) {
+  // The same wall; the probe starts inside it, or ends inside it, or crosses it.
+  Probe p = MakeProbe(R"(<geom type="sphere" size="0.01"/>)",
+                      R"(<geom type="box" pos="0.2 0 1" size="0.005 0.3 0.3"/>)");
+  CollisionWorkspace ws(*p.model);
+  VecX in_wall(1), before(1), after(1);
+  in_wall << 0.2;
+  before << -0.5;
+  after << 0.9;
+  // Ends in the wall, interior clear of it (checked 5 cm apart, the nearest 5 cm from the
+  // wall's middle): the interior is free, the motion is not.
+  EXPECT_TRUE(MotionInteriorFree(*p.model, ws, before, in_wall, 0.05));
+  EXPECT_FALSE(MotionFree(*p.model, ws, before, in_wall, 0.05));
+  EXPECT_TRUE(MotionInteriorFree(*p.model, ws, in_wall, after, 0.05));
+  // Crossing it: the interior meets it (x = 0.2 is the 14th of 28 steps), the ends do not.
+  EXPECT_FALSE(MotionInteriorFree(*p.model, ws, before, after, 0.05));
+  // It checks the configurations MotionFree checks besides the end: one fewer.
+  ws.counters = {};
+  VecX near(1);
+  near << -0.3;
+  EXPECT_TRUE(MotionFree(*p.model, ws, before, near, 0.01));
+  const uint64_t motion = ws.counters.configurations;
+  ws.counters = {};
+  EXPECT_TRUE(MotionInteriorFree(*p.model, ws, before, near, 0.01));
+  EXPECT_EQ(ws.counters.configurations, motion - 1);
+}
+
 class Attached : public testing::MujocoTest {};
 
 TEST_F(Attached, HeldObjectMovesWithTheGripperAndIsChecked) {

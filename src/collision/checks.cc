@@ -169,6 +169,13 @@ bool MotionFree(const CollisionModel& model, CollisionWorkspace& ws,
   ++ws.counters.motions;
   if (check_start && !ConfigurationFree(model, ws, a)) return false;
   if (!ConfigurationFree(model, ws, b)) return false;
+  return MotionInteriorFree(model, ws, a, b, resolution);
+}
+
+bool MotionInteriorFree(const CollisionModel& model, CollisionWorkspace& ws,
+                        const Eigen::Ref<const VecX>& a, const Eigen::Ref<const VecX>& b,
+                        double resolution) {
+  JIST_DEMAND(resolution > 0, "motion resolution must be positive");
   const double largest = (b - a).cwiseAbs().maxCoeff();
   const int steps = std::max(1, static_cast<int>(std::ceil(largest / resolution)));
   int stride = 1;

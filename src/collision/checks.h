@@ -22,6 +22,12 @@ bool MotionFree(const CollisionModel& model, CollisionWorkspace& ws,
                 const Eigen::Ref<const VecX>& a, const Eigen::Ref<const VecX>& b, double resolution,
                 bool check_start = false);
 
+/// True when the configurations strictly between a and b that MotionFree checks are free (a
+/// and b themselves are not checked): the part of a motion left once its ends are known free.
+bool MotionInteriorFree(const CollisionModel& model, CollisionWorkspace& ws,
+                        const Eigen::Ref<const VecX>& a, const Eigen::Ref<const VecX>& b,
+                        double resolution);
+
 /// True when the end effector alone, open, with the attached body, at TCP pose X_WT touches
 /// nothing in the world: the free-flying check of the end-effector roadmap search.
 bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const Transform& X_WT);

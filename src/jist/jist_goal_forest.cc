@@ -63,7 +63,7 @@ int Search::ConnectDirect(PlanResult& result, uint64_t iteration, bool* stop) {
   // best solution once there is one.
   const double g = EdgeCostAndEnd(0);
   if (s_.branch_and_bound && g >= best_cost_) return -1;
-  if (FreePrefix(0) < static_cast<int>(ws_.steer.size()) / ws_.n) {
+  if (!EdgeFree(0)) {
     ++result.counters.rejected_collision;
     return -1;
   }

@@ -241,6 +241,39 @@ int Search::FreePrefixFrom(const double* start) {
   return count;
 }
 
+bool Search::EdgeFree(int from) {
+  // The configurations FreePrefix checks, in another order: an edge that collides mostly runs
+  // into an obstacle and stays in it to its end (its target lies behind it), so its last
+  // waypoint is checked first, then the others by bisection, then the segments between them
+  // from the end back. A free edge costs the same checks as FreePrefix's, a colliding one
+  // often one instead of dozens.
+  const int n = ws_.n;
+  const int count = static_cast<int>(ws_.steer.size()) / n;
+  if (count == 0) return true;
+  auto waypoint = [&](int i) {
+    return Eigen::Map<const VecX>(
+        i < 0 ? ws_.q.data() + static_cast<size_t>(from) * n
+              : ws_.steer.data() + static_cast<size_t>(i) * n,
+        n);
+  };
+  if (!ConfigurationFree(*p_.collision, ws_.collision, waypoint(count - 1))) return false;
+  int stride = 1;
+  while (stride < count) stride *= 2;
+  for (; stride >= 1; stride /= 2) {
+    // Waypoints count - 1 - i for i = stride, 3 stride, ...: each level halves the gaps.
+    for (int i = stride; i < count; i += 2 * stride) {
+      if (!ConfigurationFree(*p_.collision, ws_.collision, waypoint(count - 1 - i))) return false;
+    }
+  }
+  for (int i = count - 1; i >= 0; --i) {
+    if (!MotionInteriorFree(*p_.collision, ws_.collision, waypoint(i - 1), waypoint(i),
+                            s_.collision_resolution)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 std::vector<VecX> Search::PathTo(int node) const {
   std::vector<int> chain;
   for (int v = node; v >= 0; v = ws_.parent[v]) chain.push_back(v);
@@ -529,7 +562,10 @@ PlanResult Search::Run() {
       continue;
     }
     const int waypoints = static_cast<int>(ws_.steer.size()) / ws_.n;
-    const int free = FreePrefix(sel);
+    // The free part is wanted only when this failure would make the node truncate its edge.
+    const bool would_truncate =
+        s_.truncate_after >= 0 && ws_.failures[sel] + 1 > s_.truncate_after;
+    const int free = would_truncate ? FreePrefix(sel) : EdgeFree(sel) ? waypoints : 0;
     if (free < waypoints) {
       ++result.counters.rejected_collision;
       Failed(sel);

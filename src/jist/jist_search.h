@@ -50,6 +50,9 @@ class Search {
   // configuration at `start`, are reached without collision.
   int FreePrefix(int from);
   int FreePrefixFrom(const double* start);
+  // Whether the whole edge is free: FreePrefix(from) == its waypoints, decided by the same
+  // configurations, in an order that finds a collision sooner (see jist_search.cc).
+  bool EdgeFree(int from);
   // The goal the node at (X_WT, q) reaches and can carry on from (its follow-up), or -1.
   int GoalAt(const Transform& X_WT, const Eigen::Ref<const VecX>& q, PlanCounters& counters);
   void PushAction(int node, Kind kind, double h, int target);
