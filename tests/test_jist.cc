@@ -3,6 +3,7 @@
 // valid under MuJoCo's contacts, anytime, branch and bound, deterministic), plus bad input.
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -448,6 +449,48 @@ TEST_F(Jist, ShortcutsLowerTheCostAndLeaveTheTreeAsItWas) {
   ExpectValidSolution(s, shortcut, 1e-9);
   CollisionWorkspace cws(*s.planning.collision);
   EXPECT_EQ(AcceptedGoal(s.planning, cws, shortcut.path.back()), shortcut.goal_index);
+}
+
+// Each shortening of a solution is reported as it lands, not after the hundredth attempt:
+// the history holds, after the tree's solution at some iteration, several cheaper paths of
+// that same iteration (without re-targeting, the old report gave at most one), the last of
+// them the path ShortcutPath returns.
+TEST_F(Jist, ShortcutsAreReportedAsTheyLand) {
+  TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 1);
+  JistSettings settings;
+  settings.retarget.starts = 0;
+  JistWorkspace ws(s.planning);
+  Rng rng(1);
+  const PlanResult r =
+      SolveJist(s.planning, settings, Termination::AfterIterations(3000), ws, rng);
+  ASSERT_TRUE(r.solved()) << r.message;
+  std::map<uint64_t, int> per_iteration;
+  for (const Improvement& imp : r.history) ++per_iteration[imp.iteration];
+  int most = 0;
+  for (const auto& [iteration, count] : per_iteration) most = std::max(most, count);
+  EXPECT_GE(most, 3);
+  for (size_t i = 1; i < r.history.size(); ++i) {
+    EXPECT_LT(r.history[i].cost, r.history[i - 1].cost);
+    EXPECT_GE(r.history[i].time, r.history[i - 1].time);
+  }
+  // ShortcutPath's own calls: decreasing costs, the last one its result.
+  std::vector<VecX> path = r.path;
+  std::vector<double> seen;
+  ShortcutWorkspace scratch;
+  CollisionWorkspace cws(*s.planning.collision);
+  Rng shortcut_rng(7);
+  ShortcutSettings shortcut;
+  shortcut.attempts = 200;
+  // A detour through the start and back doubles the path: there is something to cut.
+  std::vector<VecX> detour = path;
+  detour.insert(detour.end(), path.rbegin() + 1, path.rend());
+  detour.insert(detour.end(), path.begin() + 1, path.end());
+  const double cost = ShortcutPath(
+      s.planning, cws, shortcut, shortcut_rng, detour, scratch, [] { return false; },
+      [&](double c) { seen.push_back(c); });
+  ASSERT_FALSE(seen.empty());
+  EXPECT_DOUBLE_EQ(seen.back(), cost);
+  for (size_t i = 1; i < seen.size(); ++i) EXPECT_LT(seen[i], seen[i - 1]);
 }
 
 // Re-targeting is reported, not grown from, like shortcuts: on the goal forest alone (every

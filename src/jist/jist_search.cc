@@ -386,9 +386,14 @@ int Search::AddEdgeNode(int sel, double g, PlanResult& result, uint64_t iteratio
     }
   }
   if (s_.shortcut.attempts > 0) {
-    const double c =
-        ShortcutPath(p_, ws_.collision, s_.shortcut, shortcut_rng_, candidate_, shortcut_,
-                     [this] { return term_.TimeUp() || term_.Cancelled(); });
+    // Each shortening is reported as it lands: a hundred attempts with fine checks take tens of
+    // milliseconds, and the path after the first few is most of the gain.
+    const double c = ShortcutPath(
+        p_, ws_.collision, s_.shortcut, shortcut_rng_, candidate_, shortcut_,
+        [this] { return term_.TimeUp() || term_.Cancelled(); },
+        [&](double cost) {
+          if (cost < reported_cost_) report(cost, true);
+        });
     ++result.counters.shortcuts;
     if (c < reported_cost_) report(c, false);
   }

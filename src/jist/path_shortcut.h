@@ -39,16 +39,27 @@ bool TryShortcut(const PlanningProblem& problem, CollisionWorkspace& ws,
 }  // namespace internal
 
 /// Shortens `path` in place; returns its DISP cost afterwards (PathCost at cost_resolution).
-/// Stops early when stop() returns true (checked before each attempt).
+/// Stops early when stop() returns true (checked before each attempt); calls improved(cost)
+/// after each attempt that shortened the path, with the path's cost then (an anytime planner
+/// reports the path at once rather than after the last attempt).
+template <class Stop, class Improved>
+double ShortcutPath(const PlanningProblem& problem, CollisionWorkspace& ws,
+                    const ShortcutSettings& settings, Rng& rng, std::vector<VecX>& path,
+                    ShortcutWorkspace& scratch, Stop&& stop, Improved&& improved) {
+  internal::Cumulate(problem, ws.kin, path, settings.cost_resolution, scratch);
+  for (int a = 0; a < settings.attempts && path.size() > 2 && !stop(); ++a) {
+    if (internal::TryShortcut(problem, ws, settings, rng, path, scratch)) {
+      improved(scratch.cumulative.back());
+    }
+  }
+  return scratch.cumulative.empty() ? 0.0 : scratch.cumulative.back();
+}
+
 template <class Stop>
 double ShortcutPath(const PlanningProblem& problem, CollisionWorkspace& ws,
                     const ShortcutSettings& settings, Rng& rng, std::vector<VecX>& path,
                     ShortcutWorkspace& scratch, Stop&& stop) {
-  internal::Cumulate(problem, ws.kin, path, settings.cost_resolution, scratch);
-  for (int a = 0; a < settings.attempts && path.size() > 2 && !stop(); ++a) {
-    internal::TryShortcut(problem, ws, settings, rng, path, scratch);
-  }
-  return scratch.cumulative.empty() ? 0.0 : scratch.cumulative.back();
+  return ShortcutPath(problem, ws, settings, rng, path, scratch, stop, [](double) {});
 }
 
 }  // namespace jist
