@@ -284,6 +284,54 @@ TEST_F(Distances, AMotionsInteriorIsCheckedWithoutItsEnds) {
   EXPECT_EQ(ws.counters.configurations, motion - 1);
 }
 
+TEST_F(Distances, WaypointsAreCheckedEndFirstWithMotionFreesVerdict) {
+  // The probe moves in x through waypoints 5 cm apart toward the wall at x = 0.2.
+  Probe p = MakeProbe(R"(<geom type="sphere" size="0.01"/>)",
+                      R"(<geom type="box" pos="0.2 0 1" size="0.005 0.3 0.3"/>)");
+  CollisionWorkspace ws(*p.model);
+  auto path_to = [](double end) {
+    std::vector<VecX> path;
+    for (double x = -0.5; x <= end + 1e-9; x += 0.05) path.push_back(VecX::Constant(1, x));
+    return path;
+  };
+  auto end_first = [&](const std::vector<VecX>& path) {
+    return WaypointsFreeEndFirst(
+        *p.model, ws, static_cast<int>(path.size()) - 1,
+        [&](int i) -> const VecX& { return path[i + 1]; }, 0.01);
+  };
+  auto from_start = [&](const std::vector<VecX>& path) {
+    for (size_t i = 1; i < path.size(); ++i) {
+      if (!MotionFree(*p.model, ws, path[i - 1], path[i], 0.01)) return false;
+    }
+    return true;
+  };
+  // Short of the wall: free either way, the same configurations checked.
+  const std::vector<VecX> short_of = path_to(0.1);
+  ws.counters = {};
+  EXPECT_TRUE(from_start(short_of));
+  const uint64_t sequential = ws.counters.configurations;
+  ws.counters = {};
+  EXPECT_TRUE(end_first(short_of));
+  EXPECT_EQ(ws.counters.configurations, sequential);
+  // Ending in the wall: both find it, end first with one check.
+  const std::vector<VecX> into = path_to(0.2);
+  ws.counters = {};
+  EXPECT_FALSE(from_start(into));
+  EXPECT_GT(ws.counters.configurations, 10u);
+  ws.counters = {};
+  EXPECT_FALSE(end_first(into));
+  EXPECT_EQ(ws.counters.configurations, 1u);
+  // Through it in one segment, both ends free: found among the interiors.
+  const std::vector<VecX> through = {VecX::Constant(1, -0.5), VecX::Constant(1, 0.9)};
+  EXPECT_FALSE(end_first(through));
+  EXPECT_FALSE(from_start(through));
+  // No waypoints: nothing to check.
+  ws.counters = {};
+  EXPECT_TRUE(WaypointsFreeEndFirst(*p.model, ws, 0, [&](int) -> const VecX& { return into[0]; },
+                                    0.01));
+  EXPECT_EQ(ws.counters.configurations, 0u);
+}
+
 class Attached : public testing::MujocoTest {};
 
 TEST_F(Attached, HeldObjectMovesWithTheGripperAndIsChecked) {

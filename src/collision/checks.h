@@ -28,6 +28,32 @@ bool MotionInteriorFree(const CollisionModel& model, CollisionWorkspace& ws,
                         const Eigen::Ref<const VecX>& a, const Eigen::Ref<const VecX>& b,
                         double resolution);
 
+/// True when the motion from waypoint(-1) through waypoint(0), ..., waypoint(count - 1) is
+/// free at `resolution`: the configurations MotionFree checks segment by segment from the start
+/// (waypoint(-1) itself not), so the same verdict, in another order. The last waypoint first,
+/// then the others by bisection, then the segments' interiors from the end back: a motion that
+/// collides mostly runs into an obstacle and stays in it to its end (its target lies behind
+/// it), so one check often decides what takes dozens from the start. waypoint(i) returns
+/// something an Eigen::Ref<const VecX> binds to.
+template <class Waypoint>
+bool WaypointsFreeEndFirst(const CollisionModel& model, CollisionWorkspace& ws, int count,
+                           Waypoint&& waypoint, double resolution) {
+  if (count <= 0) return true;
+  if (!ConfigurationFree(model, ws, waypoint(count - 1))) return false;
+  int stride = 1;
+  while (stride < count) stride *= 2;
+  for (; stride >= 1; stride /= 2) {
+    // Waypoints count - 1 - i for i = stride, 3 stride, ...: each level halves the gaps.
+    for (int i = stride; i < count; i += 2 * stride) {
+      if (!ConfigurationFree(model, ws, waypoint(count - 1 - i))) return false;
+    }
+  }
+  for (int i = count - 1; i >= 0; --i) {
+    if (!MotionInteriorFree(model, ws, waypoint(i - 1), waypoint(i), resolution)) return false;
+  }
+  return true;
+}
+
 /// True when the end effector alone, open, with the attached body, at TCP pose X_WT touches
 /// nothing in the world: the free-flying check of the end-effector roadmap search.
 bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const Transform& X_WT);

@@ -242,36 +242,15 @@ int Search::FreePrefixFrom(const double* start) {
 }
 
 bool Search::EdgeFree(int from) {
-  // The configurations FreePrefix checks, in another order: an edge that collides mostly runs
-  // into an obstacle and stays in it to its end (its target lies behind it), so its last
-  // waypoint is checked first, then the others by bisection, then the segments between them
-  // from the end back. A free edge costs the same checks as FreePrefix's, a colliding one
-  // often one instead of dozens.
   const int n = ws_.n;
-  const int count = static_cast<int>(ws_.steer.size()) / n;
-  if (count == 0) return true;
-  auto waypoint = [&](int i) {
-    return Eigen::Map<const VecX>(
-        i < 0 ? ws_.q.data() + static_cast<size_t>(from) * n
-              : ws_.steer.data() + static_cast<size_t>(i) * n,
-        n);
-  };
-  if (!ConfigurationFree(*p_.collision, ws_.collision, waypoint(count - 1))) return false;
-  int stride = 1;
-  while (stride < count) stride *= 2;
-  for (; stride >= 1; stride /= 2) {
-    // Waypoints count - 1 - i for i = stride, 3 stride, ...: each level halves the gaps.
-    for (int i = stride; i < count; i += 2 * stride) {
-      if (!ConfigurationFree(*p_.collision, ws_.collision, waypoint(count - 1 - i))) return false;
-    }
-  }
-  for (int i = count - 1; i >= 0; --i) {
-    if (!MotionInteriorFree(*p_.collision, ws_.collision, waypoint(i - 1), waypoint(i),
-                            s_.collision_resolution)) {
-      return false;
-    }
-  }
-  return true;
+  return WaypointsFreeEndFirst(
+      *p_.collision, ws_.collision, static_cast<int>(ws_.steer.size()) / n,
+      [&](int i) {
+        return Eigen::Map<const VecX>(i < 0 ? ws_.q.data() + static_cast<size_t>(from) * n
+                                            : ws_.steer.data() + static_cast<size_t>(i) * n,
+                                      n);
+      },
+      s_.collision_resolution);
 }
 
 std::vector<VecX> Search::PathTo(int node) const {

@@ -67,11 +67,10 @@ double RetargetPath(const PlanningProblem& problem, CollisionWorkspace& ws,
                        scratch.scratch);
     }
     if (!(c < cost)) continue;
-    bool free = true;
-    for (size_t w = i + 1; w < candidate.size() && free; ++w) {
-      free = MotionFree(*problem.collision, ws, candidate[w - 1], candidate[w],
-                        problem.solution_resolution);
-    }
+    // End first: most candidates run the hand into the clutter near the goal.
+    const bool free = WaypointsFreeEndFirst(
+        *problem.collision, ws, static_cast<int>(candidate.size()) - i - 1,
+        [&](int w) -> const VecX& { return candidate[i + 1 + w]; }, problem.solution_resolution);
     if (!free || !FollowUpAt(problem, ws, candidate.back(), goal)) continue;
     path.swap(candidate);
     return c;
