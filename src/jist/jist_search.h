@@ -51,7 +51,7 @@ class Search {
   int FreePrefix(int from);
   int FreePrefixFrom(const double* start);
   // Whether the whole edge is free: FreePrefix(from) == its waypoints, decided by the same
-  // configurations, in an order that finds a collision sooner (see jist_search.cc).
+  // configurations, in an order that finds a collision sooner (WaypointsFreeEndFirst).
   bool EdgeFree(int from);
   // The goal the node at (X_WT, q) reaches and can carry on from (its follow-up), or -1.
   int GoalAt(const Transform& X_WT, const Eigen::Ref<const VecX>& q, PlanCounters& counters);
