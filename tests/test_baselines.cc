@@ -19,7 +19,6 @@
 #include "jist/baseline_common.h"
 #include "jist/baseline_ompl.h"
 #include "jist/baseline_sdf.h"
-#include "jist/baseline_tcp_chain.h"
 #include "jist/path_tools.h"
 #include "jist/planner_registry.h"
 #include "kinematics/disp.h"
@@ -52,27 +51,6 @@ const PlanningProblem& Problem(const std::string& robot, const std::string& grip
 }
 
 const PlanningProblem& EasyProblem() { return Problem("iiwa14", "parallel", "table", 1); }
-
-// --- TCP chain -----------------------------------------------------------------------------
-
-class TcpChainTest : public testing::MujocoTest {};
-
-TEST_F(TcpChainTest, AgreesWithMujocoKinematicsOnEveryRobot) {
-  for (const char* robot : {"iiwa14", "baxter", "sda10f"}) {
-    const RobotModelPtr model = testing::ComposeRobot(robot, "reflex");
-    Workspace ws(*model);
-    const TcpChain chain(*model, ws.data->qpos);
-    ASSERT_TRUE(chain.supported()) << robot;
-    Rng rng(3);
-    for (int i = 0; i < 300; ++i) {
-      const VecX q = RandomConfiguration(*model, rng);
-      const Transform a = chain.Pose(q);
-      const Transform b = TcpPoseAt(*model, ws, q);
-      ASSERT_LT((a.translation() - b.translation()).norm(), 1e-12) << robot;
-      ASSERT_LT((a.linear() - b.linear()).norm(), 1e-12) << robot;
-    }
-  }
-}
 
 // --- DISP objective ------------------------------------------------------------------------
 

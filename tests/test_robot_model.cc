@@ -1,6 +1,9 @@
 // Properties every composed robot + end effector must have: MuJoCo's Jacobians equal finite
 // differences of its forward kinematics, the home pose is free of self-collision, the planning
 // group and the hull points are what DISP and the planner expect.
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "common/rng.h"
@@ -203,28 +206,6 @@ TEST_P(EveryModel, SubtreeKinematicsEqualsMujocoKinematics) {
     for (int i = 0; i < 3 * m->nsite; ++i) ASSERT_EQ(ws.data->site_xpos[i], full->site_xpos[i]);
     for (int i = 0; i < 3 * m->njnt; ++i) ASSERT_EQ(ws.data->xanchor[i], full->xanchor[i]);
   }
-  // The partial updates: what each computes equals MuJoCo's, from a workspace left at another
-  // configuration.
-  const int tcp = model->tcp_site();
-  for (int trial = 0; trial < 20; ++trial) {
-    UpdateKinematics(*model, ws, RandomConfiguration(*model, rng));
-    const VecX q = RandomConfiguration(*model, rng);
-    mju_copy(full->qpos, ws.data->qpos, m->nq);
-    model->SetArmConfiguration(q, full->qpos);
-    mj_kinematics(m, full.get());
-    UpdateKinematics(*model, ws, q, Frames::kTcp);
-    for (int i = 0; i < 3; ++i) ASSERT_EQ(ws.data->site_xpos[3 * tcp + i], full->site_xpos[3 * tcp + i]);
-    for (int i = 0; i < 9; ++i) ASSERT_EQ(ws.data->site_xmat[9 * tcp + i], full->site_xmat[9 * tcp + i]);
-    UpdateKinematics(*model, ws, RandomConfiguration(*model, rng));
-    UpdateKinematics(*model, ws, q, Frames::kCollision);
-    for (int i = 0; i < 3; ++i) ASSERT_EQ(ws.data->site_xpos[3 * tcp + i], full->site_xpos[3 * tcp + i]);
-    for (int i = 0; i < 3 * m->nbody; ++i) ASSERT_EQ(ws.data->xpos[i], full->xpos[i]);
-    ASSERT_FALSE(model->moving_collision_geoms().empty());
-    for (int g : model->moving_collision_geoms()) {
-      for (int i = 0; i < 3; ++i) ASSERT_EQ(ws.data->geom_xpos[3 * g + i], full->geom_xpos[3 * g + i]);
-      for (int i = 0; i < 9; ++i) ASSERT_EQ(ws.data->geom_xmat[9 * g + i], full->geom_xmat[9 * g + i]);
-    }
-  }
   // A joint outside the arm written into the workspace (the SDA10F's torso) is noticed: the
   // next update is a full one.
   if (model->robot_id() == "sda10f") {
@@ -235,6 +216,74 @@ TEST_P(EveryModel, SubtreeKinematicsEqualsMujocoKinematics) {
     mju_copy(full->qpos, ws.data->qpos, m->nq);
     mj_kinematics(m, full.get());
     for (int i = 0; i < 3 * m->nsite; ++i) ASSERT_EQ(ws.data->site_xpos[i], full->site_xpos[i]);
+  }
+}
+
+// The hot loops' updates come from the folded ArmChain: what each computes equals MuJoCo's to
+// rounding, from a workspace left at another configuration.
+TEST_P(EveryModel, PartialKinematicsEqualMujocoKinematicsToRounding) {
+  const RobotModelPtr model = Model();
+  Workspace ws(*model);
+  MjDataPtr full(mj_makeData(model->kinematics_mj()));
+  Rng rng(32);
+  const mjModel* m = model->kinematics_mj();
+  const int tcp = model->tcp_site();
+  auto near = [](const mjtNum* a, const mjtNum* b, int n) {
+    double worst = 0;
+    for (int i = 0; i < n; ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+    return worst;
+  };
+  constexpr double kRounding = 1e-12;
+  for (int trial = 0; trial < 20; ++trial) {
+    UpdateKinematics(*model, ws, RandomConfiguration(*model, rng));
+    const VecX q = RandomConfiguration(*model, rng);
+    mju_copy(full->qpos, ws.data->qpos, m->nq);
+    model->SetArmConfiguration(q, full->qpos);
+    mj_kinematics(m, full.get());
+    for (Frames frames : {Frames::kTcp, Frames::kCollision}) {
+      UpdateKinematics(*model, ws, RandomConfiguration(*model, rng));
+      UpdateKinematics(*model, ws, q, frames);
+      const mjData* d = ws.data.get();
+      ASSERT_LT(near(d->site_xpos + 3 * tcp, full->site_xpos + 3 * tcp, 3), kRounding);
+      ASSERT_LT(near(d->site_xmat + 9 * tcp, full->site_xmat + 9 * tcp, 9), kRounding);
+      for (int j : model->joint_ids()) {
+        ASSERT_LT(near(d->xaxis + 3 * j, full->xaxis + 3 * j, 3), kRounding);
+        ASSERT_LT(near(d->xanchor + 3 * j, full->xanchor + 3 * j, 3), kRounding);
+        const int b = m->jnt_bodyid[j];
+        ASSERT_LT(near(d->xpos + 3 * b, full->xpos + 3 * b, 3), kRounding);
+        ASSERT_LT(near(d->xmat + 9 * b, full->xmat + 9 * b, 9), kRounding);
+      }
+      if (frames != Frames::kCollision) continue;
+      ASSERT_FALSE(model->moving_collision_geoms().empty());
+      for (int g : model->moving_collision_geoms()) {
+        ASSERT_LT(near(d->geom_xpos + 3 * g, full->geom_xpos + 3 * g, 3), kRounding);
+        ASSERT_LT(near(d->geom_xmat + 9 * g, full->geom_xmat + 9 * g, 9), kRounding);
+      }
+    }
+  }
+  // The other joints' values are folded into the chain: moving one (a ReFlex finger, the
+  // SDA10F's torso) and updating everything recompiles it.
+  const int other = [&] {
+    for (int j = 0; j < m->njnt; ++j) {
+      const bool planned = std::find(model->joint_ids().begin(), model->joint_ids().end(), j) !=
+                           model->joint_ids().end();
+      if (!planned && (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) &&
+          (model->BodyMovesWithArm(m->jnt_bodyid[j]) || model->robot_id() == "sda10f")) {
+        return j;
+      }
+    }
+    return -1;
+  }();
+  if (other >= 0) {
+    ws.data->qpos[m->jnt_qposadr[other]] += 0.2;
+    const VecX q = RandomConfiguration(*model, rng);
+    UpdateKinematics(*model, ws, q);  // notices the change: a full update
+    mju_copy(full->qpos, ws.data->qpos, m->nq);
+    mj_kinematics(m, full.get());
+    UpdateKinematics(*model, ws, RandomConfiguration(*model, rng), Frames::kTcp);
+    UpdateKinematics(*model, ws, q, Frames::kTcp);
+    EXPECT_LT(near(ws.data->site_xpos + 3 * tcp, full->site_xpos + 3 * tcp, 3), kRounding)
+        << "after moving " << mj_id2name(m, mjOBJ_JOINT, other);
   }
 }
 

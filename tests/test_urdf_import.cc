@@ -15,6 +15,7 @@
 #include "common/check.h"
 #include "common/pose.h"
 #include "common/rng.h"
+#include "kinematics/forward.h"
 #include "model/compose.h"
 #include "model/robot_model.h"
 #include "model/urdf_import.h"
@@ -127,6 +128,15 @@ class UrdfImport : public MujocoTest {
       if (n.find(text) != std::string::npos) return true;
     }
     return false;
+  }
+  // kArm converted, written as a robot file and composed with an end effector.
+  RobotModelPtr ComposeTestArm(const std::string& gripper) {
+    const std::string dir = testing::TempDir();
+    WriteFile(dir + "/testarm.xml", Convert(kArm));
+    CompositionRequest request;
+    request.robot = dir + "/testarm.xml";
+    request.gripper = gripper;
+    return RobotModel::FromComposition(Compose(request));
   }
   std::vector<std::string> notes_;
 };
@@ -341,12 +351,7 @@ TEST_F(UrdfImport, HomeIsZerosClampedIntoTheLimitsOrTheValuesGiven) {
 }
 
 TEST_F(UrdfImport, ComposesWithAnEndEffectorIntoAStableModel) {
-  const std::string dir = testing::TempDir();
-  WriteFile(dir + "/testarm.xml", Convert(kArm));
-  CompositionRequest request;
-  request.robot = dir + "/testarm.xml";
-  request.gripper = "vacuum";
-  const RobotModelPtr model = RobotModel::FromComposition(Compose(request));
+  const RobotModelPtr model = ComposeTestArm("vacuum");
   ASSERT_EQ(model->num_joints(), 3);
   EXPECT_EQ(model->joint_names(),
             (std::vector<std::string>{"testarm_j1", "testarm_j2", "testarm_j3"}));
@@ -374,6 +379,34 @@ TEST_F(UrdfImport, ComposesWithAnEndEffectorIntoAStableModel) {
   const VecX reached = model->ArmConfiguration(Eigen::Map<const VecX>(d->qpos, m->nq));
   EXPECT_LT((reached - q).cwiseAbs().maxCoeff(), 0.01) << reached.transpose();
   for (int i = 0; i < m->nv; ++i) EXPECT_LT(std::abs(d->qvel[i]), 0.05);
+}
+
+// The imported arm's axes are tilted (0.6 0 0.8) and along x, off the +-z fast path of the
+// folded chain: its Rodrigues turn agrees with mj_kinematics too.
+TEST_F(UrdfImport, FoldedChainKinematicsMatchMujocoOnTiltedAxes) {
+  const RobotModelPtr model = ComposeTestArm("parallel");
+  ASSERT_FALSE(model->moving_collision_geoms().empty());
+  const mjModel* m = model->kinematics_mj();
+  Workspace ws(*model);
+  MjDataPtr full(mj_makeData(m));
+  Rng rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    VecX q(3);
+    for (int i = 0; i < 3; ++i) q[i] = rng.Uniform(model->lower()[i], model->upper()[i]);
+    UpdateKinematics(*model, ws, q, Frames::kCollision);
+    mju_copy(full->qpos, ws.data->qpos, m->nq);
+    mj_kinematics(m, full.get());
+    for (int g : model->moving_collision_geoms()) {
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(ws.data->geom_xpos[3 * g + i], full->geom_xpos[3 * g + i], 1e-12);
+      }
+      for (int i = 0; i < 9; ++i) {
+        EXPECT_NEAR(ws.data->geom_xmat[9 * g + i], full->geom_xmat[9 * g + i], 1e-12);
+      }
+    }
+    const int t = model->tcp_site();
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(ws.data->site_xpos[3 * t + i], full->site_xpos[3 * t + i], 1e-12);
+  }
 }
 
 // A tree with two tool links: a camera mount next to the tool.

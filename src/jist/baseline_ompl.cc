@@ -98,8 +98,7 @@ bool CollisionMotionValidator::checkMotion(const ob::State* s1, const ob::State*
 
 DispObjective::DispObjective(const ob::SpaceInformationPtr& si, const PlanningProblem& problem,
                              Workspace* ws, double resolution)
-    : ob::OptimizationObjective(si), problem_(problem), ws_(ws), resolution_(resolution),
-      chain_(*problem.robot, ws->data->qpos) {
+    : ob::OptimizationObjective(si), problem_(problem), ws_(ws), resolution_(resolution) {
   JIST_DEMAND(problem.robot->num_joints() <= 32, "DispObjective supports up to 32 joints");
   description_ = "DISP path cost";
   // Never "good enough": RRT* keeps improving until the termination.
@@ -115,13 +114,12 @@ ob::Cost DispObjective::motionCost(const ob::State* s1, const ob::State* s2) con
       resolution_ > 0 ? std::max(1, static_cast<int>(std::ceil(largest / resolution_))) : 1;
   // Interpolated configurations in a fixed-capacity buffer: no allocation per evaluation.
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 32, 1> q(n);
-  auto tcp = [&]() { return chain_.supported() ? chain_.Pose(q) : TcpPoseAt(robot, *ws_, q); };
   q = a;
-  Transform previous = tcp();
+  Transform previous = TcpPoseAt(robot, *ws_, q);
   double cost = 0;
   for (int s = 1; s <= steps; ++s) {
     q.noalias() = a + (b - a) * (double(s) / steps);
-    const Transform X = tcp();
+    const Transform X = TcpPoseAt(robot, *ws_, q);
     cost += Disp(problem_.hull(), previous, X);
     previous = X;
   }

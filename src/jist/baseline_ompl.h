@@ -37,7 +37,6 @@
 #include "collision/collision_model.h"
 #include "common/rng.h"
 #include "jist/baseline_common.h"
-#include "jist/baseline_tcp_chain.h"
 #include "jist/planning_problem.h"
 #include "planning/termination.h"
 
@@ -95,8 +94,7 @@ class CollisionMotionValidator : public ob::MotionValidator {
 /// between evaluated TCP poses (0: the DISP between the two end poses only, a metric and a
 /// lower bound). At PathCost's resolution (0.02) the cost of an OMPL path is exactly the
 /// PathCost of its waypoints; coarser is cheaper (FK dominates) and a lower bound. States cost
-/// nothing. FK by TcpChain (the chain's fixed joints at the workspace's qpos), or with the
-/// workspace's MuJoCo data when the chain is not supported.
+/// nothing. FK on the workspace (its folded chain, the same as PathCost's).
 class DispObjective : public ob::OptimizationObjective {
  public:
   DispObjective(const ob::SpaceInformationPtr& si, const PlanningProblem& problem, Workspace* ws,
@@ -108,7 +106,6 @@ class DispObjective : public ob::OptimizationObjective {
   const PlanningProblem& problem_;
   Workspace* ws_;
   double resolution_;
-  TcpChain chain_;
 };
 
 /// An OMPL planner (or path simplifier) whose own RNG is seeded: OMPL keeps it in a protected

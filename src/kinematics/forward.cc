@@ -1,5 +1,7 @@
 #include "kinematics/forward.h"
 
+#include <algorithm>
+
 #include "common/check.h"
 
 namespace jist {
@@ -15,8 +17,21 @@ void UpdateKinematics(const RobotModel& model, Workspace& ws, const Eigen::Ref<c
     const double* now = ws.data->qpos;
     const double* then = ws.qpos_at_full.data();
     bool unchanged = true;
-    for (int i : model.other_qpos()) unchanged &= now[i] == then[i];
+    for (const auto& [begin, end] : model.other_qpos_runs()) {
+      unchanged = unchanged && std::equal(now + begin, now + end, then + begin);
+    }
     if (unchanged) {
+      if (frames != Frames::kAll) {
+        // The hot loops' updates: the folded chain when the subtree folds (arm_chain.h).
+        if (!ws.chain_current) {
+          ws.chain.Compile(model, ws.data.get());
+          ws.chain_current = true;
+        }
+        if (ws.chain.compiled()) {
+          ws.chain.Update(q, frames == Frames::kCollision, ws.data.get());
+          return;
+        }
+      }
       SubtreeKinematics(model, ws.data.get(), frames);
       return;
     }
@@ -28,6 +43,7 @@ void UpdateAllKinematics(const RobotModel& model, Workspace& ws) {
   mj_kinematics(model.kinematics_mj(), ws.data.get());
   ws.qpos_at_full = Eigen::Map<const VecX>(ws.data->qpos, model.mj()->nq);
   ws.static_frames_valid = true;
+  ws.chain_current = false;  // the other joints may have moved
 }
 
 namespace {

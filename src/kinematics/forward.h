@@ -13,19 +13,21 @@ namespace jist {
 using ArmJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 /// Which of the moving frames a kinematics update computes. The planners' hot loops need few
-/// of them: a collision check, the bodies and the collision geoms (a ReFlex hand has more
-/// visual geoms than collision ones); a TCP pose, the chain of bodies it hangs from.
+/// of them: a collision check, the collision geoms; a TCP pose, the TCP site. Both come from
+/// the workspace's folded ArmChain (arm_chain.h: equal to MuJoCo's frames to rounding, three
+/// times cheaper); kAll is MuJoCo's own arithmetic, to the bit.
 enum class Frames : uint8_t {
   kAll,        ///< bodies with their inertial frames, joints, geoms, sites (as mj_kinematics)
-  kCollision,  ///< bodies, joints, collision geoms and the TCP site
-  kTcp,        ///< the bodies from the first planning joint to the TCP's, and the TCP site
+  kCollision,  ///< as kTcp, and the moving collision geoms
+  kTcp,        ///< the planning joints' axes and anchors and their bodies, and the TCP site
 };
 
 /// Writes the planning-joint values q (n) into ws.data->qpos and updates the frames they move:
-/// MuJoCo's forward kinematics restricted to the arm's moving subtree when
-/// ws.static_frames_valid (the rest cannot have changed), the full mj_kinematics otherwise.
-/// The other joints keep their values. With `frames` other than kAll, the moving frames it
-/// leaves out keep stale values until the next kAll update.
+/// when ws.static_frames_valid and the other joints are where the last full update left them,
+/// only the arm's moving subtree (kAll) or the folded chain (kCollision, kTcp); otherwise the
+/// full mj_kinematics. The other joints keep their values. With `frames` other than kAll, the
+/// moving frames it leaves out (body quaternions, the bodies between planning joints, visual
+/// geoms, other sites) keep stale values until the next kAll update.
 void UpdateKinematics(const RobotModel& model, Workspace& ws, const Eigen::Ref<const VecX>& q,
                       Frames frames = Frames::kAll);
 
@@ -36,6 +38,7 @@ void UpdateAllKinematics(const RobotModel& model, Workspace& ws);
 /// mj_kinematics for the bodies [model.moving_body_begin(), end) and their geoms and sites
 /// only (those of `frames`), with the same operations in the same order as MuJoCo's, so the
 /// frames it computes are identical. Requires every other body's frame to be up to date in d.
+/// UpdateKinematics uses it for kAll, and for the others when the chain does not fold.
 void SubtreeKinematics(const RobotModel& model, mjData* d, Frames frames = Frames::kAll);
 
 /// UpdateKinematics plus mj_comPos, which MuJoCo's Jacobians need.

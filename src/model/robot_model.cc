@@ -167,6 +167,13 @@ void RobotModel::Initialize() {
   for (int adr = 0; adr < m->nq; ++adr) {
     if (!is_arm_qpos_[adr]) other_qpos_.push_back(adr);
   }
+  for (int adr : other_qpos_) {
+    if (!other_qpos_runs_.empty() && other_qpos_runs_.back().second == adr) {
+      ++other_qpos_runs_.back().second;
+    } else {
+      other_qpos_runs_.emplace_back(adr, adr + 1);
+    }
+  }
 
   // Bodies moved by the arm: the subtree of the first planning joint's body.
   moves_with_arm_.assign(m->nbody, false);

@@ -7,9 +7,11 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/pose.h"
+#include "model/arm_chain.h"
 #include "model/compose.h"
 #include "model/mujoco_load.h"
 
@@ -83,6 +85,9 @@ class RobotModel {
   const std::vector<bool>& is_arm_qpos() const { return is_arm_qpos_; }
   /// The qpos addresses that are not the arm's, ascending.
   const std::vector<int>& other_qpos() const { return other_qpos_; }
+  /// other_qpos() as runs [begin, end) of consecutive addresses (a scene's objects' free
+  /// joints make it long: the kinematics compare runs, not entries).
+  const std::vector<std::pair<int, int>>& other_qpos_runs() const { return other_qpos_runs_; }
 
   const GripperCommands& gripper() const { return gripper_; }
 
@@ -115,6 +120,7 @@ class RobotModel {
   std::vector<int> moving_geoms_, moving_sites_, moving_collision_geoms_, tcp_chain_bodies_;
   std::vector<bool> is_arm_qpos_;
   std::vector<int> other_qpos_;
+  std::vector<std::pair<int, int>> other_qpos_runs_;
   GripperCommands gripper_;
 };
 
@@ -130,6 +136,10 @@ struct Workspace {
   /// kinematics may update the subtree alone. Clear it after writing other joints' qpos.
   bool static_frames_valid = false;
   VecX qpos_at_full;  ///< (nq) qpos of the last full update: a change outside the arm is seen
+  /// The arm folded at the other joints' values of the last full update (UpdateKinematics
+  /// compiles it on first use after one; see arm_chain.h).
+  ArmChain chain;
+  bool chain_current = false;
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp;  ///< (3 x nv) scratch
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacr;  ///< (3 x nv) scratch
 };
