@@ -405,7 +405,9 @@ TEST_F(UrdfImport, FoldedChainKinematicsMatchMujocoOnTiltedAxes) {
       }
     }
     const int t = model->tcp_site();
-    for (int i = 0; i < 3; ++i) EXPECT_NEAR(ws.data->site_xpos[3 * t + i], full->site_xpos[3 * t + i], 1e-12);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(ws.data->site_xpos[3 * t + i], full->site_xpos[3 * t + i], 1e-12);
+    }
   }
 }
 

@@ -1,4 +1,4 @@
-// Forward kinematics and Jacobians of the planning arm, computed by MuJoCo.
+// Forward kinematics and Jacobians of the planning arm: MuJoCo's, or the folded arm_chain.h.
 #pragma once
 
 #include <cstdint>
@@ -14,8 +14,8 @@ using ArmJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 /// Which of the moving frames a kinematics update computes. The planners' hot loops need few
 /// of them: a collision check, the collision geoms; a TCP pose, the TCP site. Both come from
-/// the workspace's folded ArmChain (arm_chain.h: equal to MuJoCo's frames to rounding, three
-/// times cheaper); kAll is MuJoCo's own arithmetic, to the bit.
+/// the workspace's folded ArmChain (arm_chain.h: equal to MuJoCo's frames to rounding, at
+/// half the cost); kAll is MuJoCo's own arithmetic, to the bit.
 enum class Frames : uint8_t {
   kAll,        ///< bodies with their inertial frames, joints, geoms, sites (as mj_kinematics)
   kCollision,  ///< as kTcp, and the moving collision geoms

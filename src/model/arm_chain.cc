@@ -82,7 +82,8 @@ bool ArmChain::Compile(const RobotModel& robot, const mjData* d) {
     link_of[b - begin] = L;
     X_LB[b - begin] = X;
     if (has_link) {
-      bodies_.push_back({L, X.linear(), X.translation(), X.matrix() == Eigen::Matrix4d::Identity(), b});
+      const bool identity = X.matrix() == Eigen::Matrix4d::Identity();
+      bodies_.push_back({L, X.linear(), X.translation(), identity, b});
     }
   }
   // A frame on a moving body, carried by its link.
