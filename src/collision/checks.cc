@@ -51,18 +51,28 @@ bool ForStaticsNear(const CollisionModel& model, const Vec3& c, double r, Visit&
   return false;
 }
 
-// Moves the arm to q and poses the moving and attached geoms and the moving groups' spheres in
-// the world.
-void PoseArm(const CollisionModel& model, CollisionWorkspace& ws, const Eigen::Ref<const VecX>& q) {
+// Moves the arm to q and poses the moving groups' spheres and the attached geoms in the world,
+// and the moving geoms: all of them, or with `on_demand` only those the folded chain cannot
+// leave to PoseMoving (a check's broad phase reaches a few of the arm's geoms: the rest are
+// never posed).
+void PoseArm(const CollisionModel& model, CollisionWorkspace& ws, const Eigen::Ref<const VecX>& q,
+             bool on_demand) {
   const RobotModel& robot = model.robot();
-  UpdateKinematics(robot, ws.kin, q, Frames::kCollision);
-  const mjData* d = ws.kin.data.get();
-  const auto& moving = model.moving();
-  for (size_t i = 0; i < moving.size(); ++i) {
-    const int g = moving[i].mj_geom;
-    ws.moving_pose[i] = FclTransform(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g);
-    ws.moving_centre[i] = ws.moving_pose[i].translation();
+  on_demand = on_demand && !model.chain_geom_index().empty();
+  if (on_demand && UpdateFoldedKinematics(robot, ws.kin, q)) {
+    std::fill(ws.moving_posed.begin(), ws.moving_posed.end(), 0);
+  } else {
+    if (!on_demand) UpdateKinematics(robot, ws.kin, q, Frames::kCollision);
+    const mjData* d = ws.kin.data.get();
+    const auto& moving = model.moving();
+    for (size_t i = 0; i < moving.size(); ++i) {
+      const int g = moving[i].mj_geom;
+      ws.moving_pose[i] = FclTransform(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g);
+      ws.moving_centre[i] = ws.moving_pose[i].translation();
+    }
+    std::fill(ws.moving_posed.begin(), ws.moving_posed.end(), 1);
   }
+  const mjData* d = ws.kin.data.get();
   const auto& groups = model.moving_groups();
   for (size_t k = 0; k < groups.size(); ++k) {
     const int b = groups[k].body;
@@ -79,6 +89,18 @@ void PoseArm(const CollisionModel& model, CollisionWorkspace& ws, const Eigen::R
       ws.attached_centre[a] = ws.attached_pose[a].translation();
     }
   }
+}
+
+// Poses moving geom i from the folded chain, unless PoseArm or an earlier call did.
+__attribute__((always_inline)) inline void PoseMoving(const CollisionModel& model, CollisionWorkspace& ws, int i) {
+  if (ws.moving_posed[i]) return;
+  Mat3 R;
+  Vec3 p;
+  ws.kin.chain.GeomFrame(model.chain_geom_index()[i], R, p);
+  ws.moving_pose[i].linear() = R;
+  ws.moving_pose[i].translation() = p;
+  ws.moving_centre[i] = p;
+  ws.moving_posed[i] = 1;
 }
 
 // Tests every pair at the current poses; stops at the first collision unless `all` collects
@@ -108,8 +130,9 @@ bool AnyCollision(const CollisionModel& model, CollisionWorkspace& ws,
     auto near_static = [&](int j) {
       for (int k = group.begin; k < group.end; ++k) {
         const int i = group_geoms[k];
-        if (model.IsMovingStaticPair(i, j) &&
-            SphereTouchesStatic(model, j, ws.moving_centre[i], moving[i].rbound) &&
+        if (!model.IsMovingStaticPair(i, j)) continue;
+        PoseMoving(model, ws, i);
+        if (SphereTouchesStatic(model, j, ws.moving_centre[i], moving[i].rbound) &&
             test(moving[i], ws.moving_pose[i], statics[j], model.static_poses()[j])) {
           return true;
         }
@@ -127,6 +150,8 @@ bool AnyCollision(const CollisionModel& model, CollisionWorkspace& ws,
     }
     for (int p = gp.begin; p < gp.end; ++p) {
       const int i = by_group[p].a, j = by_group[p].b;
+      PoseMoving(model, ws, i);
+      PoseMoving(model, ws, j);
       if (SpheresOverlap(ws.moving_centre[i], moving[i].rbound, ws.moving_centre[j],
                          moving[j].rbound) &&
           test(moving[i], ws.moving_pose[i], moving[j], ws.moving_pose[j])) {
@@ -144,6 +169,7 @@ bool AnyCollision(const CollisionModel& model, CollisionWorkspace& ws,
     if (ForStaticsNear(model, ws.attached_centre[a], attached[a].rbound, near_static)) return true;
   }
   for (const auto& [a, i] : model.attached_moving_pairs()) {
+    PoseMoving(model, ws, i);
     if (SpheresOverlap(ws.attached_centre[a], attached[a].rbound, ws.moving_centre[i],
                        moving[i].rbound) &&
         test(attached[a], ws.attached_pose[a], moving[i], ws.moving_pose[i])) {
@@ -158,7 +184,7 @@ bool AnyCollision(const CollisionModel& model, CollisionWorkspace& ws,
 bool ConfigurationFree(const CollisionModel& model, CollisionWorkspace& ws,
                        const Eigen::Ref<const VecX>& q) {
   ++ws.counters.configurations;
-  PoseArm(model, ws, q);
+  PoseArm(model, ws, q, true);
   return !AnyCollision(model, ws, nullptr);
 }
 
@@ -227,7 +253,7 @@ bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const 
 }
 
 double Clearance(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q) {
-  PoseArm(model, ws, q);
+  PoseArm(model, ws, q, false);
   if (AnyCollision(model, ws, nullptr)) return 0.0;
   double best = std::numeric_limits<double>::infinity();
   auto measure = [&](const CollisionModel::Geom& a, const fcl::Transform3d& X_a, const Vec3& c_a,
@@ -278,7 +304,7 @@ std::vector<std::pair<int, int>> MovedBodyContacts(const CollisionModel& model,
 
 std::vector<std::pair<int, int>> CollidingGeomPairs(const CollisionModel& model,
                                                     CollisionWorkspace& ws, const VecX& q) {
-  PoseArm(model, ws, q);
+  PoseArm(model, ws, q, false);
   std::vector<std::pair<int, int>> out;
   AnyCollision(model, ws, &out);
   return out;

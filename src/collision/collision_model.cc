@@ -182,6 +182,18 @@ CollisionModel::CollisionModel(RobotModelPtr robot, const CollisionSetup& setup)
     }
   }
 
+  // Where the folded chain keeps each moving geom (its geoms are the robot's moving collision
+  // geoms); none when one is missing, and the checks then read every geom from MuJoCo's data.
+  const std::vector<int>& chain_geoms = robot_->moving_collision_geoms();
+  for (const Geom& geom : moving_) {
+    const auto it = std::find(chain_geoms.begin(), chain_geoms.end(), geom.mj_geom);
+    if (it == chain_geoms.end()) {
+      chain_geom_index_.clear();
+      break;
+    }
+    chain_geom_index_.push_back(static_cast<int>(it - chain_geoms.begin()));
+  }
+
   // Pairs, filtered as MuJoCo would.
   for (int i = 0; i < static_cast<int>(moving_.size()); ++i) {
     for (int j = 0; j < static_cast<int>(statics_.size()); ++j) {
@@ -342,6 +354,7 @@ CollisionWorkspace::CollisionWorkspace(const CollisionModel& model)
     : kin(model.robot()),
       moving_pose(model.moving().size(), fcl::Transform3d::Identity()),
       moving_centre(model.moving().size(), Vec3::Zero()),
+      moving_posed(model.moving().size(), 1),
       attached_pose(model.attached().size(), fcl::Transform3d::Identity()),
       attached_centre(model.attached().size(), Vec3::Zero()),
       flying_posed(model.gripper_geoms().size() + model.attached().size(), 0),

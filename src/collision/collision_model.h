@@ -77,6 +77,9 @@ class CollisionModel {
   bool IsMovingStaticPair(int i, int j) const {
     return moving_static_table_[static_cast<size_t>(i) * statics_.size() + j] != 0;
   }
+  /// Per moving geom, its index among robot().moving_collision_geoms(), the folded chain's
+  /// geoms (ArmChain::GeomFrame); empty when some moving geom is not among them.
+  const std::vector<int>& chain_geom_index() const { return chain_geom_index_; }
   /// The static geoms with bounded boxes in a tree over those boxes, and the others (planes).
   const BoxTree& static_tree() const { return static_tree_; }
   const std::vector<int>& unbounded_statics() const { return unbounded_statics_; }
@@ -150,6 +153,7 @@ class CollisionModel {
   double flying_radius_ = 0;
   std::vector<Pair> moving_static_, self_, gripper_static_, attached_static_, attached_moving_;
   std::vector<int> gripper_geoms_;
+  std::vector<int> chain_geom_index_;
   std::vector<uint8_t> moving_static_table_;
   BoxTree static_tree_;
   std::vector<int> unbounded_statics_;
@@ -178,6 +182,9 @@ class CollisionWorkspace {
   Workspace kin;                             ///< MuJoCo data used for the arm's kinematics
   std::vector<fcl::Transform3d> moving_pose; ///< per moving geom, world frame
   std::vector<Vec3> moving_centre;
+  /// Per moving geom: moving_pose and moving_centre are current. A configuration check poses
+  /// the geoms on first use, when the folded chain gives them (see checks.cc).
+  std::vector<uint8_t> moving_posed;
   std::vector<fcl::Transform3d> attached_pose;
   std::vector<Vec3> attached_centre;
   std::vector<uint8_t> flying_posed;         ///< per flying geom: posed for this query

@@ -6,8 +6,12 @@
 
 namespace jist {
 
-void UpdateKinematics(const RobotModel& model, Workspace& ws, const Eigen::Ref<const VecX>& q,
-                      Frames frames) {
+namespace {
+
+// UpdateKinematics, with `geoms_on_demand`: the folded chain leaves the collision geoms to
+// ArmChain::GeomFrame. True when the folded chain computed the frames.
+bool Update(const RobotModel& model, Workspace& ws, const Eigen::Ref<const VecX>& q,
+            Frames frames, bool geoms_on_demand) {
   JIST_DEMAND(q.size() == model.num_joints(), "configuration has ", q.size(), " values, the arm ",
               model.num_joints());
   model.SetArmConfiguration(q, ws.data->qpos);
@@ -28,15 +32,28 @@ void UpdateKinematics(const RobotModel& model, Workspace& ws, const Eigen::Ref<c
           ws.chain_current = true;
         }
         if (ws.chain.compiled()) {
-          ws.chain.Update(q, frames == Frames::kCollision, ws.data.get());
-          return;
+          ws.chain.Update(q, frames == Frames::kCollision && !geoms_on_demand, ws.data.get());
+          return true;
         }
       }
       SubtreeKinematics(model, ws.data.get(), frames);
-      return;
+      return false;
     }
   }
   UpdateAllKinematics(model, ws);
+  return false;
+}
+
+}  // namespace
+
+void UpdateKinematics(const RobotModel& model, Workspace& ws, const Eigen::Ref<const VecX>& q,
+                      Frames frames) {
+  Update(model, ws, q, frames, false);
+}
+
+bool UpdateFoldedKinematics(const RobotModel& model, Workspace& ws,
+                            const Eigen::Ref<const VecX>& q) {
+  return Update(model, ws, q, Frames::kCollision, true);
 }
 
 void UpdateAllKinematics(const RobotModel& model, Workspace& ws) {

@@ -31,6 +31,12 @@ enum class Frames : uint8_t {
 void UpdateKinematics(const RobotModel& model, Workspace& ws, const Eigen::Ref<const VecX>& q,
                       Frames frames = Frames::kAll);
 
+/// As UpdateKinematics(model, ws, q, Frames::kTcp), and true when the folded chain computed
+/// the frames: ws.chain then gives each moving collision geom's on demand (ArmChain::GeomFrame),
+/// and ws.data's geom frames are stale. False after any other path, which also wrote the
+/// Frames::kCollision frames into ws.data.
+bool UpdateFoldedKinematics(const RobotModel& model, Workspace& ws, const Eigen::Ref<const VecX>& q);
+
 /// The full mj_kinematics on ws.data->qpos (after changing joints outside the arm); sets
 /// ws.static_frames_valid.
 void UpdateAllKinematics(const RobotModel& model, Workspace& ws);

@@ -43,6 +43,16 @@ class ArmChain {
   /// other geoms and sites) are left as they were. No allocation.
   void Update(const Eigen::Ref<const VecX>& q, bool collision_geoms, mjData* d);
 
+  /// The world frame of the k-th moving collision geom (robot.moving_collision_geoms()[k]) at
+  /// the q of the last Update, the same values Update(q, true, d) writes: a collision check
+  /// poses only the geoms its broad phase reaches. No allocation.
+  void GeomFrame(int k, Mat3& R, Vec3& p) const {
+    const Attached& g = geoms_[k];
+    p = p_[g.link] + R_[g.link] * g.p;
+    R.noalias() = R_[g.link] * g.R;
+  }
+  int num_geoms() const { return static_cast<int>(geoms_.size()); }
+
  private:
   struct Link {
     int parent = -1;  ///< link index, or -1: the constant is the joint frame in the world
