@@ -3,8 +3,12 @@
 // the other cannot move a collision check.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "common/pose.h"
 #include "common/rng.h"
+#include "common/sin_cos.h"
 
 namespace jist {
 namespace {
@@ -51,6 +55,31 @@ TEST(PoseInterpolation, IsEigensSlerpToTheLastBit) {
   }
   EXPECT_GT(near, 500);  // the linear blend is exercised
   EXPECT_GT(far, 1500);
+}
+
+// SinCos (the folded kinematics' sine and cosine) is within 4e-16 of libm on joint angles, a
+// few turns either way, densely near the quadrant boundaries where the reduction switches,
+// and on large arguments; NaN and infinity come out NaN as from libm.
+TEST(SinCos, AgreesWithLibmTo4e16) {
+  Rng rng(5);
+  double worst = 0;
+  auto check = [&](double x) {
+    double s = 0, c = 0;
+    SinCos(x, &s, &c);
+    worst = std::max({worst, std::fabs(s - std::sin(x)), std::fabs(c - std::cos(x))});
+  };
+  for (int i = 0; i < 200000; ++i) check(rng.Uniform(-20, 20));
+  for (int k = -40; k <= 40; ++k) {
+    for (int j = -50; j <= 50; ++j) check(k * M_PI_4 + j * 1e-15);
+  }
+  for (int i = 0; i < 20000; ++i) check(rng.Uniform(-1e5, 1e5));
+  for (double x : {0.0, -0.0, 1e-300, -1e-300, 1e6, -3e7, 1e300}) check(x);
+  EXPECT_LT(worst, 4e-16);
+  double s = 0, c = 0;
+  SinCos(std::nan(""), &s, &c);
+  EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+  SinCos(INFINITY, &s, &c);
+  EXPECT_TRUE(std::isnan(s) && std::isnan(c));
 }
 
 }  // namespace

@@ -28,6 +28,7 @@ SteerResult SteerToPose(const RobotModel& model, Workspace& ws, const Transform&
                         std::vector<Transform>* waypoint_poses) {
   const int n = model.num_joints();
   JIST_DEMAND(n <= kMaxJoints, "steering supports up to ", kMaxJoints, " joints");
+  JIST_DEMAND(s.damping > 0, "steering damping must be positive, not ", s.damping);
   Jacobian J(6, n);
   Step dq(n);
   SteerResult result;
@@ -73,7 +74,9 @@ SteerResult SteerToPose(const RobotModel& model, Workspace& ws, const Transform&
     for (int pass = 0; pass <= n; ++pass) {
       Eigen::Matrix<double, 6, 6> JJt = J * J.transpose();
       JJt.diagonal().array() += s.damping * s.damping;
-      const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(JJt);
+      // Positive definite for any J with damping > 0: Cholesky, without LDLT's pivoting
+      // (a third of a step's cost).
+      const Eigen::LLT<Eigen::Matrix<double, 6, 6>> solver(JJt);
       dq.noalias() = J.transpose() * solver.solve(de);
       if (s.limit_avoidance > 0) {
         // Secondary task: descend H = sum ((q - mid) / half)^4, projected by N = I - J+ J so

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/sin_cos.h"
 #include "model/robot_model.h"
 
 namespace jist {
@@ -138,7 +139,8 @@ void ArmChain::Update(const Eigen::Ref<const VecX>& q, bool collision_geoms, mjD
     anchor_W = p_F + R_F * l.anchor;
     const double value = q[l.q_index] - l.qpos0;
     if (l.hinge) {
-      const double sin = std::sin(value), cos = std::cos(value);
+      double sin, cos;
+      SinCos(value, &sin, &cos);
       if (l.z_sign != 0) {
         const double s = l.z_sign * sin;  // R_F * Rz(+-value)
         R_[k].col(0) = cos * R_F.col(0) + s * R_F.col(1);
