@@ -14,6 +14,16 @@
 
 namespace jist {
 
+namespace internal {
+// c[0] + x (c[1] + x (c[2] + ...)).
+template <int N>
+inline double Horner(const double (&c)[N], double x) {
+  double p = c[N - 1];
+  for (int i = N - 2; i >= 0; --i) p = c[i] + x * p;
+  return p;
+}
+}  // namespace internal
+
 inline void SinCos(double x, double* sin_x, double* cos_x) {
   if (!(std::fabs(x) < 1e6)) {
     *sin_x = std::sin(x);
@@ -26,27 +36,15 @@ inline void SinCos(double x, double* sin_x, double* cos_x) {
   const double k = std::nearbyint(x * kTwoOverPi);
   const double r = (x - k * kPiOver2Hi) - k * kPiOver2Lo;
   const double r2 = r * r;
-  // sin r = r (1 - r^2/3! + r^4/5! - ...), cos r = 1 - r^2/2! + r^4/4! - ...
-  const double s =
-      r + r * r2 *
-              (-1.0 / 6 +
-               r2 * (1.0 / 120 +
-                     r2 * (-1.0 / 5040 +
-                           r2 * (1.0 / 362880 +
-                                 r2 * (-1.0 / 39916800 +
-                                       r2 * (1.0 / 6227020800 +
-                                             r2 * (-1.0 / 1307674368000 +
-                                                   r2 * (1.0 / 355687428096000))))))));
-  const double c =
-      1.0 + r2 * (-0.5 +
-                  r2 * (1.0 / 24 +
-                        r2 * (-1.0 / 720 +
-                              r2 * (1.0 / 40320 +
-                                    r2 * (-1.0 / 3628800 +
-                                          r2 * (1.0 / 479001600 +
-                                                r2 * (-1.0 / 87178291200 +
-                                                      r2 * (1.0 / 20922789888000 +
-                                                            r2 * (-1.0 / 6402373705728000)))))))));
+  // sin r = r + r^3 (-1/3! + r^2/5! - ...), cos r = 1 + r^2 (-1/2! + r^2/4! - ...).
+  constexpr double kSin[] = {-1.0 / 6,          1.0 / 120,          -1.0 / 5040,
+                             1.0 / 362880,      -1.0 / 39916800,    1.0 / 6227020800,
+                             -1.0 / 1307674368000, 1.0 / 355687428096000};
+  constexpr double kCos[] = {-0.5,              1.0 / 24,           -1.0 / 720,
+                             1.0 / 40320,       -1.0 / 3628800,     1.0 / 479001600,
+                             -1.0 / 87178291200, 1.0 / 20922789888000, -1.0 / 6402373705728000};
+  const double s = r + r * r2 * internal::Horner(kSin, r2);
+  const double c = 1.0 + r2 * internal::Horner(kCos, r2);
   // The quadrant: x = k pi/2 + r.
   switch (static_cast<long long>(k) & 3) {
     case 0:
