@@ -94,9 +94,11 @@ TEST_P(FclAgreesWithMujoco, OnTenThousandRandomConfigurations) {
   for (int trial = 0; trial < 10000; ++trial) {
     const VecX q = RandomConfiguration(*robot, rng);
     const auto mujoco = MujocoPenetrations(*robot, d.get(), start, q);
+    // The check before the listing: the workspace still holds the last configuration's
+    // poses, so a geom the check's on-demand posing missed would show.
+    const bool fcl_free = ConfigurationFree(model, ws, q);
     std::set<GeomPair> fcl;
     for (const auto& [a, b] : CollidingGeomPairs(model, ws, q)) fcl.insert(Ordered(a, b));
-    const bool fcl_free = ConfigurationFree(model, ws, q);
     EXPECT_EQ(fcl_free, fcl.empty());
     colliding += !fcl_free;
     if (fcl_free != mujoco.empty()) ++verdicts_differ;
@@ -719,10 +721,11 @@ TEST_F(BroadPhase, ArmChecksAgreeWithEveryPairTestedByFcl) {
             expected.insert(Ordered(attached[a].mj_geom, moving[i].mj_geom));
           }
         }
+        // The check first, on the last configuration's poses (see above).
+        ASSERT_EQ(ConfigurationFree(model, ws, q), expected.empty()) << c.robot << ", configuration " << trial;
         std::set<GeomPair> found;
         for (const auto& [a, b] : CollidingGeomPairs(model, ws, q)) found.insert(Ordered(a, b));
         ASSERT_EQ(found, expected) << c.robot << ", configuration " << trial;
-        ASSERT_EQ(ConfigurationFree(model, ws, q), expected.empty()) << c.robot << ", configuration " << trial;
         free += expected.empty();
       }
       EXPECT_GT(free, kConfigurations / 10) << c.robot;

@@ -52,9 +52,9 @@ bool ForStaticsNear(const CollisionModel& model, const Vec3& c, double r, Visit&
 }
 
 // Moves the arm to q and poses the moving groups' spheres and the attached geoms in the world,
-// and the moving geoms: all of them, or with `on_demand` only those the folded chain cannot
-// leave to PoseMoving (a check's broad phase reaches a few of the arm's geoms: the rest are
-// never posed).
+// and the moving geoms: every one, or, with `on_demand` when the folded chain computed the
+// frames, none yet (PoseMoving poses each when the broad phase first reaches it; a group far
+// from everything is never posed).
 void PoseArm(const CollisionModel& model, CollisionWorkspace& ws, const Eigen::Ref<const VecX>& q,
              bool on_demand) {
   const RobotModel& robot = model.robot();
@@ -91,8 +91,10 @@ void PoseArm(const CollisionModel& model, CollisionWorkspace& ws, const Eigen::R
   }
 }
 
-// Poses moving geom i from the folded chain, unless PoseArm or an earlier call did.
-__attribute__((always_inline)) inline void PoseMoving(const CollisionModel& model, CollisionWorkspace& ws, int i) {
+// Poses moving geom i from the folded chain, unless PoseArm or an earlier call did. Forced
+// inline: it runs ~50 times per check, mostly to find the geom posed already.
+__attribute__((always_inline)) inline void PoseMoving(const CollisionModel& model,
+                                                      CollisionWorkspace& ws, int i) {
   if (ws.moving_posed[i]) return;
   Mat3 R;
   Vec3 p;
