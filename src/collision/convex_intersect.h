@@ -9,7 +9,9 @@
 // free-flying checks of a shelf place it was a third of FCL's time. EPA never reports failure
 // (its fallback is a zero-depth contact), so "GJK says inside" is exactly FCL's verdict:
 // ConvexIntersect runs the same GJK with the same initial guess, iteration cap and tolerance,
-// and stops there. Pairs FCL answers in closed form are left to fcl::collide.
+// and stops there; before it, a few iterations of its own settle the pairs a plane separates
+// by more than the tolerance, where FCL's GJK would go on to the distance (see the .cc). Pairs
+// FCL answers in closed form are left to fcl::collide.
 #pragma once
 
 #include <fcl/fcl.h>

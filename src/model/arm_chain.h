@@ -51,7 +51,6 @@ class ArmChain {
     p = p_[g.link] + R_[g.link] * g.p;
     R.noalias() = R_[g.link] * g.R;
   }
-  int num_geoms() const { return static_cast<int>(geoms_.size()); }
 
  private:
   struct Link {
