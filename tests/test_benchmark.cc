@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "benchmark/csv_writer.h"
+#include "benchmark/execution.h"
 #include "benchmark/ompl_log.h"
 #include "benchmark/outputs.h"
 #include "benchmark/plots.h"
@@ -112,6 +113,14 @@ TrialRecord SyntheticRecord(const BenchSuite& s, int setup, int trial, int plann
     r.waypoints = 12;
     r.clearance = 0.01;
     r.valid = true;
+    r.execution = "success";
+    if (r.task == "pick") {
+      r.hold_slip = 0.001 * (trial + 1);
+      r.hold_turn = 0.01 * (trial + 1);
+    } else {
+      r.place_error = 0.002 * (trial + 1);
+      r.place_turn = 0.02 * (trial + 1);
+    }
   } else {
     r.status = "iteration_limit";
     r.message = "no goal configuration reached, in time";  // a comma for the CSV quoting
@@ -320,6 +329,8 @@ TEST(BenchRecords, JsonRoundTripIsExact) {
   EXPECT_TRUE(std::isnan(r.records[1].clearance));
   EXPECT_EQ(r.records[1].checkpoint_costs.back(), kInf);
   EXPECT_EQ(DeterministicDigest(r.records), DeterministicDigest(b.records));
+  EXPECT_EQ(r.records[0].hold_slip, b.records[0].hold_slip);
+  EXPECT_TRUE(std::isnan(r.records[1].hold_slip));  // not executed: null
   ASSERT_EQ(r.runs.size(), 1u);
   EXPECT_EQ(r.runs[0].host, "hostA");
   EXPECT_EQ(r.runs[0].cpu, "Some CPU x 2");
@@ -341,6 +352,27 @@ TEST(BenchRecords, DigestSeesDeterministicFieldsOnly) {
   changed = b.records;
   changed[0].cost = std::nextafter(changed[0].cost, 10.0);
   EXPECT_NE(DeterministicDigest(changed), digest);
+  changed = b.records;
+  changed[0].hold_slip += 1e-6;  // execution is deterministic too
+  EXPECT_NE(DeterministicDigest(changed), digest);
+}
+
+TEST(BenchRecords, RecordsWithoutExecutionMarginsStillRead) {
+  // Records written before the margins were recorded (the same format) read as not measured.
+  const BenchRecords b = SyntheticRecords(CheckpointAxis::kIterations);
+  const std::string dir = testing::TempDir() + "/old_records";
+  std::filesystem::create_directories(dir);
+  WriteRecords(b, dir);
+  nlohmann::json j;
+  std::ifstream(dir + "/records.json") >> j;
+  for (auto& r : j["records"]) {
+    for (const char* key : {"hold_slip", "hold_turn", "place_error", "place_turn"}) r.erase(key);
+  }
+  std::ofstream(dir + "/records.json") << j.dump();
+  const BenchRecords r = ReadRecords(dir);
+  ASSERT_EQ(r.records.size(), b.records.size());
+  EXPECT_TRUE(std::isnan(r.records[0].hold_slip));
+  EXPECT_EQ(r.records[0].execution, "success");
 }
 
 TEST(BenchRecords, ReadingBadFilesNamesTheFileAndField) {
@@ -418,6 +450,9 @@ TEST(BenchCsv, OneRowPerRecordWithEmptyMissingValues) {
   // Found in iteration 3, so there after 4 iterations: the 5-iteration checkpoint has it.
   EXPECT_EQ(std::stod(fields[column("cost_at_5it")]), 2.0);
   EXPECT_EQ(std::stod(fields[column("cost_at_300it")]), 1.5);
+  EXPECT_EQ(std::stod(fields[column("hold_slip")]), b.records[0].hold_slip);
+  EXPECT_EQ(fields[column("place_error")], "");  // a pick has no placement
+  EXPECT_EQ(Split(lines[2], ",")[column("hold_slip")], "");  // not executed
   EXPECT_EQ(CheckpointColumn(CheckpointAxis::kTime, 0.5), "cost_at_0.5s");
   EXPECT_EQ(FormatNumber(kInf), "");
   EXPECT_EQ(std::stod(FormatNumber(0.1 + 0.2)), 0.1 + 0.2);  // exact round trip
@@ -441,6 +476,12 @@ TEST(BenchSummary, RatesAndCurvesPerSetupAndPlanner) {
   EXPECT_DOUBLE_EQ(g["measured"]["first_solution_breakdown"]["astar"].get<double>(), 0.1);
   EXPECT_DOUBLE_EQ(g["measured"]["first_solution_breakdown"]["tree"].get<double>(), 0.1);
   EXPECT_EQ(s["deterministic_digest"], DeterministicDigest(b.records));
+  // The executor's margins over the trials that have them (trials 0 and 2 of a pick).
+  EXPECT_EQ(g["executions"]["success"], 2);
+  EXPECT_DOUBLE_EQ(g["hold_slip"]["median"].get<double>(), 0.002);
+  EXPECT_DOUBLE_EQ(g["hold_slip"]["max"].get<double>(), 0.003);
+  EXPECT_DOUBLE_EQ(g["hold_turn"]["max"].get<double>(), 0.03);
+  EXPECT_FALSE(g.contains("place_error"));
 }
 
 // Reads a log the way ompl_benchmark_statistics.py does and checks its structure.
@@ -632,6 +673,37 @@ void RegisterFakePlanner() {
   RegisterPlanner(info);
 }
 
+TEST(BenchExecution, MarginsOnlyWhereTheyDecidedTheVerdict) {
+  ExecutionReport pick;
+  pick.task = Task::kPick;
+  pick.success = true;
+  pick.slip = 0.003;
+  pick.hold_rotation = 0.04;
+  ExecutionOutcome o = OutcomeOf(pick);
+  EXPECT_EQ(o.verdict, "success");
+  EXPECT_EQ(o.hold_slip, 0.003);
+  EXPECT_EQ(o.hold_turn, 0.04);
+  EXPECT_TRUE(std::isnan(o.place_error));
+  pick.success = false;
+  pick.failure = Failure::kSlipped;
+  EXPECT_EQ(OutcomeOf(pick).verdict, "slipped");
+  EXPECT_EQ(OutcomeOf(pick).hold_slip, 0.003);
+  pick.failure = Failure::kDropped;  // a slip measured on a target that fell means nothing
+  EXPECT_TRUE(std::isnan(OutcomeOf(pick).hold_slip));
+  ExecutionReport place;
+  place.task = Task::kPlace;
+  place.failure = Failure::kTipped;
+  place.place_position_error = 0.004;
+  place.place_rotation_error = 0.3;
+  o = OutcomeOf(place);
+  EXPECT_EQ(o.verdict, "tipped");
+  EXPECT_EQ(o.place_error, 0.004);
+  EXPECT_EQ(o.place_turn, 0.3);
+  EXPECT_TRUE(std::isnan(o.hold_slip));
+  place.failure = Failure::kNotReleased;
+  EXPECT_TRUE(std::isnan(OutcomeOf(place).place_error));
+}
+
 TEST(BenchRun, FakePlannerTrialsFollowTheirSeedsAndChecks) {
   RegisterFakePlanner();
   BenchSuite s = BuiltinSuite("tiny");
@@ -643,7 +715,11 @@ TEST(BenchRun, FakePlannerTrialsFollowTheirSeedsAndChecks) {
   o.threads = 2;
   o.progress = false;
   o.execute = [](const ManipulationProblem&, const PlanningProblem&, const PlanResult&) {
-    return std::string("fake-verdict");
+    ExecutionOutcome outcome;
+    outcome.verdict = "fake-verdict";
+    outcome.hold_slip = 0.004;
+    outcome.hold_turn = 0.05;
+    return outcome;
   };
   const BenchRecords b = RunBenchmark(s, o);
   ASSERT_EQ(b.records.size(), 2u);
@@ -654,6 +730,9 @@ TEST(BenchRun, FakePlannerTrialsFollowTheirSeedsAndChecks) {
     EXPECT_GT(r.goals, 0);
     ASSERT_TRUE(r.solved);
     EXPECT_EQ(r.execution, "fake-verdict");
+    EXPECT_EQ(r.hold_slip, 0.004);
+    EXPECT_EQ(r.hold_turn, 0.05);
+    EXPECT_TRUE(std::isnan(r.place_error));
     // The same numbers the planner's Rng gives for this seed.
     Rng rng(PlannerSeed(r.seed, "fake"));
     const uint64_t at = 1 + rng.UniformIndex(40);

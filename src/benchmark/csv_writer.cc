@@ -39,7 +39,7 @@ std::vector<std::string> CsvColumns(const BenchSuite& suite) {
   for (const char* name :
        {"first_iteration", "iterations", "configuration_checks", "gripper_checks",
         "motion_checks", "tree_size", "astar_expansions", "waypoints", "clearance", "valid",
-        "execution", "time_to_first", "time_astar", "time_tree", "time_total", "time_problem",
+        "execution", "hold_slip", "hold_turn", "place_error", "place_turn", "time_to_first", "time_astar", "time_tree", "time_total", "time_problem",
         "time_validation", "message", "validation"}) {
     c.push_back(name);
   }
@@ -66,6 +66,9 @@ std::string CsvText(const BenchRecords& b) {
     f.push_back(FormatNumber(r.clearance));
     f.push_back(r.valid ? "1" : "0");
     f.push_back(Quote(r.execution));
+    for (double v : {r.hold_slip, r.hold_turn, r.place_error, r.place_turn}) {
+      f.push_back(FormatNumber(v));
+    }
     f.push_back(r.time_to_first >= 0 ? FormatNumber(r.time_to_first) : "");
     f.push_back(FormatNumber(c.time_astar));
     f.push_back(FormatNumber(c.time_tree));

@@ -53,6 +53,10 @@ struct Reader {
     if (!v.is_number()) Bad(key, "a number or null");
     return v.get<double>();
   }
+  /// As Real, and `missing` when the field is absent too.
+  double OptionalReal(const char* key, double missing) const {
+    return j.is_object() && j.contains(key) ? Real(key, missing) : missing;
+  }
   int64_t Int(const char* key) const {
     const json& v = At(key);
     if (!v.is_number_integer()) Bad(key, "an integer");
@@ -150,6 +154,8 @@ std::string DeterministicDigest(const std::vector<TrialRecord>& records) {
       AppendNumber(s, imp.iteration);
     }
     s += r.execution;
+    s.push_back('|');
+    for (double v : {r.hold_slip, r.hold_turn, r.place_error, r.place_turn}) AppendNumber(s, v);
     h = Fnv1a(s, h);
   }
   return Hex16(h);
@@ -273,6 +279,10 @@ ordered_json RecordToJson(const TrialRecord& r) {
   j["valid"] = r.valid;
   j["validation"] = r.validation;
   j["execution"] = r.execution;
+  j["hold_slip"] = Num(r.hold_slip);
+  j["hold_turn"] = Num(r.hold_turn);
+  j["place_error"] = Num(r.place_error);
+  j["place_turn"] = Num(r.place_turn);
   ordered_json history = ordered_json::array();
   for (const Improvement& imp : r.history) {
     history.push_back({{"time", imp.time}, {"cost", imp.cost}, {"iteration", imp.iteration}});
@@ -324,6 +334,12 @@ TrialRecord RecordFromJson(const json& j, const std::string& where) {
   r.valid = x.Bool("valid");
   r.validation = x.Str("validation");
   r.execution = x.Str("execution");
+  // Optional: records written before the margins were recorded have none.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.hold_slip = x.OptionalReal("hold_slip", nan);
+  r.hold_turn = x.OptionalReal("hold_turn", nan);
+  r.place_error = x.OptionalReal("place_error", nan);
+  r.place_turn = x.OptionalReal("place_turn", nan);
   const json& history = x.Array("history");
   for (size_t i = 0; i < history.size(); ++i) {
     const Reader h{history[i], StrCat(where, ".history[", i, "]")};

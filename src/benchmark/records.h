@@ -51,6 +51,11 @@ struct TrialRecord {
   bool valid = false;     ///< ValidatePathWithMujoco (solved trials)
   std::string validation; ///< its reason when not valid
   std::string execution;  ///< the executor's verdict; empty when not executed
+  /// The executor's margins (ExecutionOutcome): NaN when not executed or not reached.
+  double hold_slip = std::numeric_limits<double>::quiet_NaN();   ///< m
+  double hold_turn = std::numeric_limits<double>::quiet_NaN();   ///< rad
+  double place_error = std::numeric_limits<double>::quiet_NaN(); ///< m
+  double place_turn = std::numeric_limits<double>::quiet_NaN();  ///< rad
   std::vector<Improvement> history;  ///< improvements (times are measurements)
 
   // --- measurements (wall clock, seconds)

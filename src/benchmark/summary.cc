@@ -43,11 +43,20 @@ ordered_json Group(const BenchSuite& suite, const std::vector<const TrialRecord*
   std::vector<double> cost, iterations, config_checks, motion_checks, tree, clearance;
   std::vector<double> t_first, t_astar, t_tree, t_tree_first, t_total;
   std::map<std::string, int> statuses, executions;
+  // The executor's margins, where it measured them (see ExecutionOutcome).
+  std::vector<double> hold_slip, hold_turn, place_error, place_turn;
+  auto margin = [](std::vector<double>& v, double x) {
+    if (std::isfinite(x)) v.push_back(x);
+  };
   int solved = 0, valid = 0, problem_errors = 0;
   for (const TrialRecord* r : rs) {
     ++statuses[r->status];
     if (r->status == kProblemErrorStatus) ++problem_errors;
     if (!r->execution.empty()) ++executions[r->execution];
+    margin(hold_slip, r->hold_slip);
+    margin(hold_turn, r->hold_turn);
+    margin(place_error, r->place_error);
+    margin(place_turn, r->place_turn);
     for (size_t i = 0; i < k && i < r->checkpoint_costs.size(); ++i) {
       if (std::isfinite(r->checkpoint_costs[i])) {
         ++solved_at[i];
@@ -93,6 +102,12 @@ ordered_json Group(const BenchSuite& suite, const std::vector<const TrialRecord*
   g["mean_tree_size"] = Mean(tree);
   g["clearance"] = {{"mean", Mean(clearance)}, {"min", Min(clearance)}};
   if (!executions.empty()) g["executions"] = executions;
+  const std::pair<const char*, const std::vector<double>*> margins[] = {
+      {"hold_slip", &hold_slip}, {"hold_turn", &hold_turn},
+      {"place_error", &place_error}, {"place_turn", &place_turn}};
+  for (const auto& [name, v] : margins) {
+    if (!v->empty()) g[name] = {{"median", Median(*v)}, {"max", Max(*v)}};
+  }
   g["measured"] = {{"time_to_first", {{"mean", Mean(t_first)}, {"median", Median(t_first)}}},
                    {"first_solution_breakdown",
                     {{"astar", Mean(t_astar)}, {"tree", Mean(t_tree_first)}}},

@@ -139,7 +139,14 @@ TrialRecord RunTrial(const TrialContext& context, const TrialProblem& trial_prob
   } else if (result.solved()) {
     r.validation = "the planner returned no waypoints";
   }
-  if (result.solved() && context.execute) r.execution = context.execute(problem, planning, result);
+  if (result.solved() && context.execute) {
+    const ExecutionOutcome outcome = context.execute(problem, planning, result);
+    r.execution = outcome.verdict;
+    r.hold_slip = outcome.hold_slip;
+    r.hold_turn = outcome.hold_turn;
+    r.place_error = outcome.place_error;
+    r.place_turn = outcome.place_turn;
+  }
   return r;
 }
 

@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,9 +25,23 @@
 
 namespace jist::bench {
 
-/// Executes a solved plan and returns its verdict (e.g. "grasped", "dropped"); optional.
-using Executor = std::function<std::string(const ManipulationProblem&, const PlanningProblem&,
-                                           const PlanResult&)>;
+/// What executing a solved plan gave: the verdict and, where the run got that far, its
+/// margins (how close a success came to failing).
+struct ExecutionOutcome {
+  std::string verdict;  ///< "success" or the failure's name ("dropped", "fingers_blocked", ...)
+  /// Pick, when the hold decided the verdict: how far the grasp point slid from the TCP (m)
+  /// and how far the object turned in the gripper (rad) during the hold. NaN otherwise.
+  double hold_slip = std::numeric_limits<double>::quiet_NaN();
+  double hold_turn = std::numeric_limits<double>::quiet_NaN();
+  /// Place, when the object came to rest: its distance (m) and rotation (rad; a cylinder's
+  /// tilt) from the placement. NaN otherwise.
+  double place_error = std::numeric_limits<double>::quiet_NaN();
+  double place_turn = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Executes a solved plan; optional.
+using Executor = std::function<ExecutionOutcome(const ManipulationProblem&,
+                                                const PlanningProblem&, const PlanResult&)>;
 
 /// What every trial of a run shares (immutable while trials run).
 struct TrialContext {

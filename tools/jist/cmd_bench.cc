@@ -190,7 +190,10 @@ void RegisterBench(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder");
   cmd->add_flag("--no-plots", o->no_plots, "Skip the plots (no Python needed)");
   cmd->add_flag("--execute", o->execute,
-                "Execute every solved path on MuJoCo physics and record the verdict");
+                "Execute every solved path on MuJoCo physics and record the verdict and its "
+                "margins: a pick's slip and turn in the hand during the hold (hold_slip m, "
+                "hold_turn rad), a place's distance and rotation from the placement "
+                "(place_error m, place_turn rad)");
   cmd->add_flag("--follow-up", o->follow_up,
                 "Goal test of the executor: a goal configuration counts only when the approach "
                 "and the lift from it are collision-free (default: the paper's, the pre-grasp "
