@@ -570,18 +570,24 @@ ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) 
   Begin(Phase::kTransit);
   bool ok = Transit(path, "pre-placement");
   KeyFrame("preplace");
-  // Lower straight down, to where the plan has the object then: the TCP lowered with the
-  // object at p_.X_TO in its frame. The gripper holds it elsewhere (a suction cup draws it in
-  // on its bellows: 7 mm along the approach; fingers let it sag): the line ends where the
-  // object as held, measured now, is at that pose. Lowered by lower_distance alone, every
-  // side-grasped shelf placement rested 7 mm short of its goal.
+  // Lower straight down, to above where the plan has the object then (the TCP lowered with
+  // the object at p_.X_TO in its frame). The gripper holds it elsewhere (a suction cup draws it
+  // in on its bellows: 7 mm along the approach; fingers let it sag), so the line is shifted by
+  // where the object as held, measured now, would miss that pose: across, in full (lowered
+  // by lower_distance alone, every side-grasped shelf placement rested 7 mm short of its
+  // goal), and up, not down. A top-grasped cylinder lowered the 7 mm its cup had drawn it up
+  // stood on the table with the bellows compressed, and the cup's release knocked it over;
+  // 8 mm above the table it drops and stands.
   Begin(Phase::kLower);
   if (ok) {
     mj_kinematics(m_, d_);
     const Transform X_TO_held = TcpNow().inverse() * ObjectNow();
     Transform X_low = TcpPoseAt(robot_, kin_, q_ref_);
     X_low.translation().z() -= s_.lower_distance;
-    ok = StraightLine(X_low * p_.X_TO * X_TO_held.inverse(), "lower");
+    Vec3 shift = (X_low * p_.X_TO * X_TO_held.inverse()).translation() - X_low.translation();
+    shift.z() = std::max(0.0, shift.z());
+    X_low.translation() += shift;
+    ok = StraightLine(X_low, "lower");
   }
   mj_forward(m_, d_);
   if (!Touching().gripper_object) {
