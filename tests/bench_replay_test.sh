@@ -28,7 +28,7 @@ replay() {
 replay --paper-goal-test --bench-seed --out "$work/replay.json"
 "$jist" bench --suite paper --setups pick_iiwa14_reflex_shelf --planners jist --trials 1 \
   --seed-base "$seed" --iterations "$its" --follow-up --execute --no-plots --quiet \
-  "${common[@]}" --out "$work/bench_exec" > /dev/null
+  "${common[@]}" --out "$work/bench_exec" > "$work/bench_exec.txt"
 "$jist" run --robot iiwa14 --gripper reflex --scene shelf --seed "$seed" --bench-seed \
   --set kappa=20 --iterations "$its" --time 100 "${common[@]}" --json "$work/run.json" \
   > /dev/null || true  # exit status 1 when the execution fails: compared below
@@ -53,5 +53,16 @@ print(f"bench --execute cost {float(exec_row['cost'])!r} verdict {exec_row['exec
       f"run cost {run['plan']['cost']!r} success {run['success']}")
 assert run["plan"]["cost"] == float(exec_row["cost"]), "jist run planned another path"
 assert run["success"] == (exec_row["execution"] == "success"), "another verdict"
+# The same run's margins: the record's slip and turn are the report's (to 1e-9: the two
+# simulations agree to about 1e-11 m, not to the bit).
+if exec_row["execution"] == "success":
+    print(f"bench slip {exec_row['hold_slip']}, run slip {run['execution']['slip']!r}")
+    assert abs(float(exec_row["hold_slip"]) - run["execution"]["slip"]) < 1e-9, "another slip"
+    assert abs(float(exec_row["hold_turn"]) - run["execution"]["hold_rotation"]) < 1e-9, \
+        "another turn"
+    assert exec_row["place_error"] == "", "a pick with a placement error"
+    table = open(f"{work}/bench_exec.txt").read()
+    slip_mm = f"slip {1000 * float(exec_row['hold_slip']):.1f} mm"
+    assert "largest margin" in table and slip_mm in table, f"no '{slip_mm}' in:\n{table}"
 PY
 echo "bench_replay_test: OK"

@@ -111,20 +111,45 @@ void PrintSuite(const bench::BenchSuite& s) {
   }
 }
 
-// One line per setup and planner: success, cost, time to first solution.
+// One line per setup and planner: success, cost, time to first solution; with --execute also
+// the executions that succeeded and the largest margin (a pick's slip in the hold, a place's
+// distance from the placement).
 void PrintTable(const bench::BenchRecords& records) {
   const nlohmann::ordered_json summary = bench::Summarize(records);
-  std::printf("%-30s %-10s %9s %10s %12s\n", "setup", "planner", "success", "mean cost",
-              "first (s)");
+  bool executed = false;
+  for (const auto& setup : summary["setups"]) {
+    for (const auto& [planner, g] : setup["planners"].items()) executed |= g.contains("executions");
+  }
+  std::printf("%-30s %-10s %9s %10s %12s%s\n", "setup", "planner", "success", "mean cost",
+              "first (s)", executed ? "   executed  largest margin" : "");
   for (const auto& setup : summary["setups"]) {
     for (const auto& [planner, g] : setup["planners"].items()) {
       const auto num = [](const nlohmann::ordered_json& v) {
         return v.is_number() ? StrCat(std::round(v.get<double>() * 1000) / 1000) : "-";
       };
-      std::printf("%-30s %-10s %4d/%-4d %10s %12s\n", setup["id"].get<std::string>().c_str(),
+      std::string execution;
+      if (executed) {
+        int done = 0, succeeded = 0;
+        if (g.contains("executions")) {
+          for (const auto& [verdict, count] : g["executions"].items()) {
+            done += count.get<int>();
+            if (verdict == "success") succeeded += count.get<int>();
+          }
+        }
+        char margin[32] = "-";
+        if (g.contains("hold_slip")) {
+          std::snprintf(margin, sizeof(margin), "slip %.1f mm", g["hold_slip"]["max"].get<double>() * 1e3);
+        } else if (g.contains("place_error")) {
+          std::snprintf(margin, sizeof(margin), "off %.1f mm", g["place_error"]["max"].get<double>() * 1e3);
+        }
+        char column[64];
+        std::snprintf(column, sizeof(column), "   %4d/%-4d  %s", succeeded, done, margin);
+        execution = column;
+      }
+      std::printf("%-30s %-10s %4d/%-4d %10s %12s%s\n", setup["id"].get<std::string>().c_str(),
                   planner.c_str(), g["solved"].get<int>(), g["trials"].get<int>(),
                   num(g["cost"]["mean"]).c_str(),
-                  num(g["measured"]["time_to_first"]["mean"]).c_str());
+                  num(g["measured"]["time_to_first"]["mean"]).c_str(), execution.c_str());
     }
   }
   std::printf("deterministic digest %s\n", summary["deterministic_digest"].get<std::string>().c_str());
