@@ -39,8 +39,9 @@ std::vector<std::string> CsvColumns(const BenchSuite& suite) {
   for (const char* name :
        {"first_iteration", "iterations", "configuration_checks", "gripper_checks",
         "motion_checks", "tree_size", "astar_expansions", "waypoints", "clearance", "valid",
-        "execution", "hold_slip", "hold_turn", "place_error", "place_turn", "time_to_first", "time_astar", "time_tree", "time_total", "time_problem",
-        "time_validation", "message", "validation"}) {
+        "execution", "hold_slip", "hold_turn", "place_error", "place_turn", "time_to_first",
+        "time_astar", "time_tree", "time_total", "time_problem", "time_validation", "message",
+        "validation"}) {
     c.push_back(name);
   }
   return c;

@@ -14,7 +14,8 @@
 // Place: the gripper closes on the object held in the start state (pinned to the hand while it
 // closes); the arm follows the plan to the pre-placement, lowers the object `lower_distance`
 // (the line shifted across, or up, by how far the object as the gripper really holds it would
-// miss the pose the plan gives it there: a suction cup draws it in on its bellows), releases it, retreats `retreat_distance` back along the approach axis and waits. Verdict:
+// miss the pose the plan gives it there: a suction cup draws it in on its bellows), releases
+// it, retreats `retreat_distance` back along the approach axis and waits. Verdict:
 // the object rests upright within `place_position_tolerance` and `place_rotation_tolerance` of
 // the placement.
 //

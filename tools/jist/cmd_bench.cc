@@ -111,9 +111,29 @@ void PrintSuite(const bench::BenchSuite& s) {
   }
 }
 
-// One line per setup and planner: success, cost, time to first solution; with --execute also
-// the executions that succeeded and the largest margin (a pick's slip in the hold, a place's
-// distance from the placement).
+// An executed run's column of one setup and planner: the executions that succeeded, and the
+// largest margin (a pick's slip in the hold, a place's distance from the placement).
+std::string ExecutionColumn(const nlohmann::ordered_json& g) {
+  int done = 0, succeeded = 0;
+  if (g.contains("executions")) {
+    for (const auto& [verdict, count] : g["executions"].items()) {
+      done += count.get<int>();
+      if (verdict == "success") succeeded += count.get<int>();
+    }
+  }
+  char margin[32] = "-";
+  if (g.contains("hold_slip")) {
+    std::snprintf(margin, sizeof(margin), "slip %.1f mm", 1e3 * g["hold_slip"]["max"].get<double>());
+  } else if (g.contains("place_error")) {
+    std::snprintf(margin, sizeof(margin), "off %.1f mm", 1e3 * g["place_error"]["max"].get<double>());
+  }
+  char column[64];
+  std::snprintf(column, sizeof(column), "   %4d/%-4d  %s", succeeded, done, margin);
+  return column;
+}
+
+// One line per setup and planner: success, cost, time to first solution, and with --execute
+// the ExecutionColumn.
 void PrintTable(const bench::BenchRecords& records) {
   const nlohmann::ordered_json summary = bench::Summarize(records);
   bool executed = false;
@@ -127,29 +147,11 @@ void PrintTable(const bench::BenchRecords& records) {
       const auto num = [](const nlohmann::ordered_json& v) {
         return v.is_number() ? StrCat(std::round(v.get<double>() * 1000) / 1000) : "-";
       };
-      std::string execution;
-      if (executed) {
-        int done = 0, succeeded = 0;
-        if (g.contains("executions")) {
-          for (const auto& [verdict, count] : g["executions"].items()) {
-            done += count.get<int>();
-            if (verdict == "success") succeeded += count.get<int>();
-          }
-        }
-        char margin[32] = "-";
-        if (g.contains("hold_slip")) {
-          std::snprintf(margin, sizeof(margin), "slip %.1f mm", g["hold_slip"]["max"].get<double>() * 1e3);
-        } else if (g.contains("place_error")) {
-          std::snprintf(margin, sizeof(margin), "off %.1f mm", g["place_error"]["max"].get<double>() * 1e3);
-        }
-        char column[64];
-        std::snprintf(column, sizeof(column), "   %4d/%-4d  %s", succeeded, done, margin);
-        execution = column;
-      }
       std::printf("%-30s %-10s %4d/%-4d %10s %12s%s\n", setup["id"].get<std::string>().c_str(),
                   planner.c_str(), g["solved"].get<int>(), g["trials"].get<int>(),
                   num(g["cost"]["mean"]).c_str(),
-                  num(g["measured"]["time_to_first"]["mean"]).c_str(), execution.c_str());
+                  num(g["measured"]["time_to_first"]["mean"]).c_str(),
+                  executed ? ExecutionColumn(g).c_str() : "");
     }
   }
   std::printf("deterministic digest %s\n", summary["deterministic_digest"].get<std::string>().c_str());
