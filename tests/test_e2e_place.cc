@@ -32,9 +32,10 @@ TEST_P(PlaceWithTheVacuumCup, TheObjectRestsUprightAtThePlacement) {
   const ExecutionReport& e = result.execution;
   EXPECT_EQ(e.task, Task::kPlace);
   EXPECT_LE(e.place_position_error, 0.01);
-  // Well within it: the lowering ends where the object, as the cup really holds it (drawn in on
-  // the bellows, 7 mm along the approach), is at the placement; without that correction the
-  // shelf's side-grasped placement rested 8.3 mm from it (the 1 mm left is its drop on release).
+  // Well within it: the lowering is shifted across (or up) by how far the object, as the cup
+  // really holds it (drawn in on the bellows, 7 mm along the approach), would miss the
+  // placement; without that correction the shelf's side-grasped placement rested 8.3 mm from
+  // it (the 1 mm left is its drop on release).
   EXPECT_LE(e.place_position_error, 0.003);
   EXPECT_LE(e.place_rotation_error, 5 * M_PI / 180);
   EXPECT_LE(e.place_tilt, 5 * M_PI / 180);
