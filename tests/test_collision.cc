@@ -396,6 +396,37 @@ TEST(BoxSeparation, AgreesWithFclOnRandomBoxPairs) {
   EXPECT_FALSE(BoxesSeparated(plane, fcl::Transform3d::Identity(), plane, fcl::Transform3d::Identity()));
 }
 
+// Collide takes "not separated" for FCL's verdict on a box pair (boxBox2 decides by the same
+// 15 axes): on random poses, a good share of them overlapping, the two agree every time
+// beyond the test's 1e-9 slack.
+TEST(BoxSeparation, IsFclsCollideVerdictForBoxPairs) {
+  Rng rng(29);
+  fcl::CollisionRequestd request;
+  request.gjk_solver_type = fcl::GST_INDEP;
+  int overlapping = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    LocalBox a, b;
+    a.half = Vec3(rng.Uniform(0.01, 0.2), rng.Uniform(0.01, 0.2), rng.Uniform(0.01, 0.2));
+    b.half = Vec3(rng.Uniform(0.01, 0.2), rng.Uniform(0.01, 0.2), rng.Uniform(0.01, 0.2));
+    a.bounded = b.bounded = true;
+    const fcl::Transform3d X_a = RandomFclPose(rng, 0.3), X_b = RandomFclPose(rng, 0.3);
+    const fcl::Boxd box_a(2 * a.half), box_b(2 * b.half);
+    fcl::CollisionResultd result;
+    const bool fcl_says = fcl::collide(&box_a, X_a, &box_b, X_b, request, result) > 0;
+    const bool overlap = !BoxesSeparated(a, X_a, b, X_b);
+    if (overlap != fcl_says) {
+      fcl::DistanceRequestd distance_request;
+      fcl::DistanceResultd distance_result;
+      const double d = fcl::distance(&box_a, X_a, &box_b, X_b, distance_request, distance_result);
+      EXPECT_LT(std::abs(d), 1e-8) << "trial " << trial << ": FCL says " << fcl_says
+                                   << ", the separating-axis test " << overlap;
+    }
+    overlapping += fcl_says;
+  }
+  EXPECT_GT(overlapping, 4000);
+  EXPECT_LT(overlapping, 16000);
+}
+
 // ConvexIntersect is FCL's verdict for every pair FCL decides by GJK (it stops before the
 // EPA FCL runs for a depth nobody asked for): on random poses of each such pair of the shapes
 // MuJoCo geoms become, a good share of them overlapping, the two agree every time.
@@ -544,6 +575,44 @@ TEST_F(BroadPhase, FreeFlyingChecksAgreeWithEveryPairTestedByFcl) {
     EXPECT_GT(free, kPoses / 10);
     EXPECT_LT(free, kPoses * 9 / 10);
   }
+}
+
+// The batch of poses along an edge (one broad-phase query for all of them) gives each pose
+// GripperPoseFree's verdict: on interpolated runs of poses of every length from 1 to 12, from
+// short steps to long ones, across the shelf, the counts match pose by pose.
+TEST_F(BroadPhase, BatchedFreeFlyingChecksCountWhatSingleChecksFind) {
+  CollisionWorkspace batch_ws(*model_), single_ws(*model_);
+  Rng rng(43);
+  auto random_pose = [&rng] {
+    return MakeTransform(
+        Vec3(rng.Uniform(0.3, 1.0), rng.Uniform(-0.5, 0.5), rng.Uniform(0.6, 1.4)),
+        Quat(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1)).normalized());
+  };
+  std::vector<Transform> poses;
+  int colliding_runs = 0, free_runs = 0, mixed_runs = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const Transform A = random_pose();
+    const Transform B = rng.Bernoulli(0.5) ? Interpolate(A, random_pose(), 0.15) : random_pose();
+    const int count = 1 + static_cast<int>(rng.UniformIndex(12));
+    const PoseInterpolation between(A, B);
+    poses.clear();
+    int expected = 0;
+    for (int i = 1; i <= count; ++i) {
+      poses.push_back(between.At(double(i) / count));
+      expected += !GripperPoseFree(*model_, single_ws, poses.back());
+    }
+    const uint64_t before = batch_ws.counters.gripper_poses;
+    ASSERT_EQ(GripperPosesColliding(*model_, batch_ws, poses.data(), count), expected)
+        << "run " << trial;
+    EXPECT_EQ(batch_ws.counters.gripper_poses - before, static_cast<uint64_t>(count));
+    colliding_runs += expected == count;
+    free_runs += expected == 0;
+    mixed_runs += expected > 0 && expected < count;
+  }
+  EXPECT_GT(colliding_runs, 100);
+  EXPECT_GT(free_runs, 100);
+  EXPECT_GT(mixed_runs, 100);
+  EXPECT_EQ(GripperPosesColliding(*model_, batch_ws, poses.data(), 0), 0);
 }
 
 // The segment distance is the minimum over both segments: never above a dense sampling of

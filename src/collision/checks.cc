@@ -28,6 +28,13 @@ bool SphereTouchesStatic(const CollisionModel& model, int j, const Vec3& c, doub
 bool Collide(CollisionWorkspace& ws, const CollisionModel::Geom& a, const fcl::Transform3d& X_a,
              const CollisionModel::Geom& b, const fcl::Transform3d& X_b) {
   if (BoxesSeparated(a.box, X_a, b.box, X_b)) return false;
+  // Two boxes' local boxes are the boxes themselves, and FCL decides a box pair by the same 15
+  // separating axes (boxBox2's return code; the contacts it then builds are unused here, and
+  // allocate): not separated above is FCL's "colliding", up to the 1e-9 slack there.
+  if (a.type == fcl::GEOM_BOX && b.type == fcl::GEOM_BOX) {
+    ++ws.counters.narrowphase;
+    return true;
+  }
   // Beyond ten times GJK's tolerance, GJK cannot call the pair touching.
   if (SegmentsApart(a.segment, X_a, b.segment, X_b, 10 * ws.request.gjk_tolerance)) return false;
   ++ws.counters.narrowphase;
@@ -218,40 +225,90 @@ bool MotionInteriorFree(const CollisionModel& model, CollisionWorkspace& ws,
   return true;
 }
 
-bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const Transform& X_WT) {
-  ++ws.counters.gripper_poses;
-  fcl::Transform3d X = fcl::Transform3d::Identity();
-  X.linear() = X_WT.linear();
-  X.translation() = X_WT.translation();
+namespace {
+
+// Whether the end effector (and held object) at X (its TCP pose) touches static geom j: each
+// flying geom is posed (in the moving- or attached-geom slots: this query owns them now) only
+// when a static geom near it needs its own sphere test. Reset ws.flying_posed per pose.
+bool GripperHitsStatic(const CollisionModel& model, CollisionWorkspace& ws,
+                       const fcl::Transform3d& X, int j) {
   const auto& moving = model.moving();
-  const auto& statics = model.statics();
   const auto& attached = model.attached();
   const auto& gripper = model.gripper_geoms();
   const int num_gripper = static_cast<int>(gripper.size());
   const std::vector<int>& pairs = model.flying_pairs();
-  // Static geoms outside the sphere around the whole end effector are skipped at once; a
-  // flying geom is posed (in the moving- or attached-geom slots: this query owns them now)
-  // only when a static geom near it needs its own sphere test.
+  for (int p = model.flying_begin(j); p < model.flying_begin(j + 1); ++p) {
+    const int f = pairs[p];
+    const bool held = f >= num_gripper;
+    const CollisionModel::Geom& geom = held ? attached[f - num_gripper] : moving[gripper[f]];
+    fcl::Transform3d& pose = held ? ws.attached_pose[f - num_gripper] : ws.moving_pose[gripper[f]];
+    Vec3& centre = held ? ws.attached_centre[f - num_gripper] : ws.moving_centre[gripper[f]];
+    if (!ws.flying_posed[f]) {
+      pose = X * (held ? model.X_TA()[f - num_gripper] : model.X_TG()[f]);
+      centre = pose.translation();
+      ws.flying_posed[f] = 1;
+    }
+    if (!SphereTouchesStatic(model, j, centre, geom.rbound)) continue;
+    if (Collide(ws, geom, pose, model.statics()[j], model.static_poses()[j])) return true;
+  }
+  return false;
+}
+
+fcl::Transform3d ToFcl(const Transform& X_WT) {
+  fcl::Transform3d X = fcl::Transform3d::Identity();
+  X.linear() = X_WT.linear();
+  X.translation() = X_WT.translation();
+  return X;
+}
+
+}  // namespace
+
+bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const Transform& X_WT) {
+  ++ws.counters.gripper_poses;
+  const fcl::Transform3d X = ToFcl(X_WT);
+  // Static geoms outside the sphere around the whole end effector are skipped at once.
   std::fill(ws.flying_posed.begin(), ws.flying_posed.end(), 0);
   const Vec3 flying_centre = X_WT * model.flying_centre_tcp();
-  auto near_static = [&](int j) {
-    for (int p = model.flying_begin(j); p < model.flying_begin(j + 1); ++p) {
-      const int f = pairs[p];
-      const bool held = f >= num_gripper;
-      const CollisionModel::Geom& geom = held ? attached[f - num_gripper] : moving[gripper[f]];
-      fcl::Transform3d& pose = held ? ws.attached_pose[f - num_gripper] : ws.moving_pose[gripper[f]];
-      Vec3& centre = held ? ws.attached_centre[f - num_gripper] : ws.moving_centre[gripper[f]];
-      if (!ws.flying_posed[f]) {
-        pose = X * (held ? model.X_TA()[f - num_gripper] : model.X_TG()[f]);
-        centre = pose.translation();
-        ws.flying_posed[f] = 1;
-      }
-      if (!SphereTouchesStatic(model, j, centre, geom.rbound)) continue;
-      if (Collide(ws, geom, pose, statics[j], model.static_poses()[j])) return true;
-    }
+  return !ForStaticsNear(model, flying_centre, model.flying_radius(),
+                         [&](int j) { return GripperHitsStatic(model, ws, X, j); });
+}
+
+int GripperPosesColliding(const CollisionModel& model, CollisionWorkspace& ws,
+                          const Transform* X_WT, int count) {
+  if (count <= 0) return 0;
+  // One broad-phase query for all the poses: the statics near a sphere holding every pose's
+  // end-effector sphere. Each pose then tests only those, with its own sphere, which passes
+  // exactly the statics its own query would have found.
+  Vec3 lower = X_WT[0] * model.flying_centre_tcp(), upper = lower;
+  for (int i = 1; i < count; ++i) {
+    const Vec3 c = X_WT[i] * model.flying_centre_tcp();
+    lower = lower.cwiseMin(c);
+    upper = upper.cwiseMax(c);
+  }
+  const Vec3 sweep_centre = 0.5 * (lower + upper);
+  const double sweep_radius = 0.5 * (upper - lower).norm() + model.flying_radius();
+  std::vector<int>& near = ws.near_statics;
+  near.clear();
+  ForStaticsNear(model, sweep_centre, sweep_radius, [&](int j) {
+    near.push_back(j);
     return false;
-  };
-  return !ForStaticsNear(model, flying_centre, model.flying_radius(), near_static);
+  });
+  ws.counters.gripper_poses += count;
+  if (near.empty()) return 0;
+  int colliding = 0;
+  for (int i = 0; i < count; ++i) {
+    const fcl::Transform3d X = ToFcl(X_WT[i]);
+    std::fill(ws.flying_posed.begin(), ws.flying_posed.end(), 0);
+    const Vec3 c = X_WT[i] * model.flying_centre_tcp();
+    for (const int j : near) {
+      if (SphereTouchesStatic(model, j, c, model.flying_radius()) &&
+          GripperHitsStatic(model, ws, X, j)) {
+        ++colliding;
+        break;
+      }
+    }
+  }
+  return colliding;
 }
 
 double Clearance(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q) {

@@ -58,6 +58,13 @@ bool WaypointsFreeEndFirst(const CollisionModel& model, CollisionWorkspace& ws, 
 /// nothing in the world: the free-flying check of the end-effector roadmap search.
 bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const Transform& X_WT);
 
+/// How many of the TCP poses X_WT[0, count) are not GripperPoseFree (the same verdict for
+/// each), with one broad-phase query for them all: the poses along an edge of the end-effector
+/// roadmap lie close together, and most edges are in the open, where no static geom is near
+/// any of them. Allocates nothing once ws.near_statics has grown.
+int GripperPosesColliding(const CollisionModel& model, CollisionWorkspace& ws,
+                          const Transform* X_WT, int count);
+
 /// Distance from the arm, the end effector and the attached body at q to the nearest static
 /// obstacle (the world, the objects, the rest of the robot); 0 when in collision.
 double Clearance(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q);

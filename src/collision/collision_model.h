@@ -188,6 +188,7 @@ class CollisionWorkspace {
   std::vector<fcl::Transform3d> attached_pose;
   std::vector<Vec3> attached_centre;
   std::vector<uint8_t> flying_posed;         ///< per flying geom: posed for this query
+  std::vector<int> near_statics;             ///< scratch of GripperPosesColliding
   std::vector<Vec3> group_centre;            ///< per moving group, world frame
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;

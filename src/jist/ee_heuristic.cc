@@ -39,10 +39,9 @@ class EeHeuristic::Graph {
     const int steps = edge < E_ ? h_.roadmap_->edge_steps(edge) : h_.links_[edge - E_].steps;
     const int checked = (steps + stride_ - 1) / stride_;  // >= 1: the end is always checked
     const PoseInterpolation edge_poses(Pose(u), Pose(v));
-    int count = 0;
-    for (int s = 1; s <= checked; ++s) {
-      count += !GripperPoseFree(*problem_.collision, ws_, h_.X_WB_ * edge_poses.At(double(s) / checked));
-    }
+    poses_.resize(checked);  // grows to the longest edge, then allocates no more
+    for (int s = 1; s <= checked; ++s) poses_[s - 1] = h_.X_WB_ * edge_poses.At(double(s) / checked);
+    const int count = GripperPosesColliding(*problem_.collision, ws_, poses_.data(), checked);
     // Each checked pose stands for steps / checked of them (rounded down, but one collision
     // stays one).
     cached = count == 0 ? 0 : std::max(1, count * steps / checked);
@@ -61,6 +60,7 @@ class EeHeuristic::Graph {
   CollisionWorkspace& ws_;
   int E_;
   int stride_;
+  std::vector<Transform> poses_;  // scratch: an edge's poses in the world
 };
 
 const double* EeHeuristic::hull(int v) const {
