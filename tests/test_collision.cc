@@ -615,6 +615,36 @@ TEST_F(BroadPhase, BatchedFreeFlyingChecksCountWhatSingleChecksFind) {
   EXPECT_EQ(GripperPosesColliding(*model_, batch_ws, poses.data(), 0), 0);
 }
 
+// A capsule's or cylinder's axis deep inside a box is a collision for FCL every time, and the
+// test catches a good share of the colliding pairs (the rest go to GJK).
+TEST(SegmentSeparation, ASegmentInsideABoxIsACollisionForFcl) {
+  Rng rng(31);
+  fcl::CollisionRequestd request;
+  request.gjk_solver_type = fcl::GST_INDEP;
+  int colliding = 0, caught = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Vec3 half(rng.Uniform(0.005, 0.2), rng.Uniform(0.005, 0.2), rng.Uniform(0.005, 0.2));
+    const fcl::Boxd box(2 * half);
+    const double radius = rng.Uniform(0.005, 0.06), length = rng.Uniform(0.01, 0.3);
+    const fcl::Cylinderd cylinder(radius, length);
+    const fcl::Capsuled capsule(radius, length);
+    const fcl::CollisionGeometryd& shape =
+        trial % 2 == 0 ? static_cast<const fcl::CollisionGeometryd&>(cylinder) : capsule;
+    const LocalSegment segment = SegmentOf(shape);
+    const fcl::Transform3d X_box = RandomFclPose(rng, 0.15), X_s = RandomFclPose(rng, 0.15);
+    fcl::CollisionResultd result;
+    const bool fcl_says = fcl::collide(&box, X_box, &shape, X_s, request, result) > 0;
+    const bool inside = SegmentInsideBox(segment, X_s, half, X_box, 1e-3);
+    if (inside) {
+      EXPECT_TRUE(fcl_says) << "trial " << trial;
+    }
+    colliding += fcl_says;
+    caught += inside;
+  }
+  EXPECT_GT(colliding, 3000);
+  EXPECT_GT(caught, colliding / 4);
+}
+
 // The segment distance is the minimum over both segments: never above a dense sampling of
 // them, and below it by no more than the sampling's spacing allows.
 TEST(SegmentSeparation, SegmentDistanceIsTheMinimumOverBothSegments) {

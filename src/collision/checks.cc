@@ -38,6 +38,13 @@ bool Collide(CollisionWorkspace& ws, const CollisionModel::Geom& a, const fcl::T
   // Beyond ten times GJK's tolerance, GJK cannot call the pair touching.
   if (SegmentsApart(a.segment, X_a, b.segment, X_b, 10 * ws.request.gjk_tolerance)) return false;
   ++ws.counters.narrowphase;
+  // A capsule's or cylinder's axis a millimetre inside a box is a collision GJK would only
+  // confirm (its tolerance is a micrometre).
+  constexpr double kDeep = 1e-3;
+  if ((a.type == fcl::GEOM_BOX && SegmentInsideBox(b.segment, X_b, a.box.half, X_a, kDeep)) ||
+      (b.type == fcl::GEOM_BOX && SegmentInsideBox(a.segment, X_a, b.box.half, X_b, kDeep))) {
+    return true;
+  }
   if (DecidedByGjk(a.type, b.type)) {
     return ConvexIntersect(static_cast<const fcl::ShapeBased&>(*a.shape), X_a,
                            static_cast<const fcl::ShapeBased&>(*b.shape), X_b,

@@ -70,4 +70,33 @@ inline bool SegmentsApart(const LocalSegment& a, const fcl::Transform3d& X_a,
   return d > a.radius + b.radius + margin;
 }
 
+/// True when the segment of a capsule or cylinder passes through the box (centred in its
+/// frame, half extents `half`) shrunk by `depth` on every side: then the shape reaches at least
+/// that deep into the box, a certain collision for FCL's GJK when `depth` is well above its
+/// tolerance. The free-flying checks of the A* count every colliding pose along an edge, and
+/// a held cylinder or the suction cup inside a shelf board was a GJK run each (Liang-Barsky
+/// clipping of the segment against the box's slabs: about forty instructions).
+inline bool SegmentInsideBox(const LocalSegment& segment, const fcl::Transform3d& X_s,
+                             const Vec3& half, const fcl::Transform3d& X_box, double depth) {
+  if (!segment.valid) return false;
+  const Mat3 R_T = X_box.linear().transpose();
+  const Vec3 c = R_T * (X_s.translation() - X_box.translation());
+  const Vec3 a = R_T * X_s.linear().col(2);
+  double lo = -segment.half, hi = segment.half;
+  for (int k = 0; k < 3; ++k) {
+    const double h = half[k] - depth;
+    if (h <= 0) return false;
+    if (std::abs(a[k]) < 1e-12) {
+      if (std::abs(c[k]) >= h) return false;
+      continue;
+    }
+    double t0 = (-h - c[k]) / a[k], t1 = (h - c[k]) / a[k];
+    if (t0 > t1) std::swap(t0, t1);
+    lo = std::max(lo, t0);
+    hi = std::min(hi, t1);
+    if (lo > hi) return false;
+  }
+  return true;
+}
+
 }  // namespace jist
