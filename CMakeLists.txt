@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(jist VERSION 0.1.0 DESCRIPTION "JIST: fast, anytime pick-and-place planning in clutter, on MuJoCo" LANGUAGES C CXX)
+project(jist VERSION 0.2.0 DESCRIPTION "JIST: fast, anytime pick-and-place planning in clutter, on MuJoCo" LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -12,6 +12,7 @@ endif()
 option(JIST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(JIST_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(JIST_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(JIST_BUILD_PYTHON "Build the Python module jist._core (pip install . turns it on)" OFF)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12 reports -Wrestrict false positives inside std::string (GCC bug 105651).
@@ -23,8 +24,9 @@ if(JIST_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# --- dependencies: Debian 12 packages, installed by tools/install-deps.sh ---
-find_package(mujoco 2.2 REQUIRED)
+# --- dependencies: MuJoCo from PyPI (requirements.txt) and Debian 12 packages, both installed
+# by tools/install-deps.sh ---
+include(cmake/MuJoCoFromPython.cmake)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fcl REQUIRED)
 find_package(tinyxml2 REQUIRED)
@@ -53,5 +55,10 @@ endif()
 if(JIST_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+if(JIST_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
-install(DIRECTORY models scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/jist)
+if(NOT SKBUILD)
+  install(DIRECTORY models scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/jist)
+endif()

@@ -9,6 +9,8 @@ function(jist_library name)
 endfunction()
 
 jist_library(common DEPS Eigen3::Eigen)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/common/version.h.in ${PROJECT_BINARY_DIR}/generated/common/version.h)
+target_include_directories(jist_common PUBLIC ${PROJECT_BINARY_DIR}/generated)
 target_compile_definitions(jist_common PRIVATE
   JIST_SOURCE_DATA_DIR="${JIST_SOURCE_DATA_DIR}"
   JIST_INSTALL_DATA_DIR="${JIST_INSTALL_DATA_DIR}")

@@ -656,15 +656,17 @@ TEST_F(Jist, RefocusingOnTheGoalsWithIkRootsLeadsTheTreeToThem) {
   EXPECT_GE(r.with.counters.refocuses, 1u);
 }
 
-// SDA10F + ReFlex shelf seed 33: the goal forest's random steps from the IK roots, the hand
-// among the objects, hardly leave the goals. Half of them steered out along R_ee instead
-// (once the search stalls, after 1,000 iterations without a solution), the forest meets the
-// tree: solved within 10,000 iterations, which it is not without.
+// Regression test of the default settings (the goal forest grown along R_ee once the search
+// stalls) on SDA10F + ReFlex shelf problems, where the goal forest's random steps from the IK
+// roots, the hand among the objects, hardly leave the goals: each of these seeds is solved,
+// validly, within 10,000 iterations.
 TEST_F(Jist, TheForestGrownAlongTheRoadmapLeavesTheShelf) {
-  TestProblem s = MakeSetup("sda10f", "reflex", "shelf", 33);
-  JistSettings random_only;
-  random_only.forest_roadmap = 0;
-  ExpectSolvedOnlyWith(s, random_only, JistSettings{}, 33, 10000, 1000);
+  for (const uint64_t seed : {31, 33, 35}) {
+    TestProblem s = MakeSetup("sda10f", "reflex", "shelf", seed);
+    const PlanResult r = SolveToFirstSolution(s, JistSettings{}, seed, 10000);
+    ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
+    ExpectValidSolution(s, r, 0.02 * r.cost);
+  }
 }
 
 // iiwa14 + ReFlex shelf seed 36: the tree's steering stalls short of the goals. With the

@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package the project needs to build, test, render and benchmark.
-# Idempotent: packages already present are skipped, so it is cheap to run before every build.
+# Installs every Debian 12 package the project needs to build, test, render and benchmark, and
+# the pinned Python packages of requirements.txt (MuJoCo among them) into .venv.
+# Idempotent: what is already present is skipped, so it is cheap to run before every build.
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config git
-  libmujoco-dev            # MuJoCo 2.2.2: models, kinematics, Jacobians, physics
-  libqhull-dev             # named by the MuJoCo CMake package (its include path must exist)
+  build-essential cmake ninja-build pkg-config git
   libeigen3-dev            # linear algebra
   libfcl-dev libccd-dev    # collision checking
   liburdfdom-dev liburdfdom-headers-dev  # URDF import
@@ -20,7 +19,8 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev  # named by OMPL's CMake package
   googletest libgtest-dev libgmock-dev  # tests
   libbenchmark-dev         # micro-benchmarks
-  python3 python3-matplotlib  # benchmark plots
+  python3 python3-venv     # .venv for MuJoCo from PyPI and the Python package
+  python3-matplotlib       # benchmark plots
   slurm-wlm munge          # jist bench on a cluster; tests/slurm_bench_test.sh runs a one-node cluster
 )
 
@@ -31,13 +31,24 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if [ ${#missing[@]} -eq 0 ]; then
-  exit 0
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}" >&2
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-echo "install-deps: installing ${missing[*]}" >&2
-SUDO=""
-if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# MuJoCo (libmujoco, its headers and the `mujoco` module) and the Python tools, from PyPI.
+cd "$(dirname "$0")/.."
+stamp=.venv/.requirements.txt
+if [ ! -x .venv/bin/python ]; then
+  echo "install-deps: making .venv with $(command -v "${PYTHON:-python3}")" >&2
+  "${PYTHON:-python3}" -m venv .venv
+fi
+if ! cmp -s requirements.txt "$stamp"; then
+  echo "install-deps: installing requirements.txt into .venv" >&2
+  .venv/bin/python -m pip install -q --disable-pip-version-check -r requirements.txt
+  cp requirements.txt "$stamp"
+fi

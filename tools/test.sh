@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
-# Builds the project and runs the whole test suite; installs whatever is missing first.
+# Builds the project and runs the whole test suite: the C++ tests with ctest, then the Python
+# package (pip install . into .venv) with pytest. Installs whatever is missing first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./tools/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+# The package, built in build/python so a rebuild is incremental, then its tests.
+.venv/bin/python -m pip install -q --disable-pip-version-check --no-build-isolation \
+  --config-settings=build-dir=build/python .
+.venv/bin/python -m pytest -q python/tests

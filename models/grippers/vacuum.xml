@@ -4,8 +4,9 @@
   diameter 24 mm from 43 to 71 mm; cup lip diameter 34 mm from 71 to 77.5 mm; tool centre point
   80 mm from the mounting face. Masses are estimates (the published value is a placeholder).
 
-  Suction is an adhesion actuator on the cup body: MuJoCo 2.2.2 applies it through contacts,
-  so the cup geom has a margin and gap of 6 mm and attracts a surface just before touching.
+  Suction is an adhesion actuator on the cup body: MuJoCo applies it through contacts, so the
+  cup geom detects contacts 6 mm out (gap, beyond its zero margin) and attracts a surface just
+  before touching; such a contact exerts no force of its own until the surfaces touch.
   The cup rides on a short, stiff, damped slide (its bellows) so contact stays gentle. The lip's
   contact is stiff (its own solref, by priority): with the objects' default mix the 30 N
   adhesion sank a light box 5 mm into the lip and bounced it. Once a body rests on the lip the
@@ -53,7 +54,7 @@
       <body name="vacuum_cup" pos="0 0 0.071">
         <joint name="vacuum_bellows" type="slide" axis="0 0 1" range="-0.004 0" stiffness="400" damping="20" armature="0.01"/>
         <inertial pos="0 0 0.003" mass="0.02" diaginertia="2e-6 2e-6 2e-6"/>
-        <geom name="vacuum_cup_lip" class="vacuum_collision" type="cylinder" pos="0 0 0.00325" size="0.017 0.00325" margin="0.006" gap="0.006" priority="1" solref="0.004 1" solimp="0.95 0.99 0.001"/>
+        <geom name="vacuum_cup_lip" class="vacuum_collision" type="cylinder" pos="0 0 0.00325" size="0.017 0.00325" margin="0" gap="0.006" priority="1" solref="0.004 1" solimp="0.95 0.99 0.001"/>
         <geom class="vacuum_visual" type="cylinder" pos="0 0 0.00325" size="0.017 0.00325" material="vacuum_cup"/>
       </body>
     </body>

@@ -8,12 +8,12 @@
 
 #include "benchmark/csv_writer.h"
 #include "common/check.h"
+#include "common/version.h"
 
 namespace jist::bench {
 namespace {
 
 // The project's version as the log's library line reports it (Planner Arena shows it).
-constexpr const char* kVersion = "0.1.0";
 
 // ompl::base::PlannerStatus::StatusType, in order, with asString()'s texts.
 constexpr const char* kOmplStatusNames[] = {

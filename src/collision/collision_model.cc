@@ -52,8 +52,9 @@ Vec3 WorldHalfExtents(const mjModel* m, int g, const Mat3& R) {
 }
 
 bool Excluded(const mjModel* m, int b1, int b2) {
-  const int s1 = ((b1 + 1) << 16) + b2 + 1;
-  const int s2 = ((b2 + 1) << 16) + b1 + 1;
+  // MuJoCo's signature: (body1 << 16) + body2, the lower id first.
+  const int s1 = (b1 << 16) + b2;
+  const int s2 = (b2 << 16) + b1;
   for (int i = 0; i < m->nexclude; ++i) {
     if (m->exclude_signature[i] == s1 || m->exclude_signature[i] == s2) return true;
   }

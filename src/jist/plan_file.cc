@@ -1,6 +1,7 @@
 #include "jist/plan_file.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -79,7 +80,7 @@ PlanFile MakePlanFile(const ManipulationProblem& problem, const PlanResult& resu
   return f;
 }
 
-void WritePlanFile(const PlanFile& f, const std::string& path) {
+json PlanFileJson(const PlanFile& f) {
   json doc;
   doc["format"] = "jist-plan/1";
   doc["scene"] = f.scene;
@@ -123,9 +124,25 @@ void WritePlanFile(const PlanFile& f, const std::string& path) {
   }
   doc["solutions"] = solutions;
   doc["counters"] = PlanCountersJson(f.counters);
-  std::ofstream out(path);
-  if (!out) throw InputError(StrCat("--out: cannot write '", path, "'"));
-  out << doc.dump(1) << "\n";
+  return doc;
+}
+
+void WritePlanFile(const PlanFile& f, const std::string& path) {
+  // Written beside the destination and renamed over it, so a failed write leaves what was there.
+  const std::string partial = path + ".partial";
+  {
+    std::ofstream out(partial);
+    if (!out) throw InputError(StrCat("--out: cannot write '", path, "'"));
+    out << PlanFileJson(f).dump(1) << "\n";
+    if (!out.flush()) {
+      std::remove(partial.c_str());
+      throw InputError(StrCat("--out: cannot write '", path, "'"));
+    }
+  }
+  if (std::rename(partial.c_str(), path.c_str()) != 0) {
+    std::remove(partial.c_str());
+    throw InputError(StrCat("--out: cannot write '", path, "'"));
+  }
 }
 
 PlanFile ReadPlanFile(const std::string& path) {
@@ -185,33 +202,70 @@ PlanFile ReadPlanFile(const std::string& path) {
       f.solutions.push_back({s.at("time").get<double>(), s.at("cost").get<double>(),
                              s.value("iteration", uint64_t{0})});
     }
+    if (doc.contains("counters")) f.counters = PlanCountersFromJson(doc["counters"]);
   } catch (const json::exception& e) {
     throw InputError(StrCat("plan file '", path, "': a field has the wrong type: ", e.what()));
   }
   return f;
 }
 
+namespace {
+
+// Every counter, once: its name in the files and its member.
+struct CounterField {
+  const char* name;
+  uint64_t PlanCounters::*count;
+  double PlanCounters::*seconds;
+};
+constexpr CounterField kCounterFields[] = {
+    {"iterations", &PlanCounters::iterations, nullptr},
+    {"configuration_checks", &PlanCounters::configuration_checks, nullptr},
+    {"gripper_checks", &PlanCounters::gripper_checks, nullptr},
+    {"motion_checks", &PlanCounters::motion_checks, nullptr},
+    {"tree_size", &PlanCounters::tree_size, nullptr},
+    {"rejected_collision", &PlanCounters::rejected_collision, nullptr},
+    {"rejected_bound", &PlanCounters::rejected_bound, nullptr},
+    {"rejected_follow_up", &PlanCounters::rejected_follow_up, nullptr},
+    {"rejected_solutions", &PlanCounters::rejected_solutions, nullptr},
+    {"steer_failures", &PlanCounters::steer_failures, nullptr},
+    {"astar_expansions", &PlanCounters::astar_expansions, nullptr},
+    {"ik_attempts", &PlanCounters::ik_attempts, nullptr},
+    {"ik_goals", &PlanCounters::ik_goals, nullptr},
+    {"shortcuts", &PlanCounters::shortcuts, nullptr},
+    {"retargets", &PlanCounters::retargets, nullptr},
+    {"retargeted", &PlanCounters::retargeted, nullptr},
+    {"refocuses", &PlanCounters::refocuses, nullptr},
+    {"time_astar", nullptr, &PlanCounters::time_astar},
+    {"time_tree", nullptr, &PlanCounters::time_tree},
+    {"time_total", nullptr, &PlanCounters::time_total},
+};
+
+}  // namespace
+
 nlohmann::json PlanCountersJson(const PlanCounters& c) {
-  return {{"iterations", c.iterations},
-          {"configuration_checks", c.configuration_checks},
-          {"gripper_checks", c.gripper_checks},
-          {"motion_checks", c.motion_checks},
-          {"tree_size", c.tree_size},
-          {"rejected_collision", c.rejected_collision},
-          {"rejected_bound", c.rejected_bound},
-          {"rejected_follow_up", c.rejected_follow_up},
-          {"rejected_solutions", c.rejected_solutions},
-          {"steer_failures", c.steer_failures},
-          {"astar_expansions", c.astar_expansions},
-          {"ik_attempts", c.ik_attempts},
-          {"ik_goals", c.ik_goals},
-          {"shortcuts", c.shortcuts},
-          {"retargets", c.retargets},
-          {"retargeted", c.retargeted},
-          {"refocuses", c.refocuses},
-          {"time_astar", c.time_astar},
-          {"time_tree", c.time_tree},
-          {"time_total", c.time_total}};
+  json doc = json::object();
+  for (const CounterField& f : kCounterFields) {
+    if (f.count != nullptr) {
+      doc[f.name] = c.*f.count;
+    } else {
+      doc[f.name] = c.*f.seconds;
+    }
+  }
+  return doc;
+}
+
+PlanCounters PlanCountersFromJson(const nlohmann::json& doc) {
+  PlanCounters c;
+  if (!doc.is_object()) return c;
+  for (const CounterField& f : kCounterFields) {
+    if (!doc.contains(f.name)) continue;
+    if (f.count != nullptr) {
+      c.*f.count = doc[f.name].get<uint64_t>();
+    } else {
+      c.*f.seconds = doc[f.name].get<double>();
+    }
+  }
+  return c;
 }
 
 }  // namespace jist

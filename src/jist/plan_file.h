@@ -38,6 +38,9 @@ struct PlanFile {
 PlanFile MakePlanFile(const ManipulationProblem& problem, const PlanResult& result,
                       const std::string& planner, const std::string& scene_file);
 
+/// The plan file's JSON document.
+nlohmann::json PlanFileJson(const PlanFile& plan);
+
 /// Writes it as JSON; throws InputError if the file cannot be written.
 void WritePlanFile(const PlanFile& plan, const std::string& path);
 
@@ -46,5 +49,7 @@ PlanFile ReadPlanFile(const std::string& path);
 
 /// Every counter of a plan as a JSON object (the plan file's and `jist run --json`'s "counters").
 nlohmann::json PlanCountersJson(const PlanCounters& counters);
+/// The counters of such an object (absent ones 0); throws json::exception for a wrong type.
+PlanCounters PlanCountersFromJson(const nlohmann::json& doc);
 
 }  // namespace jist

@@ -70,7 +70,7 @@ namespace {
 void BodyFrame(const mjModel* m, mjData* d, int i, bool inertia) {
   mjtNum xpos[3], xquat[4];
   const int pid = m->body_parentid[i];
-  mju_rotVecMat(xpos, m->body_pos + 3 * i, d->xmat + 9 * pid);
+  mju_mulMatVec3(xpos, d->xmat + 9 * pid, m->body_pos + 3 * i);
   mju_addTo3(xpos, d->xpos + 3 * pid);
   mju_mulQuat(xquat, d->xquat + 4 * pid, m->body_quat + 4 * i);
   for (int j = m->body_jntadr[i]; j >= 0 && j < m->body_jntadr[i] + m->body_jntnum[i]; ++j) {

@@ -254,13 +254,11 @@ class Composer {
     option->SetAttribute("cone", "elliptic");
     option->SetAttribute("impratio", "10");
     size_ = Add(root_, "size");
-    // MuJoCo 2.2.2 sizes mjData statically: njmax^2 numbers for the solver and a stack that
-    // its heuristic makes ~100 MB for these scenes, zeroed by every mj_makeData. A 30-object
-    // scene with the arm sweeping through it peaks at 95 contacts, 382 constraint rows and
-    // 0.43 M stack numbers; these sizes leave 3x to 7x headroom.
-    size_->SetAttribute("njmax", "1000");
-    size_->SetAttribute("nconmax", "300");
-    size_->SetAttribute("nstack", "3000000");
+    // One arena holds mjData's contacts, constraints and solver stack; a fixed size keeps
+    // mj_makeData cheap and predictable instead of MuJoCo's size heuristic. A 30-object scene
+    // with the arm sweeping through it peaks at about 100 contacts and 400 constraint rows,
+    // a few MB; 32 MB leaves ample headroom.
+    size_->SetAttribute("memory", "32M");
     XMLElement* visual = Add(root_, "visual");
     XMLElement* global = Add(visual, "global");
     global->SetAttribute("offwidth", "1920");

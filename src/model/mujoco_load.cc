@@ -39,15 +39,12 @@ MujocoWarningCapture::MujocoWarningCapture() : previous_(active_capture) {
 MujocoWarningCapture::~MujocoWarningCapture() { active_capture = previous_; }
 
 MjModelPtr LoadModelFromXml(const std::string& xml, const std::string& origin) {
-  // MuJoCo 2.2.2 loads from memory through a virtual file system; the struct is large (about
-  // 2 MB), so it lives on the heap.
+  // MuJoCo loads from memory through a virtual file system.
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* kName = "composed.xml";
-  JIST_DEMAND(mj_makeEmptyFileVFS(vfs.get(), kName, static_cast<int>(xml.size())) == 0,
-              "cannot allocate the MuJoCo VFS file");
-  const int index = mj_findFileVFS(vfs.get(), kName);
-  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  JIST_DEMAND(mj_addBufferVFS(vfs.get(), kName, xml.data(), static_cast<int>(xml.size())) == 0,
+              "cannot add the composed model to MuJoCo's VFS");
 
   MujocoWarningCapture capture;
   char error[2048] = "";
@@ -81,8 +78,8 @@ MjModelPtr LoadModelFromFile(const std::string& path) {
 
 std::vector<std::string> DataWarnings(const mjData* d) {
   static const char* kNames[mjNWARNING] = {
-      "mjWARN_INERTIA",  "mjWARN_CONTACTFULL", "mjWARN_CNSTRFULL", "mjWARN_VGEOMFULL",
-      "mjWARN_BADQPOS",  "mjWARN_BADQVEL",     "mjWARN_BADQACC",   "mjWARN_BADCTRL"};
+      "mjWARN_INERTIA", "mjWARN_CONTACTFULL", "mjWARN_CNSTRFULL", "mjWARN_BADQPOS",
+      "mjWARN_BADQVEL", "mjWARN_BADQACC",     "mjWARN_BADCTRL"};
   std::vector<std::string> out;
   for (int i = 0; i < mjNWARNING; ++i) {
     if (d->warning[i].number > 0) out.push_back(kNames[i]);

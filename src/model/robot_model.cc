@@ -95,9 +95,7 @@ std::shared_ptr<const RobotModel> RobotModel::FromComposition(const ComposedMode
 void RobotModel::Initialize() {
   const mjModel* m = model_.get();
   kinematics_model_.reset(mj_copyModel(nullptr, m));
-  kinematics_model_->njmax = 1;
-  kinematics_model_->nconmax = 1;
-  kinematics_model_->nstack = std::min(kinematics_model_->nstack, 100000);
+  kinematics_model_->narena = std::min<mjtSize>(kinematics_model_->narena, 1 << 20);
   flange_site_ = mj_name2id(m, mjOBJ_SITE, "flange");
   tcp_site_ = mj_name2id(m, mjOBJ_SITE, "tcp");
   gripper_mount_body_ = mj_name2id(m, mjOBJ_BODY, "gripper_mount");

@@ -36,9 +36,9 @@ class RobotModel {
   static std::shared_ptr<const RobotModel> FromComposition(const ComposedModel& composed);
 
   const mjModel* mj() const { return model_.get(); }
-  /// The same model with room for no contacts or constraints: the mjData of a Workspace is
-  /// made from it, so per-thread kinematics scratch costs kilobytes instead of the megabytes
-  /// MuJoCo 2.2.2 reserves for its constraint solver (njmax^2 numbers). Use it for
+  /// The same model with a small arena (no room for contacts or constraints): the mjData of a
+  /// Workspace is made from it, so per-thread kinematics scratch does not carry the arena the
+  /// physics reserves for its contacts, constraints and solver. Use it for
   /// mj_kinematics, mj_comPos and the Jacobians; use mj() for anything that collides or steps.
   const mjModel* kinematics_mj() const { return kinematics_model_.get(); }
   const std::string& xml() const { return xml_; }

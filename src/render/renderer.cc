@@ -57,7 +57,7 @@ Renderer::Renderer(const mjModel* m, int width, int height)
 
   mjv_defaultOption(&option_);
   mjv_defaultScene(&scene_);
-  mjv_makeScene(m_, &scene_, std::max(1000, 2 * m_->ngeom + 200));
+  mjv_makeScene(m_, &scene_, static_cast<int>(std::max<mjtSize>(1000, 2 * m_->ngeom + 200)));
 
   // MuJoCo sizes its off-screen buffer from the model's <visual>; a private copy of the model
   // with this renderer's size keeps the model's own settings out of the way.

@@ -31,9 +31,9 @@ void SuctionSeal::SetLipColliding(bool on) {
   }
 }
 
-void SuctionSeal::Release() {
+void SuctionSeal::Release(mjData* d) {
   if (weld_ >= 0) {
-    m_->eq_active[weld_] = 0;
+    d->eq_active[weld_] = 0;
     SetLipColliding(true);
   }
   weld_ = -1;
@@ -43,7 +43,7 @@ void SuctionSeal::Release() {
 void SuctionSeal::Apply(mjData* d) {
   if (cup_body_ < 0) return;
   if (d->ctrl[actuator_] <= 0.5) {
-    Release();
+    Release(d);
     broken_ = false;
     return;
   }
@@ -88,14 +88,14 @@ void SuctionSeal::Apply(mjData* d) {
   data[10] = 1;                                               // torque scale
   weld_ = weld_of_body_[touching];
   body_ = touching;
-  m_->eq_active[weld_] = 1;
+  d->eq_active[weld_] = 1;
   // The lip's contact, pressed in by the adhesion, would push against the weld that now holds
   // the body there: the pair would load each other, and the weld's force would not be the
   // load the seal carries. The sealed body covers the lip.
   SetLipColliding(false);
 }
 
-void SuctionSeal::AfterStep(const mjData* d) {
+void SuctionSeal::AfterStep(mjData* d) {
   if (weld_ < 0) return;
   // While the body also rests on or presses against something else, the weld shares that
   // support with the arm's servo (the weld is rigid, the cup's bellows are not): its force is
@@ -118,7 +118,7 @@ void SuctionSeal::AfterStep(const mjData* d) {
   peak_force_ = std::max(peak_force_, force);
   peak_moment_ = std::max(peak_moment_, moment);
   if (force > s_.max_force || moment > s_.max_moment) {
-    Release();
+    Release(d);
     broken_ = true;
   }
 }

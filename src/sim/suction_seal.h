@@ -38,7 +38,8 @@ struct SuctionSealSettings {
 
 class SuctionSeal {
  public:
-  /// `m` is the caller's own copy of the model: the seal switches its welds on and off.
+  /// `m` is the caller's own copy of the model: the seal switches the lip's contacts on and
+  /// off in it (the welds themselves are switched in mjData's eq_active).
   /// Inert when the model has no suction actuator or no seal welds.
   SuctionSeal(mjModel* m, int suction_actuator, const SuctionSealSettings& settings);
 
@@ -48,7 +49,7 @@ class SuctionSeal {
 
   /// Breaks the seal when the weld's force or moment of the step just taken exceeds the limits.
   /// Call after mj_step2.
-  void AfterStep(const mjData* d);
+  void AfterStep(mjData* d);
 
   /// The body the seal holds (-1: none).
   int sealed_body() const { return body_; }
@@ -59,7 +60,7 @@ class SuctionSeal {
   double peak_moment() const { return peak_moment_; }
 
  private:
-  void Release();
+  void Release(mjData* d);
   void SetLipColliding(bool on);
 
   struct LipGeom {

@@ -63,7 +63,7 @@ bool TargetHidden(const ManipulationProblem& problem, const CameraSpec& c) {
   const Vec3 ray = p - eye;
   const mjtByte groups[mjNGROUP] = {1, 1, 1, 0, 0, 0};  // the visible groups
   int geom = -1;
-  const double hit = mj_ray(m, d.get(), eye.data(), ray.data(), groups, 1, -1, &geom);
+  const double hit = mj_ray(m, d.get(), eye.data(), ray.data(), groups, 1, -1, &geom, nullptr);
   if (geom < 0 || hit < 0 || hit >= 1) return false;
   const int body = m->geom_bodyid[geom];
   for (const SceneObject& object : problem.scene.objects) {
@@ -161,6 +161,9 @@ PlanResult PlanTrial(const ManipulationProblem& problem, const TrialRequest& req
   Termination termination;
   if (request.planning_time > 0) termination.SetTimeLimit(request.planning_time);
   if (request.iterations > 0) termination.SetIterationLimit(request.iterations);
+  termination.SetStopAtFirstSolution(request.first_solution);
+  termination.SetCancelFlag(request.cancel);
+  termination.SetProgressCounter(request.progress_iterations);
   t0 = Clock::now();
   PlanResult result = planner.solve(planning, request.planner_options, termination, rng);
   if (timings != nullptr) timings->planning = Since(t0);

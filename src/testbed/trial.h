@@ -16,6 +16,7 @@
 // that change the problem before planning or disturb the execution.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -51,6 +52,11 @@ struct TrialRequest {
   PlannerOptions planner_options;  ///< "name" -> "value" planner settings
   double planning_time = 0;        ///< seconds (0: no deadline)
   uint64_t iterations = 0;         ///< iteration cap (0: none); tests use this, not time
+  bool first_solution = false;     ///< stop at the first solution instead of improving it
+  /// Planning stops soon after *cancel becomes true (from any thread); not owned.
+  const std::atomic<bool>* cancel = nullptr;
+  /// The planner's current iteration, for another thread to follow; not owned.
+  std::atomic<uint64_t>* progress_iterations = nullptr;
   int roadmap_vertices = 25000;    ///< JIST's end-effector roadmap size (built once, cached)
   std::filesystem::path cache_dir; ///< roadmap cache; empty: CacheDir()
   bool verbose = false;            ///< progress of a roadmap build on stderr

@@ -42,38 +42,33 @@ void AddPlanningOptions(CLI::App* cmd, PlanningOptions& o) {
                   "Where roadmaps are cached (default $JIST_CACHE_DIR or ~/.cache/jist)");
 }
 
-PlanResult RunPlanner(const ManipulationProblem& problem, const PlanningOptions& o, Rng& rng,
-                      PlanningProblem* planning_out) {
-  const PlannerInfo& planner = FindPlanner(o.planner);
-  PlannerOptions options;
+TrialRequest MakeTrialRequest(const SceneRequest& scene, const PlanningOptions& o) {
+  TrialRequest r;
+  r.robot = scene.robot;
+  r.gripper = scene.gripper;
+  r.arm = scene.arm;
+  r.scene = scene.scene;
+  r.seed = scene.seed;
+  r.objects = scene.objects;
+  r.clearance = scene.clearance;
+  r.task = ParseTask(o.task);
+  r.planner = o.planner;
   for (const std::string& kv : o.settings) {
     const size_t eq = kv.find('=');
     if (eq == std::string::npos || eq == 0) {
       throw InputError(StrCat("--set '", kv, "': expected name=value"));
     }
-    options[kv.substr(0, eq)] = kv.substr(eq + 1);
+    r.planner_options[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
-  PlanningProblem planning = MakePlanningProblem(problem);
-  if (planner.needs_roadmap) {
-    CompositionRequest robot;
-    robot.robot = problem.scene.request.robot;
-    robot.gripper = problem.scene.request.gripper;
-    robot.arm = problem.scene.request.arm;
-    EeRoadmapSettings settings;
-    settings.vertices = o.roadmap_vertices;
-    planning.roadmap = LoadOrBuildRoadmap(robot, settings,
-                                          o.cache_dir.empty() ? CacheDir() : std::filesystem::path(o.cache_dir));
-  }
-  Termination termination;
   if (!(o.time > 0) && o.iterations == 0) {
     throw InputError(StrCat("--time ", o.time, ": give a positive time or --iterations"));
   }
-  if (o.time > 0) termination.SetTimeLimit(o.time);
-  if (o.iterations > 0) termination.SetIterationLimit(o.iterations);
-  termination.SetStopAtFirstSolution(o.first_solution);
-  PlanResult result = planner.solve(planning, options, termination, rng);
-  if (planning_out != nullptr) *planning_out = planning;
-  return result;
+  r.planning_time = o.time > 0 ? o.time : 0;
+  r.iterations = o.iterations;
+  r.first_solution = o.first_solution;
+  r.roadmap_vertices = o.roadmap_vertices;
+  r.cache_dir = o.cache_dir;
+  return r;
 }
 
 void RegisterPlan(CLI::App& app) {
@@ -103,19 +98,16 @@ void RegisterPlan(CLI::App& app) {
                    "iteration by iteration");
   cmd->add_option("--out", *out, "Output plan file (JSON)")->required();
   cmd->callback([=] {
-    ProblemSettings settings;
-    settings.seed = request->seed;  // as `jist run` and `jist bench`: a place's start state
-    settings.check_follow_up = !*paper_goal_test;
-    const ManipulationProblem problem = MakeProblem(*request, ParseTask(o->task), settings);
+    TrialRequest trial = MakeTrialRequest(*request, *o);
+    trial.problem.check_follow_up = !*paper_goal_test;
+    const ManipulationProblem problem = PrepareTrial(trial);
     std::printf("%s + %s at the %s (seed %llu), %s: %zu goals; planning with %s for %.1f s\n",
                 problem.robot->robot_id().c_str(), problem.robot->gripper_id().c_str(),
                 problem.scene.spec.id.c_str(), static_cast<unsigned long long>(request->seed),
                 o->task.c_str(), problem.goals.size(), o->planner.c_str(), o->time);
     Rng rng(*bench_seed ? bench::PlannerSeed(request->seed, o->planner) : request->seed);
-    PlanningProblem planning;
-    const PlanResult result = RunPlanner(problem, *o, rng, &planning);
     PathValidation validation;
-    if (result.solved()) validation = ValidatePathWithMujoco(planning, result.path);
+    const PlanResult result = PlanTrial(problem, trial, rng, nullptr, &validation);
     // The scene next to the plan, named after it.
     const std::filesystem::path plan_path(*out);
     const std::filesystem::path scene_path =

@@ -1,4 +1,5 @@
 // jist run: scene, plan, execute in MuJoCo physics, verdict, renders.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -6,6 +7,8 @@
 #include "benchmark/trial.h"
 #include "commands.h"
 #include "common/check.h"
+#include "jist/plan_file.h"
+#include "testbed/saved_plan.h"
 #include "testbed/trial.h"
 
 namespace jist::cli {
@@ -120,35 +123,29 @@ void RegisterRun(CLI::App& app) {
   cmd->add_option("--frames", *frames, "Write key-frame PNGs (start, pre-grasp, grasp, lift / "
                                        "release, end) into this directory");
   cmd->add_option("--json", *json_path, "Write every figure of the run as JSON");
+  auto plan_path = std::make_shared<std::string>();
+  cmd->add_option("--plan", *plan_path,
+                  "Execute this saved plan (jist-plan/1, from `jist plan` or Python) instead of "
+                  "planning: its robot, gripper, arm, scene, seed and task replace those options; "
+                  "--objects and --clearance must be the ones it was planned with");
   cmd->add_option("--camera", *camera,
                   "Camera: a model camera name, or azimuth,elevation[,distance[,x,y,z]] "
                   "(degrees, metres) replacing the scene's default view");
   cmd->add_option("--size", *size, "Image width and height")->expected(2)->capture_default_str();
   cmd->callback([=] {
-    TrialRequest r;
-    r.robot = request->robot;
-    r.gripper = request->gripper;
-    r.arm = request->arm;
-    r.scene = request->scene;
-    r.seed = request->seed;
-    r.objects = request->objects;
-    r.clearance = request->clearance;
-    r.task = ParseTask(o->task);
-    r.planner = o->planner;
-    for (const std::string& kv : o->settings) {
-      const size_t eq = kv.find('=');
-      if (eq == std::string::npos || eq == 0) {
-        throw InputError(StrCat("--set '", kv, "': expected name=value"));
-      }
-      r.planner_options[kv.substr(0, eq)] = kv.substr(eq + 1);
+    const auto t0 = std::chrono::steady_clock::now();
+    PlanFile saved;
+    if (!plan_path->empty()) {
+      saved = ReadPlanFile(*plan_path);
+      request->robot = saved.robot;
+      request->gripper = saved.gripper;
+      request->arm = saved.arm;
+      request->scene = saved.scene_name;
+      request->seed = saved.seed;
+      o->task = saved.task;
+      o->planner = saved.planner;
     }
-    if (!(o->time > 0) && o->iterations == 0) {
-      throw InputError(StrCat("--time ", o->time, ": give a positive time or --iterations"));
-    }
-    r.planning_time = o->time;
-    r.iterations = o->iterations;
-    r.roadmap_vertices = o->roadmap_vertices;
-    r.cache_dir = o->cache_dir;
+    TrialRequest r = MakeTrialRequest(*request, *o);
     r.verbose = true;
     r.video = *video;
     r.frames_dir = *frames;
@@ -160,13 +157,20 @@ void RegisterRun(CLI::App& app) {
     TrialResult result;
     result.request = r;
     result.problem = PrepareTrial(r);
+    result.timings.scene = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!camera->empty()) {
       result.request.camera = ParseCamera(*camera, SceneCameraSpec(result.problem));
     }
-    Rng rng(*bench_seed ? bench::PlannerSeed(r.seed, r.planner) : r.seed);
-    result.plan = PlanTrial(result.problem, result.request, rng, &result.timings,
-                            &result.validation);
+    if (plan_path->empty()) {
+      Rng rng(*bench_seed ? bench::PlannerSeed(r.seed, r.planner) : r.seed);
+      result.plan = PlanTrial(result.problem, result.request, rng, &result.timings,
+                              &result.validation);
+    } else {
+      result.plan = PlanFromFile(result.problem, saved, *plan_path);
+      result.validation = ValidatePlanWithMujoco(result.problem, result.plan);
+    }
     ExecuteTrial(result);
+    result.timings.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     PrintTrialSummary(result);
     if (!json_path->empty()) {
       WriteTrialJson(result, *json_path);

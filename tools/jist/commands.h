@@ -12,6 +12,11 @@
 
 namespace jist::cli {
 
+/// The `jist` command line: parses argv, runs the subcommand, prints errors. Returns the exit
+/// status: 0 success, 1 the job did not succeed, 2 bad input (a command-line error too). With
+/// throw_input_errors, bad input throws InputError (its message) instead of being printed.
+int Main(int argc, const char* const* argv, bool throw_input_errors = false);
+
 void RegisterModels(CLI::App& app);
 void RegisterModel(CLI::App& app);
 void RegisterRender(CLI::App& app);
@@ -44,9 +49,8 @@ void AddPlanningOptions(CLI::App* cmd, PlanningOptions& options);
 /// and --planner); `replays` says what the flag, with the suite's settings, then replays.
 void AddBenchSeedFlag(CLI::App* cmd, bool& flag, const std::string& replays);
 
-/// Runs the chosen planner on the problem (building or loading the roadmap it needs).
-PlanResult RunPlanner(const ManipulationProblem& problem, const PlanningOptions& options, Rng& rng,
-                      PlanningProblem* planning = nullptr);
+/// The testbed request of the scene and planning options (--set parsed, the budget checked).
+TrialRequest MakeTrialRequest(const SceneRequest& scene, const PlanningOptions& options);
 
 /// Thrown by a command whose job did not succeed (exit status 1, message already printed).
 struct PlanNotSolved {};

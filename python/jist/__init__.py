@@ -1,0 +1,325 @@
+"""jist: fast, anytime pick-and-place motion planning in clutter (the JIST planner of Kimmel,
+Shome, Littlefield and Bekris) on a MuJoCo testbed.
+
+The package runs the project's C++ core on the very libmujoco that ``import mujoco`` loads:
+
+    import jist, mujoco
+
+    model = jist.compose("iiwa14", "reflex", "shelf", seed=3)      # a mujoco.MjModel
+    plan = jist.plan("iiwa14", "reflex", "shelf", seed=3, iterations=3000)
+    print(plan.status, plan.cost, plan.path.shape)                 # waypoints x joints
+    plan.save("pick.json")                                         # jist-plan/1
+    run = jist.execute(plan, video="pick.mp4")                     # MuJoCo physics
+    print(run.success, run.reason)
+
+Every function raises ValueError, with the message the command line prints, for bad input;
+planning and execution release the GIL, Ctrl-C (KeyboardInterrupt) cancels them, and
+`progress` callbacks receive a dict {"stage", "elapsed", "iterations"} about every 50 ms.
+"""
+
+from __future__ import annotations
+
+import json as _json
+import os as _os
+import pathlib as _pathlib
+import tempfile as _tempfile
+from dataclasses import dataclass, field
+from typing import Any, Callable, Optional, Sequence
+
+import mujoco  # loads libmujoco first: jist._core links the same library
+import numpy as np
+
+_DATA = _pathlib.Path(__file__).resolve().parent / "data"
+if (_DATA / "models").is_dir():
+    _os.environ.setdefault("JIST_DATA_DIR", str(_DATA))
+
+from jist import _core  # noqa: E402
+
+__version__ = _core.version()
+MUJOCO_VERSION = _core.mujoco_version()
+
+Progress = Callable[[dict], Any]
+
+__all__ = [
+    "MUJOCO_VERSION",
+    "PlanResult",
+    "RunResult",
+    "bench",
+    "compose",
+    "compose_xml",
+    "execute",
+    "load_plan",
+    "plan",
+    "run",
+    "tcp_pose",
+]
+
+
+def _request(robot, gripper, scene, seed, arm, task, objects=None, clearance=None, **more):
+    r = {"robot": str(robot), "gripper": str(gripper), "scene": str(scene), "task": str(task)}
+    if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool):
+        raise ValueError(f"seed {seed!r}: must be a whole number >= 0")
+    r["seed"] = int(seed)
+    if arm:
+        r["arm"] = str(arm)
+    if objects is not None:
+        r["objects"] = objects
+    if clearance is not None:
+        r["clearance"] = clearance
+    r.update({k: v for k, v in more.items() if v is not None})
+    return r
+
+
+def _budget(time, iterations):
+    if time is None and iterations is None:
+        return {"time": 10.0}
+    out = {"time": 0.0 if time is None else time}
+    if iterations is not None:
+        out["iterations"] = iterations
+    return out
+
+
+def _progress(callback: Optional[Progress]):
+    if callback is None:
+        return None
+    return lambda text: callback(_json.loads(text))
+
+
+def compose_xml(robot: str, gripper: str, scene: Optional[str] = None, seed: int = 1,
+                arm: Optional[str] = None, task: str = "pick") -> str:
+    """The composed world as standalone MJCF text: robot + end effector + scene + seeded clutter,
+    with the keyframe ``start`` (the full initial state; for ``task="place"`` the object held).
+
+    robot, gripper: an id of ``jist models`` (e.g. "iiwa14", "reflex") or an MJCF path.
+    scene: "table", "shelf" or a scene JSON path; None: the table.
+    """
+    doc = _json.loads(_core.compose_xml(_json.dumps(
+        _request(robot, gripper, scene or "table", seed, arm, task, time=1.0))))
+    return doc["xml"]
+
+
+def compose(robot: str, gripper: str, scene: Optional[str] = None, seed: int = 1,
+            arm: Optional[str] = None, task: str = "pick") -> mujoco.MjModel:
+    """The composed world (see compose_xml) compiled by MuJoCo: a ``mujoco.MjModel`` whose
+    keyframe ``start`` holds the initial state, e.g. ``mujoco.mj_resetDataKeyframe(model, data,
+    model.key("start").id)``."""
+    return mujoco.MjModel.from_xml_string(compose_xml(robot, gripper, scene, seed, arm, task))
+
+
+def tcp_pose(robot: str, gripper: str, q: Sequence[float], scene: Optional[str] = None,
+             seed: int = 1, arm: Optional[str] = None, task: str = "pick") -> np.ndarray:
+    """The tool centre point's world pose [x, y, z, qw, qx, qy, qz] at planning-joint values q,
+    from jist's own kinematics, in the composed world of the same arguments."""
+    req = _request(robot, gripper, scene or "table", seed, arm, task, time=1.0)
+    return np.array(_core.tcp_pose(_json.dumps(req), [float(v) for v in q]))
+
+
+@dataclass
+class PlanResult:
+    """A plan: the planner's result for one pick or place problem.
+
+    status: "solved", "timeout", "iteration_limit", "no_goal", "invalid_start", ...
+    path: (waypoints x joints) joint values of the planning joints; straight joint-space
+        segments between waypoints are the motion; empty when not solved.
+    joint_names: the planning joints, in column order.
+    cost: DISP cost of the path (m; inf when not solved).
+    time_to_first: seconds to the first solution (None when not solved).
+    history: (k x 2) array of (time s, cost) of every improvement.
+    goals: (g x 7) goal TCP poses [x y z qw qx qy qz] (pre-grasps or pre-placements).
+    goal_index: the goal the path ends at (-1: none).
+    counters: the planner's counters (iterations, configuration checks, ...).
+    validation: MuJoCo's independent check of the path (valid, reason, ...).
+    notes: what the scene set-up reports (clutter redrawn, goals dropped, ...).
+    document: the jist-plan/1 document; scene_xml: the composed scene it was planned in.
+    """
+
+    status: str
+    path: np.ndarray
+    joint_names: list
+    cost: float
+    time_to_first: Optional[float]
+    history: np.ndarray
+    goals: np.ndarray
+    goal_index: int
+    counters: dict
+    validation: dict = field(default_factory=dict)
+    notes: list = field(default_factory=list)
+    document: dict = field(default_factory=dict, repr=False)
+    scene_xml: str = field(default="", repr=False)
+
+    @property
+    def solved(self) -> bool:
+        return self.status == "solved"
+
+    @classmethod
+    def _from(cls, plan_doc: dict, validation: Optional[dict] = None, notes=None, scene_xml=""):
+        goals = [g["pos"] + g["quat"] for g in plan_doc.get("goals", [])]
+        history = [(s["time"], s["cost"]) for s in plan_doc.get("solutions", [])]
+        cost = plan_doc.get("cost")
+        return cls(
+            status=plan_doc["status"],
+            path=np.array(plan_doc["path"], dtype=float).reshape(-1, len(plan_doc["joints"])),
+            joint_names=list(plan_doc["joints"]),
+            cost=float("inf") if cost is None else float(cost),
+            time_to_first=plan_doc.get("time_to_first"),
+            history=np.array(history, dtype=float).reshape(-1, 2),
+            goals=np.array(goals, dtype=float).reshape(-1, 7),
+            goal_index=int(plan_doc.get("goal_index", -1)),
+            counters=dict(plan_doc.get("counters", {})),
+            validation=dict(validation or {}),
+            notes=list(notes or []),
+            document=plan_doc,
+            scene_xml=scene_xml,
+        )
+
+    def save(self, path) -> None:
+        """Writes the plan as jist-plan/1 JSON (what ``jist plan --out`` writes) and, when the
+        plan carries its scene, the scene beside it as PATH-stem.scene.xml. An existing file is
+        replaced only once the new one is complete."""
+        path = _pathlib.Path(path)
+        doc = dict(self.document)
+        if self.scene_xml:
+            scene = path.with_name(path.stem + ".scene.xml")
+            _write_atomic(scene, self.scene_xml)
+            doc["scene"] = scene.name
+        _write_atomic(path, _json.dumps(doc, indent=1) + "\n")
+
+
+def _write_atomic(path: _pathlib.Path, text: str) -> None:
+    fd, tmp = _tempfile.mkstemp(dir=path.parent or ".", prefix=path.name, suffix=".partial")
+    try:
+        with _os.fdopen(fd, "w") as f:
+            f.write(text)
+        _os.replace(tmp, path)
+    except BaseException:
+        _os.unlink(tmp)
+        raise
+
+
+def load_plan(path) -> PlanResult:
+    """Reads a jist-plan/1 file (from ``jist plan`` or PlanResult.save); ValueError names the
+    file and the field of a malformed one."""
+    path = _pathlib.Path(path)
+    doc = _json.loads(_core.read_plan(str(path)))
+    scene = path.parent / doc.get("scene", "")
+    xml = scene.read_text() if doc.get("scene") and scene.is_file() else ""
+    return PlanResult._from(doc, scene_xml=xml)
+
+
+def plan(robot: str, gripper: str, scene: str, task: str = "pick", seed: int = 1,
+         planner: str = "jist", time: Optional[float] = None, iterations: Optional[int] = None,
+         settings: Optional[dict] = None, first_solution: bool = False,
+         arm: Optional[str] = None, objects: Optional[int] = None,
+         clearance: Optional[float] = None, paper_goal_test: bool = False,
+         cache_dir: Optional[str] = None, progress: Optional[Progress] = None) -> PlanResult:
+    """Plans a pick (to a pre-grasp) or a place (to a pre-placement, the object held) in the
+    composed scene, as ``jist plan`` does with the same arguments.
+
+    planner: "jist", "grasp-rrt", "ik-birrt", "rrtstar" or "chomp".
+    time: planning seconds (anytime planners use all of it); iterations: an iteration cap
+        (deterministic); neither: 10 s.
+    settings: planner settings {name: value}, as ``--set name=value``.
+    first_solution: stop at the first solution instead of improving it.
+    objects, clearance: clutter count and gap around the target (m); None: the scene's.
+    paper_goal_test: the paper's goal test (without the collision-free approach and lift).
+    progress: called with {"stage", "elapsed", "iterations"} while it runs.
+    """
+    req = _request(robot, gripper, scene, seed, arm, task, objects, clearance, planner=planner,
+                   settings=settings or None, first_solution=first_solution,
+                   paper_goal_test=paper_goal_test, cache_dir=cache_dir, **_budget(time, iterations))
+    doc = _json.loads(_core.plan(_json.dumps(req), _progress(progress)))
+    return PlanResult._from(doc["plan"], doc["trial"]["plan"].get("validation"),
+                            doc["scene"]["notes"], doc["scene"]["xml"])
+
+
+@dataclass
+class RunResult:
+    """A run: a plan executed in MuJoCo physics, with the verdict.
+
+    success: the plan was solved and the pick (or place) really happened.
+    reason: the verdict in words (or why it failed).
+    plan: the PlanResult executed.
+    figures: every figure of ``jist run --json`` (format jist-trial/1): the request, the plan,
+        the execution report (tracking errors, lift, slip, placement errors, clutter pushed,
+        phases) and the timings.
+    key_frames: PNG files written (frames_dir); video: the MP4 written, if any.
+    """
+
+    success: bool
+    reason: str
+    plan: PlanResult
+    figures: dict
+    key_frames: list = field(default_factory=list)
+    video: Optional[str] = None
+
+    @property
+    def execution(self) -> dict:
+        return self.figures.get("execution", {})
+
+
+def _run(req: dict, plan_path: str, progress):
+    doc = _json.loads(_core.run(_json.dumps(req), plan_path, _progress(progress)))
+    trial = doc["trial"]
+    plan_result = PlanResult._from(doc["plan"], trial["plan"].get("validation"),
+                                   doc["scene"]["notes"], doc["scene"]["xml"])
+    return RunResult(success=bool(trial["success"]), reason=trial["summary"], plan=plan_result,
+                     figures=trial, key_frames=list(doc["key_frames"]),
+                     video=req.get("video") or None)
+
+
+def run(robot: str, gripper: str, scene: str, task: str = "pick", seed: int = 1,
+        planner: str = "jist", time: Optional[float] = None, iterations: Optional[int] = None,
+        settings: Optional[dict] = None, first_solution: bool = False,
+        arm: Optional[str] = None, objects: Optional[int] = None,
+        clearance: Optional[float] = None, video: Optional[str] = None,
+        frames_dir: Optional[str] = None, size: Sequence[int] = (640, 480),
+        cache_dir: Optional[str] = None, progress: Optional[Progress] = None) -> RunResult:
+    """Plans (as plan()) and executes in MuJoCo physics, as ``jist run``: approach, close, lift
+    10 cm and hold (a pick), or lower, release and retreat (a place); the verdict says whether
+    the object was really picked or placed. video: an MP4 path; frames_dir: key-frame PNGs."""
+    req = _request(robot, gripper, scene, seed, arm, task, objects, clearance, planner=planner,
+                   settings=settings or None, first_solution=first_solution, cache_dir=cache_dir,
+                   video=video, frames_dir=frames_dir, width=int(size[0]), height=int(size[1]),
+                   **_budget(time, iterations))
+    return _run(req, "", progress)
+
+
+def execute(plan: PlanResult | str | _os.PathLike, objects: Optional[int] = None,
+            clearance: Optional[float] = None, video: Optional[str] = None,
+            frames_dir: Optional[str] = None, size: Sequence[int] = (640, 480),
+            progress: Optional[Progress] = None) -> RunResult:
+    """Executes a given plan (a PlanResult or a jist-plan/1 file) in MuJoCo physics, as
+    ``jist run --plan``: its scene is composed again from the plan's robot, gripper, arm,
+    scene, seed and task (objects and clearance as it was planned with)."""
+    with _tempfile.TemporaryDirectory() as tmp:
+        if isinstance(plan, PlanResult):
+            path = _pathlib.Path(tmp) / "plan.json"
+            path.write_text(_json.dumps(plan.document))
+        else:
+            path = _pathlib.Path(plan)
+        doc = _json.loads(_core.read_plan(str(path)))
+        req = _request(doc["robot"], doc["gripper"], doc["scene_name"], doc["seed"], doc["arm"],
+                       doc["task"], objects, clearance, planner=doc["planner"], video=video,
+                       frames_dir=frames_dir, width=int(size[0]), height=int(size[1]), time=1.0)
+        return _run(req, str(path), progress)
+
+
+def bench(suite: str = "small", planners: Sequence[str] = ("jist",), trials: int = 5,
+          time: Optional[float] = None, out: Optional[str] = None,
+          args: Sequence[str] = ()) -> list:
+    """Runs ``jist bench`` (the planning benchmark) and returns its records, one dict per
+    trial (setup, planner, seed, success and cost at each checkpoint, counters). out: the
+    output folder (records.json, CSV, OMPL logs, plots); None: a temporary one. args: further
+    ``jist bench`` options, e.g. ["--threads", "2"]. Raises ValueError for bad options."""
+    with _tempfile.TemporaryDirectory() as tmp:
+        folder = out or str(_pathlib.Path(tmp) / "bench")
+        argv = ["jist", "bench", "--suite", suite, "--planners", ",".join(planners),
+                "--trials", str(int(trials)), "--out", folder, *map(str, args)]
+        if time is not None:
+            argv += ["--time", repr(float(time))]
+        status = _core.cli(argv, True)
+        records = _pathlib.Path(folder) / "records.json"
+        if status != 0 or not records.is_file():
+            raise RuntimeError(f"jist bench failed with exit status {status}")
+        doc = _json.loads(records.read_text())
+        return list(doc["records"] if isinstance(doc, dict) else doc)

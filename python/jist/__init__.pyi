@@ -1,0 +1,69 @@
+"""Type stubs of the jist package (the docstrings are in jist/__init__.py)."""
+import os
+from dataclasses import dataclass
+from typing import Any, Callable, Optional, Sequence
+
+import mujoco
+import numpy as np
+
+__version__: str
+MUJOCO_VERSION: str
+Progress = Callable[[dict], Any]
+
+def compose_xml(robot: str, gripper: str, scene: Optional[str] = ..., seed: int = ...,
+                arm: Optional[str] = ..., task: str = ...) -> str: ...
+def compose(robot: str, gripper: str, scene: Optional[str] = ..., seed: int = ...,
+            arm: Optional[str] = ..., task: str = ...) -> mujoco.MjModel: ...
+def tcp_pose(robot: str, gripper: str, q: Sequence[float], scene: Optional[str] = ...,
+             seed: int = ..., arm: Optional[str] = ..., task: str = ...) -> np.ndarray: ...
+
+@dataclass
+class PlanResult:
+    status: str
+    path: np.ndarray
+    joint_names: list[str]
+    cost: float
+    time_to_first: Optional[float]
+    history: np.ndarray
+    goals: np.ndarray
+    goal_index: int
+    counters: dict
+    validation: dict
+    notes: list[str]
+    document: dict
+    scene_xml: str
+    @property
+    def solved(self) -> bool: ...
+    def save(self, path: str | os.PathLike) -> None: ...
+
+@dataclass
+class RunResult:
+    success: bool
+    reason: str
+    plan: PlanResult
+    figures: dict
+    key_frames: list[str]
+    video: Optional[str]
+    @property
+    def execution(self) -> dict: ...
+
+def load_plan(path: str | os.PathLike) -> PlanResult: ...
+def plan(robot: str, gripper: str, scene: str, task: str = ..., seed: int = ...,
+         planner: str = ..., time: Optional[float] = ..., iterations: Optional[int] = ...,
+         settings: Optional[dict] = ..., first_solution: bool = ..., arm: Optional[str] = ...,
+         objects: Optional[int] = ..., clearance: Optional[float] = ...,
+         paper_goal_test: bool = ..., cache_dir: Optional[str] = ...,
+         progress: Optional[Progress] = ...) -> PlanResult: ...
+def run(robot: str, gripper: str, scene: str, task: str = ..., seed: int = ...,
+        planner: str = ..., time: Optional[float] = ..., iterations: Optional[int] = ...,
+        settings: Optional[dict] = ..., first_solution: bool = ..., arm: Optional[str] = ...,
+        objects: Optional[int] = ..., clearance: Optional[float] = ...,
+        video: Optional[str] = ..., frames_dir: Optional[str] = ..., size: Sequence[int] = ...,
+        cache_dir: Optional[str] = ..., progress: Optional[Progress] = ...) -> RunResult: ...
+def execute(plan: PlanResult | str | os.PathLike, objects: Optional[int] = ...,
+            clearance: Optional[float] = ..., video: Optional[str] = ...,
+            frames_dir: Optional[str] = ..., size: Sequence[int] = ...,
+            progress: Optional[Progress] = ...) -> RunResult: ...
+def bench(suite: str = ..., planners: Sequence[str] = ..., trials: int = ...,
+          time: Optional[float] = ..., out: Optional[str] = ...,
+          args: Sequence[str] = ...) -> list[dict]: ...

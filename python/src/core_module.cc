@@ -1,0 +1,245 @@
+// jist._core: the C++ testbed behind the Python package. Requests come in and results go out as
+// JSON text (the plan file's and `jist run --json`'s documents), so the Python results carry
+// exactly the figures the command line writes; the package's Python side turns them into
+// numpy arrays and result objects. Planning and execution run with the GIL released, on a
+// worker thread that the calling thread watches for Ctrl-C and reports on to a callback.
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <functional>
+#include <future>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nanobind/nanobind.h>
+#include <nanobind/stl/function.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+#include <nlohmann/json.hpp>
+
+#include <mujoco/mujoco.h>
+
+#include "commands.h"
+#include "common/check.h"
+#include "common/version.h"
+#include "jist/plan_file.h"
+#include "kinematics/forward.h"
+#include "testbed/request_json.h"
+#include "testbed/saved_plan.h"
+#include "testbed/trial.h"
+
+namespace nb = nanobind;
+using nlohmann::json;
+
+namespace jist::python {
+namespace {
+
+using Progress = std::function<void(const std::string&)>;
+
+// What the worker is doing, for the progress callback.
+struct WorkState {
+  std::atomic<bool> cancel{false};
+  std::atomic<uint64_t> iterations{0};
+  std::atomic<int> stage{0};  // 0 scene, 1 planning, 2 execution
+};
+
+const char* StageName(int stage) {
+  switch (stage) {
+    case 0: return "scene";
+    case 1: return "planning";
+    default: return "execution";
+  }
+}
+
+// Runs work(state) on a worker thread with the GIL released. Every 50 ms the calling thread
+// takes the GIL back to look for a pending signal (Ctrl-C: the worker is cancelled, joined, and
+// KeyboardInterrupt raised) and to call `progress` with {"stage", "elapsed", "iterations"}.
+// An exception of the worker is rethrown here (InputError becomes ValueError).
+std::string RunWatched(const std::function<std::string(WorkState&)>& work, const Progress& progress) {
+  WorkState state;
+  std::packaged_task<std::string()> task([&] { return work(state); });
+  std::future<std::string> done = task.get_future();
+  const auto t0 = std::chrono::steady_clock::now();
+  bool interrupted = false;
+  {
+    nb::gil_scoped_release release;
+    std::thread worker(std::move(task));
+    while (done.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready) {
+      nb::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) {
+        interrupted = true;
+        state.cancel = true;
+        break;
+      }
+      if (progress) {
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        json p = {{"stage", StageName(state.stage.load())},
+                  {"elapsed", elapsed},
+                  {"iterations", state.iterations.load()}};
+        try {
+          progress(p.dump());
+        } catch (...) {
+          state.cancel = true;
+          nb::gil_scoped_release again;
+          worker.join();
+          throw;
+        }
+      }
+    }
+    worker.join();
+  }
+  if (interrupted) {
+    try {
+      done.get();
+    } catch (...) {
+    }
+    throw nb::python_error();
+  }
+  return done.get();
+}
+
+TrialRequest Request(const std::string& request_json, WorkState* state) {
+  TrialRequest r = TrialRequestFromJson(request_json);
+  if (state != nullptr) {
+    r.cancel = &state->cancel;
+    r.progress_iterations = &state->iterations;
+  }
+  return r;
+}
+
+json ScenePart(const TrialResult& result) {
+  json notes = json::array();
+  for (const std::string& n : result.problem.scene.notes) notes.push_back(n);
+  for (const std::string& n : result.problem.notes) notes.push_back(n);
+  return {{"xml", result.problem.scene.composed.xml}, {"notes", notes}};
+}
+
+std::string Plan(const std::string& request_json, const Progress& progress) {
+  return RunWatched(
+      [&](WorkState& state) {
+        TrialResult result;
+        result.request = Request(request_json, &state);
+        result.problem = PrepareTrial(result.request);
+        state.stage = 1;
+        Rng rng(result.request.seed);
+        result.plan = PlanTrial(result.problem, result.request, rng, &result.timings,
+                                &result.validation);
+        json doc;
+        doc["plan"] = PlanFileJson(MakePlanFile(result.problem, result.plan, result.request.planner,
+                                                "plan.scene.xml"));
+        doc["trial"] = TrialJson(result);
+        doc["scene"] = ScenePart(result);
+        return doc.dump();
+      },
+      progress);
+}
+
+std::string Run(const std::string& request_json, const std::string& plan_path,
+                const Progress& progress) {
+  return RunWatched(
+      [&](WorkState& state) {
+        TrialResult result;
+        result.request = Request(request_json, &state);
+        const auto t0 = std::chrono::steady_clock::now();
+        result.problem = PrepareTrial(result.request);
+        result.timings.scene =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        state.stage = 1;
+        if (plan_path.empty()) {
+          Rng rng(result.request.seed);
+          result.plan = PlanTrial(result.problem, result.request, rng, &result.timings,
+                                  &result.validation);
+        } else {
+          result.plan = PlanFromFile(result.problem, ReadPlanFile(plan_path), plan_path);
+          result.validation = ValidatePlanWithMujoco(result.problem, result.plan);
+        }
+        state.stage = 2;
+        if (result.request.execute) ExecuteTrial(result);
+        result.timings.total =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        json doc;
+        doc["plan"] = PlanFileJson(MakePlanFile(result.problem, result.plan, result.request.planner,
+                                                "plan.scene.xml"));
+        doc["trial"] = TrialJson(result);
+        doc["scene"] = ScenePart(result);
+        json frames = json::array();
+        for (const std::string& f : result.key_frames) frames.push_back(f);
+        doc["key_frames"] = frames;
+        return doc.dump();
+      },
+      progress);
+}
+
+std::string ComposeXml(const std::string& request_json) {
+  TrialRequest r = Request(request_json, nullptr);
+  nb::gil_scoped_release release;
+  const ManipulationProblem problem = PrepareTrial(r);
+  json doc = {{"xml", problem.scene.composed.xml},
+              {"start_qpos", std::vector<double>(problem.start_qpos.data(),
+                                                 problem.start_qpos.data() + problem.start_qpos.size())},
+              {"joint_names", problem.robot->joint_names()}};
+  return doc.dump();
+}
+
+std::vector<double> TcpPoseOf(const std::string& request_json, const std::vector<double>& q) {
+  TrialRequest r = Request(request_json, nullptr);
+  nb::gil_scoped_release release;
+  const ManipulationProblem problem = PrepareTrial(r);
+  const RobotModel& robot = *problem.robot;
+  if (static_cast<int>(q.size()) != robot.num_joints()) {
+    throw InputError(StrCat("q has ", q.size(), " values; the planning joints are ",
+                            robot.num_joints()));
+  }
+  Workspace ws(robot);
+  mju_copy(ws.data->qpos, problem.start_qpos.data(), robot.mj()->nq);
+  UpdateAllKinematics(robot, ws);
+  const VecX qv = Eigen::Map<const VecX>(q.data(), static_cast<Eigen::Index>(q.size()));
+  UpdateKinematics(robot, ws, qv, Frames::kTcp);
+  const Transform X_WT = TcpPose(robot, ws);
+  double quat[4];
+  QuatWxyz(X_WT, quat);
+  const Vec3 p = X_WT.translation();
+  return {p.x(), p.y(), p.z(), quat[0], quat[1], quat[2], quat[3]};
+}
+
+std::string ReadPlan(const std::string& path) { return PlanFileJson(ReadPlanFile(path)).dump(); }
+
+int Cli(const std::vector<std::string>& args, bool raise_input_errors) {
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  nb::gil_scoped_release release;
+  return cli::Main(static_cast<int>(argv.size()), argv.data(), raise_input_errors);
+}
+
+}  // namespace
+}  // namespace jist::python
+
+NB_MODULE(_core, m) {
+  using namespace jist::python;
+  m.doc() = "The C++ core of the jist package (use the functions of `jist`, not these).";
+  nb::register_exception_translator([](const std::exception_ptr& p, void*) {
+    try {
+      std::rethrow_exception(p);
+    } catch (const jist::InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+  m.def("version", [] { return std::string(jist::kVersion); }, "The jist version.");
+  m.def("mujoco_version", [] { return std::string(mj_versionString()); },
+        "The version of the libmujoco this module runs on.");
+  m.def("compose_xml", &ComposeXml, nb::arg("request_json"),
+        "The composed scene of a request: JSON {xml, start_qpos, joint_names}.");
+  m.def("plan", &Plan, nb::arg("request_json"), nb::arg("progress").none() = nb::none(),
+        "Plans a request: JSON {plan (jist-plan/1), trial (jist-trial/1), scene}.");
+  m.def("run", &Run, nb::arg("request_json"), nb::arg("plan_path") = "",
+        nb::arg("progress").none() = nb::none(),
+        "Plans (or reads plan_path) and executes: JSON {plan, trial, scene, key_frames}.");
+  m.def("tcp_pose", &TcpPoseOf, nb::arg("request_json"), nb::arg("q"),
+        "The TCP pose [x y z qw qx qy qz] at planning-joint values q, from jist's kinematics.");
+  m.def("read_plan", &ReadPlan, nb::arg("path"), "Reads and checks a jist-plan/1 file.");
+  m.def("cli", &Cli, nb::arg("argv"), nb::arg("raise_input_errors") = false,
+        "Runs the jist command line; returns its exit status (bad input: ValueError when "
+        "raise_input_errors).");
+}

@@ -1,0 +1,179 @@
+"""The Python package against the command line and against MuJoCo itself."""
+import json
+import os
+import signal
+import threading
+import time
+
+import mujoco
+import numpy as np
+import pytest
+
+import jist
+
+# A quick, deterministic problem: an iteration cap, no deadline.
+PICK = dict(robot="iiwa14", gripper="parallel", scene="table", seed=2)
+ITERATIONS = 300
+
+
+def test_the_package_runs_on_the_mujoco_that_python_imports():
+    assert jist.MUJOCO_VERSION == mujoco.mj_versionString()
+    assert mujoco.__version__ == "4.2.0"  # the pin of requirements.txt and pyproject.toml
+
+
+def test_a_python_plan_equals_the_command_line_plan(tmp_path, run_cli, cache_dir):
+    p = jist.plan(**PICK, iterations=ITERATIONS, cache_dir=cache_dir)
+    assert p.solved, p.status
+    out = tmp_path / "cli.json"
+    r = run_cli("plan", "--robot", "iiwa14", "--gripper", "parallel", "--scene", "table",
+                "--seed", "2", "--iterations", str(ITERATIONS), "--time", "0", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    cli = jist.load_plan(out)
+    assert cli.cost == p.cost  # the same search: the same cost to the last digit
+    assert cli.joint_names == p.joint_names
+    np.testing.assert_array_equal(cli.path, p.path)
+    # Goal poses pass through a rotation matrix when a file is read: equal to 1e-15.
+    np.testing.assert_allclose(cli.goals, p.goals, rtol=0, atol=1e-15)
+    assert cli.counters["iterations"] == p.counters["iterations"]
+
+
+def test_the_composed_model_puts_the_tcp_where_jist_kinematics_does(cache_dir):
+    p = jist.plan(**PICK, iterations=ITERATIONS, cache_dir=cache_dir)
+    model = jist.compose(PICK["robot"], PICK["gripper"], PICK["scene"], seed=PICK["seed"])
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("start").id)
+    for q in (p.path[0], p.path[len(p.path) // 2], p.path[-1]):
+        for name, value in zip(p.joint_names, q):
+            data.qpos[model.joint(name).qposadr[0]] = value
+        mujoco.mj_forward(model, data)
+        pose = jist.tcp_pose(PICK["robot"], PICK["gripper"], q, PICK["scene"], PICK["seed"])
+        np.testing.assert_allclose(data.site("tcp").xpos, pose[:3], atol=1e-9)
+        quat = np.zeros(4)
+        mujoco.mju_mat2Quat(quat, data.site("tcp").xmat)
+        assert abs(abs(np.dot(quat, pose[3:])) - 1) < 1e-9
+    # The plan ends at its goal: the pre-grasp pose the goal set lists.
+    np.testing.assert_allclose(data.site("tcp").xpos, p.goals[p.goal_index][:3], atol=0.01)
+
+
+def test_the_start_keyframe_is_the_composed_start_state():
+    model = jist.compose("iiwa14", "vacuum", "shelf", seed=3)
+    assert model.key("start").qpos.shape == (model.nq,)
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("start").id)
+    mujoco.mj_forward(model, data)
+    assert data.body("target").xpos[2] > 0  # the target stands in the scene
+    assert "<mujoco" in jist.compose_xml("iiwa14", "vacuum", "shelf", seed=3)
+
+
+@pytest.mark.parametrize("call, words", [
+    (lambda: jist.plan("no_such_robot", "reflex", "table", iterations=10), "no_such_robot"),
+    (lambda: jist.plan("iiwa14", "no_such_gripper", "table", iterations=10), "no_such_gripper"),
+    (lambda: jist.plan("iiwa14", "reflex", "no_such_scene", iterations=10), "no_such_scene"),
+    (lambda: jist.plan("iiwa14", "reflex", "table", planner="nope", iterations=10), "nope"),
+    (lambda: jist.plan("iiwa14", "reflex", "table", task="juggle", iterations=10), "juggle"),
+    (lambda: jist.plan("iiwa14", "reflex", "table", seed=-1, iterations=10), "seed"),
+    (lambda: jist.plan("iiwa14", "reflex", "table", time=-1), "time"),
+    (lambda: jist.plan("iiwa14", "reflex", "table", time=float("nan")), "time"),
+    (lambda: jist.plan("iiwa14", "reflex", "table", objects=-5, iterations=10), "objects"),
+    (lambda: jist.plan("iiwa14", "reflex", "table", settings={"kapa": 2}, iterations=10), "kapa"),
+    (lambda: jist.compose("iiwa14", "reflex", "table", arm="middle"), "middle"),
+    (lambda: jist.load_plan("/nonexistent/plan.json"), "/nonexistent/plan.json"),
+    (lambda: jist.bench("no_such_suite", trials=1), "no_such_suite"),
+])
+def test_bad_input_raises_value_error_with_the_message(call, words):
+    with pytest.raises(ValueError, match=words.replace(".", r"\.")):
+        call()
+
+
+def test_the_value_error_is_the_command_line_message(run_cli, tmp_path):
+    with pytest.raises(ValueError) as error:
+        jist.plan("no_such_robot", "reflex", "table", iterations=10)
+    r = run_cli("plan", "--robot", "no_such_robot", "--iterations", "10",
+                "--out", str(tmp_path / "x.json"))
+    assert r.returncode == 2
+    assert r.stderr.strip() == f"jist: error: {error.value}"
+
+
+def test_ctrl_c_cancels_a_plan_within_a_second(cache_dir):
+    sent = []
+
+    def progress(p):
+        if p["stage"] == "planning" and p["iterations"] > 0 and not sent:
+            sent.append(time.monotonic())
+            os.kill(os.getpid(), signal.SIGINT)
+
+    with pytest.raises(KeyboardInterrupt):
+        jist.plan("iiwa14", "reflex", "shelf", seed=1, time=600, cache_dir=cache_dir,
+                  progress=progress)
+    assert sent, "the plan never reported planning progress"
+    assert time.monotonic() - sent[0] < 1.0
+
+
+def test_progress_reports_the_stages_and_iterations(cache_dir):
+    seen = []
+    jist.plan("iiwa14", "reflex", "shelf", seed=1, time=0.5, cache_dir=cache_dir,
+              progress=seen.append)
+    assert {p["stage"] for p in seen} >= {"planning"}
+    assert max(p["iterations"] for p in seen) > 0
+
+
+def test_the_gil_is_released_while_planning(cache_dir):
+    ticks = []
+    stop = threading.Event()
+
+    def count():
+        while not stop.is_set():
+            ticks.append(1)
+            time.sleep(0.001)
+
+    t = threading.Thread(target=count)
+    t.start()
+    jist.plan("iiwa14", "reflex", "shelf", seed=1, time=0.5, cache_dir=cache_dir)
+    stop.set()
+    t.join()
+    assert len(ticks) > 50  # the other thread ran during the 0.5 s of planning
+
+
+def test_a_run_gives_the_verdict_and_figures_of_jist_run_json(tmp_path, run_cli, cache_dir):
+    r = jist.run(**PICK, iterations=ITERATIONS, cache_dir=cache_dir)
+    out = tmp_path / "run.json"
+    cli = run_cli("run", "--robot", "iiwa14", "--gripper", "parallel", "--scene", "table",
+                  "--seed", "2", "--iterations", str(ITERATIONS), "--time", "0",
+                  "--json", str(out))
+    assert cli.returncode == (0 if r.success else 1), cli.stderr
+    doc = json.loads(out.read_text())
+    assert r.success == doc["success"]
+    assert r.reason == doc["summary"]
+    assert r.figures["execution"] == doc["execution"]
+    assert r.figures["plan"]["cost"] == doc["plan"]["cost"]
+    assert r.success, r.reason
+
+
+def test_a_saved_plan_loads_and_executes(tmp_path, cache_dir):
+    p = jist.plan(**PICK, iterations=ITERATIONS, cache_dir=cache_dir)
+    path = tmp_path / "pick.json"
+    p.save(path)
+    assert (tmp_path / "pick.scene.xml").is_file()
+    loaded = jist.load_plan(path)
+    np.testing.assert_array_equal(loaded.path, p.path)
+    assert loaded.cost == p.cost
+    mujoco.MjModel.from_xml_path(str(tmp_path / "pick.scene.xml"))  # plain MuJoCo loads it
+    r = jist.execute(path)
+    assert r.success, r.reason
+    assert r.plan.cost == p.cost
+
+
+def test_a_plan_of_another_scene_is_refused(tmp_path, cache_dir):
+    p = jist.plan(**PICK, iterations=ITERATIONS, cache_dir=cache_dir)
+    doc = dict(p.document)
+    doc["seed"] = 3
+    path = tmp_path / "other.json"
+    path.write_text(json.dumps(doc))
+    with pytest.raises(ValueError, match="goals"):
+        jist.execute(path)
+
+
+def test_help_documents_the_api():
+    for f in (jist.compose, jist.compose_xml, jist.plan, jist.run, jist.execute, jist.bench,
+              jist.load_plan, jist.tcp_pose):
+        assert f.__doc__ and len(f.__doc__) > 80, f.__name__

@@ -1,0 +1,25 @@
+// A saved plan (jist-plan/1) as the testbed's plan of a problem, so a plan made earlier, by
+// `jist plan` or Python, is executed as if it had just been planned (`jist run --plan`).
+#pragma once
+
+#include <string>
+
+#include "jist/path_tools.h"
+#include "jist/plan_file.h"
+#include "jist/plan_result.h"
+#include "manipulation/problem.h"
+
+namespace jist {
+
+/// The plan file's path as a solved PlanResult of `problem`. Throws InputError, naming the
+/// file (`path`) and the field, when the plan holds no solved path or was not made for this
+/// problem: another robot, gripper, arm, task or seed, other planning joints, a first waypoint
+/// other than the start, or goals other than this scene's (another scene, --objects or
+/// --clearance).
+PlanResult PlanFromFile(const ManipulationProblem& problem, const PlanFile& plan,
+                        const std::string& path);
+
+/// MuJoCo's independent check of a plan's path in its problem (ValidatePathWithMujoco).
+PathValidation ValidatePlanWithMujoco(const ManipulationProblem& problem, const PlanResult& plan);
+
+}  // namespace jist
