@@ -20,6 +20,7 @@ planning and execution release the GIL, Ctrl-C (KeyboardInterrupt) cancels them,
 from __future__ import annotations
 
 import json as _json
+import math as _math
 import os as _os
 import pathlib as _pathlib
 import tempfile as _tempfile
@@ -73,6 +74,13 @@ def _request(robot, gripper, scene, seed, arm, task, objects=None, clearance=Non
 def _budget(time, iterations):
     if time is None and iterations is None:
         return {"time": 10.0}
+    if time is not None:
+        if isinstance(time, bool) or not isinstance(time, (int, float, np.number)):
+            raise ValueError(f"time {time!r}: must be a number of seconds > 0, or None")
+        if _math.isnan(time):
+            raise ValueError("time nan: must be a number of seconds > 0, or None")
+        # JSON has no infinity; a budget beyond the clock's range plans as long as asked.
+        time = min(float(time), 1e300)
     out = {"time": 0.0 if time is None else time}
     if iterations is not None:
         out["iterations"] = iterations
@@ -103,7 +111,9 @@ def compose(robot: str, gripper: str, scene: Optional[str] = None, seed: int = 1
     """The composed world (see compose_xml) compiled by MuJoCo: a ``mujoco.MjModel`` whose
     keyframe ``start`` holds the initial state, e.g. ``mujoco.mj_resetDataKeyframe(model, data,
     model.key("start").id)``."""
-    return mujoco.MjModel.from_xml_string(compose_xml(robot, gripper, scene, seed, arm, task))
+    xml = compose_xml(robot, gripper, scene, seed, arm, task)
+    # jist's libmujoco is mujoco's: the model it compiles is handed over without a copy.
+    return mujoco.MjModel._from_model_ptr(_core.compile_model(xml))
 
 
 def tcp_pose(robot: str, gripper: str, q: Sequence[float], scene: Optional[str] = None,

@@ -25,6 +25,7 @@
 #include "common/version.h"
 #include "jist/plan_file.h"
 #include "kinematics/forward.h"
+#include "model/mujoco_load.h"
 #include "testbed/request_json.h"
 #include "testbed/saved_plan.h"
 #include "testbed/trial.h"
@@ -110,10 +111,7 @@ TrialRequest Request(const std::string& request_json, WorkState* state) {
 }
 
 json ScenePart(const TrialResult& result) {
-  json notes = json::array();
-  for (const std::string& n : result.problem.scene.notes) notes.push_back(n);
-  for (const std::string& n : result.problem.notes) notes.push_back(n);
-  return {{"xml", result.problem.scene.composed.xml}, {"notes", notes}};
+  return {{"xml", result.problem.scene.composed.xml}, {"notes", TrialJson(result)["notes"]}};
 }
 
 std::string Plan(const std::string& request_json, const Progress& progress) {
@@ -183,6 +181,15 @@ std::string ComposeXml(const std::string& request_json) {
   return doc.dump();
 }
 
+// The composed world compiled by this module's libmujoco, the one `import mujoco` runs on: the
+// address of an mjModel whose ownership passes to the caller (mujoco.MjModel._from_model_ptr
+// wraps it without a copy and frees it).
+uintptr_t ComposeModel(const std::string& xml) {
+  nb::gil_scoped_release release;
+  MjModelPtr model = LoadModelFromXml(xml, "the composed world");
+  return reinterpret_cast<uintptr_t>(model.release());
+}
+
 std::vector<double> TcpPoseOf(const std::string& request_json, const std::vector<double>& q) {
   TrialRequest r = Request(request_json, nullptr);
   nb::gil_scoped_release release;
@@ -236,6 +243,8 @@ NB_MODULE(_core, m) {
   m.def("run", &Run, nb::arg("request_json"), nb::arg("plan_path") = "",
         nb::arg("progress").none() = nb::none(),
         "Plans (or reads plan_path) and executes: JSON {plan, trial, scene, key_frames}.");
+  m.def("compile_model", &ComposeModel, nb::arg("xml"),
+        "Compiles MJCF text; returns the mjModel address, owned by the caller.");
   m.def("tcp_pose", &TcpPoseOf, nb::arg("request_json"), nb::arg("q"),
         "The TCP pose [x y z qw qx qy qz] at planning-joint values q, from jist's kinematics.");
   m.def("read_plan", &ReadPlan, nb::arg("path"), "Reads and checks a jist-plan/1 file.");

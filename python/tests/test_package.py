@@ -79,6 +79,7 @@ def test_the_start_keyframe_is_the_composed_start_state():
     (lambda: jist.compose("iiwa14", "reflex", "table", arm="middle"), "middle"),
     (lambda: jist.load_plan("/nonexistent/plan.json"), "/nonexistent/plan.json"),
     (lambda: jist.bench("no_such_suite", trials=1), "no_such_suite"),
+    (lambda: jist.bench("tiny", trials=0), "trials"),
 ])
 def test_bad_input_raises_value_error_with_the_message(call, words):
     with pytest.raises(ValueError, match=words.replace(".", r"\.")):
@@ -177,3 +178,23 @@ def test_help_documents_the_api():
     for f in (jist.compose, jist.compose_xml, jist.plan, jist.run, jist.execute, jist.bench,
               jist.load_plan, jist.tcp_pose):
         assert f.__doc__ and len(f.__doc__) > 80, f.__name__
+
+
+def test_bench_returns_the_records_of_jist_bench(tmp_path, cache_dir):
+    out = tmp_path / "bench"
+    records = jist.bench("tiny", planners=["jist"], trials=1, out=str(out),
+                         args=["--no-plots", "--quiet", "--cache-dir", cache_dir])
+    assert len(records) == 2  # the tiny suite's two setups, one trial each
+    assert {r["planner"] for r in records} == {"jist"}
+    assert all(r["iterations"] > 0 for r in records)
+    on_disk = json.loads((out / "records.json").read_text())["records"]
+    assert [r["cost"] for r in on_disk] == [r["cost"] for r in records]
+
+
+def test_compose_hands_over_the_model_jist_compiled():
+    model = jist.compose("iiwa14", "reflex", "table", seed=1)
+    again = mujoco.MjModel.from_xml_string(jist.compose_xml("iiwa14", "reflex", "table", seed=1))
+    assert (model.nq, model.ngeom, model.nbody) == (again.nq, again.ngeom, again.nbody)
+    np.testing.assert_array_equal(model.key("start").qpos, again.key("start").qpos)
+    data = mujoco.MjData(model)
+    mujoco.mj_step(model, data)  # a working model of the running libmujoco

@@ -494,8 +494,8 @@ void CollectFreeBodies(const XMLElement* element, std::vector<std::string>& name
   }
 }
 
-// MuJoCo 2.2.2 cannot add constraints to a compiled model, so every (suction cup, free body)
-// pair gets its weld here, inactive; relpose is set when a seal forms.
+// A compiled model cannot gain constraints, so every (suction cup, free body) pair gets its
+// weld here, inactive; relpose is set when a seal forms.
 void AddSealWelds(Composer& c, const mjModel* gripper, const std::vector<Part>& parts) {
   std::vector<std::string> cups, bodies;
   for (int a = 0; a < gripper->nu; ++a) {

@@ -1,5 +1,5 @@
 // Composition of one standalone MJCF model from a robot, an end effector and optional world
-// parts (MuJoCo 2.2.2 has no attach API, so this works on the XML).
+// parts, working on the MJCF text of each (the result is one standalone file).
 //
 // File conventions the composer relies on (see models/README.md):
 //  - every part: <compiler angle="radian" eulerseq="XYZ" autolimits="true"/> (or none),

@@ -877,7 +877,7 @@ void MjcfWriter::WriteInertial(const urdf::Link& link, XMLElement* body) {
     return;
   }
   const Origin& o = OriginOf("inertial:" + link.name);
-  // MuJoCo 2.2.2 refuses fullinertia together with an orientation, so rotate the URDF inertia
+  // MuJoCo refuses fullinertia together with an orientation, so rotate the URDF inertia
   // (given in the frame of the inertial origin) into the link frame: I_link = R I R^T.
   Mat3 inertia;
   inertia << in->ixx, in->ixy, in->ixz, in->ixy, in->iyy, in->iyz, in->ixz, in->iyz, in->izz;
@@ -929,7 +929,7 @@ void MjcfWriter::WriteGeom(const urdf::Geometry& geometry, const Origin& origin,
     if (extension != ".stl" && extension != ".obj" && extension != ".msh") {
       const std::string why = StrCat(
           "link '", link, "': ", visual ? "visual" : "collision", " mesh '", mesh->filename,
-          "' left out: MuJoCo 2.2.2 loads STL, OBJ and MSH meshes only (convert it, e.g. to STL, "
+          "' left out: MuJoCo loads STL, OBJ and MSH meshes only (convert it, e.g. to STL, "
           "and add the geom back)");
       Note(why);
       body->InsertEndChild(doc_.NewComment(CommentSafe(StrCat(" ", why, " ")).c_str()));

@@ -1,8 +1,8 @@
 // The robot's joint controller in a composed MuJoCo scene, like an industrial arm's: a PD
 // servo on every robot joint through its actuators "<joint>_pos" (reference position) and
 // "<joint>_vel" (reference velocity), plus a model-based feed-forward through qfrc_applied,
-// since MuJoCo 2.2.2 has no gravity compensation attribute: qfrc_bias (gravity, Coriolis and
-// centrifugal terms at the current state) on every robot joint and M(q) qdd_ref on the
+// which leaves the robot's model as its file gives it (no gravcomp added): qfrc_bias (gravity,
+// Coriolis and centrifugal terms at the current state) on every robot joint and M(q) qdd_ref on the
 // planning joints (computed-torque feed-forward; contact forces are left to the servo).
 // Joints that are not planned (the other arm, a torso) hold their reference (start) values.
 #pragma once

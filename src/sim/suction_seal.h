@@ -1,6 +1,6 @@
 // The seal of a suction cup.
 //
-// MuJoCo 2.2.2's adhesion actuator pulls an object onto the cup through the cup's contacts, and
+// MuJoCo's adhesion actuator pulls an object onto the cup through the cup's contacts, and
 // a cylinder lip against a face gives MuJoCo a single contact point, which jumps around the rim
 // as the load shifts: the object hangs from a pivot, swings (a box held by its side turns 50
 // degrees), jolts and creeps along the lip. A real sealed cup holds the object rigidly up to a

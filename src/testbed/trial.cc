@@ -248,6 +248,10 @@ json TrialJson(const TrialResult& r) {
   doc["format"] = "jist-trial/1";
   doc["success"] = r.success;
   doc["summary"] = r.summary;
+  json notes = json::array();
+  for (const std::string& n : r.problem.scene.notes) notes.push_back(n);
+  for (const std::string& n : r.problem.notes) notes.push_back(n);
+  doc["notes"] = notes;
   doc["request"] = {{"robot", r.problem.robot ? r.problem.robot->robot_id() : q.robot},
                     {"gripper", r.problem.robot ? r.problem.robot->gripper_id() : q.gripper},
                     {"arm", r.problem.robot ? r.problem.robot->arm() : q.arm},

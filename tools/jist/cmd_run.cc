@@ -58,6 +58,8 @@ void PrintTrialSummary(const TrialResult& r) {
               p.robot->robot_id().c_str(), p.robot->gripper_id().c_str(), arm.c_str(),
               p.scene.spec.id.c_str(), static_cast<unsigned long long>(r.request.seed),
               TaskName(p.task), p.goals.size());
+  for (const std::string& note : p.scene.notes) std::printf("  note: %s\n", note.c_str());
+  for (const std::string& note : p.notes) std::printf("  note: %s\n", note.c_str());
   const PlanResult& plan = r.plan;
   std::printf("  plan: %s", PlanStatusName(plan.status));
   if (plan.solved()) {
