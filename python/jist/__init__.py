@@ -200,6 +200,9 @@ def _write_atomic(path: _pathlib.Path, text: str) -> None:
     try:
         with _os.fdopen(fd, "w") as f:
             f.write(text)
+        umask = _os.umask(0)
+        _os.umask(umask)
+        _os.chmod(tmp, 0o666 & ~umask)  # as open() would create it, not mkstemp's 0600
         _os.replace(tmp, path)
     except BaseException:
         _os.unlink(tmp)

@@ -150,8 +150,7 @@ std::string Run(const std::string& request_json, const std::string& plan_path,
           result.plan = PlanTrial(result.problem, result.request, rng, &result.timings,
                                   &result.validation);
         } else {
-          result.plan = PlanFromFile(result.problem, ReadPlanFile(plan_path), plan_path);
-          result.validation = ValidatePlanWithMujoco(result.problem, result.plan);
+          UseSavedPlan(result, ReadPlanFile(plan_path), plan_path);
         }
         state.stage = 2;
         if (result.request.execute) ExecuteTrial(result);

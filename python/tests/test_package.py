@@ -198,3 +198,30 @@ def test_compose_hands_over_the_model_jist_compiled():
     np.testing.assert_array_equal(model.key("start").qpos, again.key("start").qpos)
     data = mujoco.MjData(model)
     mujoco.mj_step(model, data)  # a working model of the running libmujoco
+
+
+def test_jist_run_executes_a_plan_saved_by_jist_plan(tmp_path, run_cli):
+    plan = tmp_path / "pick.json"
+    r = run_cli("plan", "--robot", "iiwa14", "--gripper", "parallel", "--scene", "table",
+                "--seed", "2", "--iterations", str(ITERATIONS), "--time", "0", "--out", str(plan))
+    assert r.returncode == 0, r.stderr
+    out = tmp_path / "run.json"
+    r = run_cli("run", "--plan", str(plan), "--json", str(out))
+    assert r.returncode == 0, r.stdout + r.stderr
+    doc = json.loads(out.read_text())
+    assert doc["success"]
+    assert doc["plan"]["cost"] == jist.load_plan(plan).cost
+    assert doc["timings"]["scene"] > 0 and doc["timings"]["total"] >= doc["timings"]["scene"]
+    assert oct(plan.stat().st_mode & 0o777) == oct(0o666 & ~_umask())
+
+
+def test_a_saved_plan_file_is_readable_by_others(tmp_path, cache_dir):
+    p = jist.plan(**PICK, iterations=ITERATIONS, cache_dir=cache_dir)
+    p.save(tmp_path / "pick.json")
+    assert oct((tmp_path / "pick.json").stat().st_mode & 0o777) == oct(0o666 & ~_umask())
+
+
+def _umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask

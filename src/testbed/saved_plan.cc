@@ -75,8 +75,10 @@ PlanResult PlanFromFile(const ManipulationProblem& problem, const PlanFile& f,
   return result;
 }
 
-PathValidation ValidatePlanWithMujoco(const ManipulationProblem& problem, const PlanResult& plan) {
-  return ValidatePathWithMujoco(MakePlanningProblem(problem), plan.path);
+void UseSavedPlan(TrialResult& result, const PlanFile& plan, const std::string& path) {
+  result.plan = PlanFromFile(result.problem, plan, path);
+  result.timings.planning = result.plan.counters.time_total;
+  result.validation = ValidatePathWithMujoco(MakePlanningProblem(result.problem), result.plan.path);
 }
 
 }  // namespace jist

@@ -8,6 +8,7 @@
 #include "jist/plan_file.h"
 #include "jist/plan_result.h"
 #include "manipulation/problem.h"
+#include "testbed/trial.h"
 
 namespace jist {
 
@@ -19,7 +20,8 @@ namespace jist {
 PlanResult PlanFromFile(const ManipulationProblem& problem, const PlanFile& plan,
                         const std::string& path);
 
-/// MuJoCo's independent check of a plan's path in its problem (ValidatePathWithMujoco).
-PathValidation ValidatePlanWithMujoco(const ManipulationProblem& problem, const PlanResult& plan);
+/// The saved plan as the result's plan (PlanFromFile, for result.problem), with MuJoCo's
+/// independent check of its path and, as the planning time, the planner's when it was made.
+void UseSavedPlan(TrialResult& result, const PlanFile& plan, const std::string& path);
 
 }  // namespace jist

@@ -168,8 +168,7 @@ void RegisterRun(CLI::App& app) {
       result.plan = PlanTrial(result.problem, result.request, rng, &result.timings,
                               &result.validation);
     } else {
-      result.plan = PlanFromFile(result.problem, saved, *plan_path);
-      result.validation = ValidatePlanWithMujoco(result.problem, result.plan);
+      UseSavedPlan(result, saved, *plan_path);
     }
     ExecuteTrial(result);
     result.timings.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
