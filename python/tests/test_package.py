@@ -225,3 +225,18 @@ def _umask():
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+def test_the_command_prints_its_version_and_mujoco(jist_command):
+    import subprocess
+    r = subprocess.run([jist_command, "--version"], capture_output=True, text=True)
+    assert r.returncode == 0
+    assert r.stdout.strip() == f"jist {jist.__version__} (MuJoCo {mujoco.mj_versionString()})"
+
+
+@pytest.mark.parametrize("args", [["plan", "--no-such-flag"], ["run", "--seed", "abc"],
+                                  ["no-such-command"], []])
+def test_command_line_errors_exit_2(jist_command, args):
+    import subprocess
+    r = subprocess.run([jist_command, *args], capture_output=True, text=True)
+    assert r.returncode == 2, (args, r.returncode, r.stderr)
