@@ -116,7 +116,7 @@ CameraSpec SceneCameraSpec(const ManipulationProblem& problem) {
   return spec;
 }
 
-ManipulationProblem PrepareTrial(const TrialRequest& request) {
+SceneRequest TrialScene(const TrialRequest& request) {
   SceneRequest scene;
   scene.robot = request.robot;
   scene.gripper = request.gripper;
@@ -125,9 +125,23 @@ ManipulationProblem PrepareTrial(const TrialRequest& request) {
   scene.seed = request.seed;
   scene.objects = request.objects;
   scene.clearance = request.clearance;
+  return scene;
+}
+
+void SetTrialScene(TrialRequest& request, const SceneRequest& scene) {
+  request.robot = scene.robot;
+  request.gripper = scene.gripper;
+  request.arm = scene.arm;
+  request.scene = scene.scene;
+  request.seed = scene.seed;
+  request.objects = scene.objects;
+  request.clearance = scene.clearance;
+}
+
+ManipulationProblem PrepareTrial(const TrialRequest& request) {
   ProblemSettings settings = request.problem;
   settings.seed = request.seed;
-  return MakeProblem(scene, request.task, settings);
+  return MakeProblem(TrialScene(request), request.task, settings);
 }
 
 PlanResult PlanTrial(const ManipulationProblem& problem, const TrialRequest& request, Rng& rng,

@@ -99,6 +99,10 @@ struct TrialResult {
   int video_frames = 0;                 ///< frames in the MP4 (0: none)
 };
 
+/// The scene fields of a request as a SceneRequest, and back (the other fields unchanged).
+SceneRequest TrialScene(const TrialRequest& request);
+void SetTrialScene(TrialRequest& request, const SceneRequest& scene);
+
 /// The manipulation problem of the request (scene, goals). Throws InputError for bad ids,
 /// files or values, naming the field.
 ManipulationProblem PrepareTrial(const TrialRequest& request);

@@ -44,13 +44,7 @@ void AddPlanningOptions(CLI::App* cmd, PlanningOptions& o) {
 
 TrialRequest MakeTrialRequest(const SceneRequest& scene, const PlanningOptions& o) {
   TrialRequest r;
-  r.robot = scene.robot;
-  r.gripper = scene.gripper;
-  r.arm = scene.arm;
-  r.scene = scene.scene;
-  r.seed = scene.seed;
-  r.objects = scene.objects;
-  r.clearance = scene.clearance;
+  SetTrialScene(r, scene);
   r.task = ParseTask(o.task);
   r.planner = o.planner;
   for (const std::string& kv : o.settings) {
