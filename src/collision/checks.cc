@@ -261,18 +261,11 @@ bool GripperHitsStatic(const CollisionModel& model, CollisionWorkspace& ws,
   return false;
 }
 
-fcl::Transform3d ToFcl(const Transform& X_WT) {
-  fcl::Transform3d X = fcl::Transform3d::Identity();
-  X.linear() = X_WT.linear();
-  X.translation() = X_WT.translation();
-  return X;
-}
-
 }  // namespace
 
 bool GripperPoseFree(const CollisionModel& model, CollisionWorkspace& ws, const Transform& X_WT) {
   ++ws.counters.gripper_poses;
-  const fcl::Transform3d X = ToFcl(X_WT);
+  const fcl::Transform3d X = FclTransform(X_WT);
   // Static geoms outside the sphere around the whole end effector are skipped at once.
   std::fill(ws.flying_posed.begin(), ws.flying_posed.end(), 0);
   const Vec3 flying_centre = X_WT * model.flying_centre_tcp();
@@ -304,7 +297,7 @@ int GripperPosesColliding(const CollisionModel& model, CollisionWorkspace& ws,
   if (near.empty()) return 0;
   int colliding = 0;
   for (int i = 0; i < count; ++i) {
-    const fcl::Transform3d X = ToFcl(X_WT[i]);
+    const fcl::Transform3d X = FclTransform(X_WT[i]);
     std::fill(ws.flying_posed.begin(), ws.flying_posed.end(), 0);
     const Vec3 c = X_WT[i] * model.flying_centre_tcp();
     for (const int j : near) {

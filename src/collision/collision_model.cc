@@ -19,13 +19,6 @@ double BoundingRadius(const mjModel* m, int g) {
   return m->geom_rbound[g];
 }
 
-fcl::Transform3d ToFcl(const Transform& X) {
-  fcl::Transform3d out = fcl::Transform3d::Identity();
-  out.linear() = X.linear();
-  out.translation() = X.translation();
-  return out;
-}
-
 Transform GeomPose(const mjData* d, int g) {
   return TransformFromPosMat(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g);
 }
@@ -153,18 +146,18 @@ CollisionModel::CollisionModel(RobotModelPtr robot, const CollisionSetup& setup)
     if (robot_->BodyMovesWithArm(body)) {
       if (robot_->BodyIsGripper(body)) {
         gripper_geoms_.push_back(static_cast<int>(moving_.size()));
-        X_TG_.push_back(ToFcl(X_TW * GeomPose(d.get(), g)));
+        X_TG_.push_back(FclTransform(X_TW * GeomPose(d.get(), g)));
       }
       moving_.push_back(geom);
     } else if (attached > 0 && body == attached) {
       const Transform X_WA_geom = GeomPose(d.get(), g);
       const Transform X_WB = TransformFromPosMat(d->xpos + 3 * body, d->xmat + 9 * body);
-      X_TA_.push_back(ToFcl(setup_.X_TO * X_WB.inverse() * X_WA_geom));
+      X_TA_.push_back(FclTransform(setup_.X_TO * X_WB.inverse() * X_WA_geom));
       attached_.push_back(geom);
     } else {
       statics_.push_back(geom);
       const Transform X = GeomPose(d.get(), g);
-      static_poses_.push_back(ToFcl(X));
+      static_poses_.push_back(FclTransform(X));
       static_centres_.push_back(X.translation());
       constexpr double kInf = std::numeric_limits<double>::infinity();
       if (m->geom_type[g] == mjGEOM_PLANE) {
@@ -207,8 +200,8 @@ CollisionModel::CollisionModel(RobotModelPtr robot, const CollisionSetup& setup)
         fcl::CollisionRequestd request(1, false);
         request.gjk_solver_type = fcl::GST_INDEP;
         fcl::CollisionResultd result;
-        if (fcl::collide(moving_[i].shape.get(), ToFcl(GeomPose(d.get(), g1)),
-                         moving_[j].shape.get(), ToFcl(GeomPose(d.get(), g2)), request,
+        if (fcl::collide(moving_[i].shape.get(), FclTransform(GeomPose(d.get(), g1)),
+                         moving_[j].shape.get(), FclTransform(GeomPose(d.get(), g2)), request,
                          result) == 0) {
           ++rigid_free_pairs_;
           continue;

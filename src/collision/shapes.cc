@@ -1,5 +1,6 @@
 #include "collision/shapes.h"
 
+#include <unordered_map>
 #include <vector>
 
 #include "common/check.h"
@@ -8,7 +9,9 @@ namespace jist {
 namespace {
 
 // MuJoCo keeps each mesh's convex hull as a graph: [numvert, numface, vert_edgeadr(numvert),
-// vert_globalid(numvert), edge_localid(numvert + 3 numface), face_globalid(3 numface)].
+// vert_globalid(numvert), edge_localid(numvert + 3 numface), face_globalid(3 numface)]. The
+// convex shape gets the hull's vertices only: FCL refuses a convex with vertices on no face,
+// which the interior vertices of a non-convex mesh would be.
 std::shared_ptr<fcl::CollisionGeometryd> ConvexHullOfMesh(const mjModel* m, int mesh) {
   const int graph_adr = m->mesh_graphadr[mesh];
   if (graph_adr < 0) {
@@ -18,18 +21,30 @@ std::shared_ptr<fcl::CollisionGeometryd> ConvexHullOfMesh(const mjModel* m, int 
   const int* graph = m->mesh_graph + graph_adr;
   const int numvert = graph[0];
   const int numface = graph[1];
+  const int* vert_globalid = graph + 2 + numvert;
   const int* face_globalid = graph + 2 + 3 * numvert + 3 * numface;
   const float* vert = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
+  std::unordered_map<int, int> local;
+  local.reserve(numvert);
   auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
-  vertices->reserve(m->mesh_vertnum[mesh]);
-  for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
-    vertices->emplace_back(vert[3 * v], vert[3 * v + 1], vert[3 * v + 2]);
+  vertices->reserve(numvert);
+  for (int v = 0; v < numvert; ++v) {
+    const int g = vert_globalid[v];
+    local[g] = v;
+    vertices->emplace_back(vert[3 * g], vert[3 * g + 1], vert[3 * g + 2]);
   }
   auto faces = std::make_shared<std::vector<int>>();
   faces->reserve(4 * numface);
   for (int f = 0; f < numface; ++f) {
     faces->push_back(3);
-    for (int k = 0; k < 3; ++k) faces->push_back(face_globalid[3 * f + k]);
+    for (int k = 0; k < 3; ++k) {
+      const auto it = local.find(face_globalid[3 * f + k]);
+      if (it == local.end()) {
+        throw InputError(StrCat("mesh '", mj_id2name(m, mjOBJ_MESH, mesh), "': its convex hull "
+                                "names a vertex that is not on the hull"));
+      }
+      faces->push_back(it->second);
+    }
   }
   return std::make_shared<fcl::Convexd>(vertices, numface, faces, true);
 }

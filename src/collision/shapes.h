@@ -26,4 +26,12 @@ inline fcl::Transform3d FclTransform(const double pos[3], const double mat9[9]) 
   return X;
 }
 
+/// FCL transform from a pose.
+inline fcl::Transform3d FclTransform(const Transform& X) {
+  fcl::Transform3d out = fcl::Transform3d::Identity();
+  out.linear() = X.linear();
+  out.translation() = X.translation();
+  return out;
+}
+
 }  // namespace jist
