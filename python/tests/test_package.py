@@ -103,9 +103,14 @@ def test_ctrl_c_cancels_a_plan_within_a_second(cache_dir):
             sent.append(time.monotonic())
             os.kill(os.getpid(), signal.SIGINT)
 
-    with pytest.raises(KeyboardInterrupt):
-        jist.plan("iiwa14", "reflex", "shelf", seed=1, time=600, cache_dir=cache_dir,
-                  progress=progress)
+    # A process started in the background inherits SIGINT ignored; Ctrl-C is Python's default.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            jist.plan("iiwa14", "reflex", "shelf", seed=1, time=600, cache_dir=cache_dir,
+                      progress=progress)
+    finally:
+        signal.signal(signal.SIGINT, previous)
     assert sent, "the plan never reported planning progress"
     assert time.monotonic() - sent[0] < 1.0
 
