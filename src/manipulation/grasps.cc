@@ -223,6 +223,22 @@ GripperKind KindOf(const RobotModel& model) {
   return GripperKind::kParallel;
 }
 
+GraspGeometry GraspGeometryOf(const RobotModel& model) {
+  GraspGeometry g;
+  const std::vector<double> v = model.CustomNumeric("jist_parallel_geometry");
+  if (v.empty()) return g;
+  if (v.size() != 4 || *std::min_element(v.begin(), v.end()) < 0 || v[0] <= v[1]) {
+    throw InputError(StrCat("end effector '", model.gripper_id(), "': jist_parallel_geometry "
+                            "must hold open_gap > closed_gap >= 0, housing_behind_tcp >= 0 and "
+                            "pad_half_length >= 0 (m)"));
+  }
+  g.parallel_open_gap = v[0];
+  g.parallel_closed_gap = v[1];
+  g.parallel_housing_behind_tcp = v[2];
+  g.parallel_pad_half_length = v[3];
+  return g;
+}
+
 std::vector<Grasp> GenerateGrasps(GripperKind kind, const ObjectShape& shape,
                                   const GraspGeometry& geometry) {
   switch (kind) {

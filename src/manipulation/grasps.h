@@ -58,6 +58,12 @@ struct GraspGeometry {
   double finger_clearance = 0.004;
 };
 
+/// The geometry of the model's end effector: the defaults above, with an imported two-jaw
+/// end effector's <custom><numeric name="jist_parallel_geometry" data="open_gap closed_gap
+/// housing_behind_tcp pad_half_length"/> (model/gripper_import.h) in place of the parallel
+/// jaws' four. Throws InputError when that field does not hold four non-negative values.
+GraspGeometry GraspGeometryOf(const RobotModel& model);
+
 /// Every grasp of the object for the end effector, in the object frame. Deterministic; the
 /// order is from the most natural (straight from the front, then from above) to the others.
 std::vector<Grasp> GenerateGrasps(GripperKind kind, const ObjectShape& shape,

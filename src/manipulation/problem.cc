@@ -30,7 +30,7 @@ std::vector<GoalPose> PickGoals(const ManipulationProblem& p, const ProblemSetti
                                 GoalSetReport& report) {
   std::vector<GoalPose> goals;
   const SceneObject& target = p.scene.target();
-  for (const Grasp& grasp : GenerateGrasps(KindOf(*p.robot), target.shape)) {
+  for (const Grasp& grasp : GenerateGrasps(KindOf(*p.robot), target.shape, GraspGeometryOf(*p.robot))) {
     ++report.generated;
     GoalPose goal;
     goal.grasp = grasp;
@@ -102,7 +102,7 @@ void ChoosePostGraspStart(ManipulationProblem& p, const ProblemSettings& setting
   ik.restarts = 0;
   const int target_body = mj_name2id(p.robot->mj(), mjOBJ_BODY, "target");
   std::vector<Grasp> grasps;
-  for (const Grasp& grasp : GenerateGrasps(KindOf(*p.robot), target.shape)) {
+  for (const Grasp& grasp : GenerateGrasps(KindOf(*p.robot), target.shape, GraspGeometryOf(*p.robot))) {
     if (GripperPoseFree(*p.collision, cws, target.X_WO * grasp.X_OG)) grasps.push_back(grasp);
   }
   // Rounds of IK over every free grasp, from the start first, then from random

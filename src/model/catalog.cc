@@ -6,6 +6,9 @@
 
 #include "common/check.h"
 #include "common/data_dir.h"
+#include "model/menagerie.h"
+#include "model/gripper_import.h"
+#include "model/robot_import.h"
 
 namespace jist {
 namespace {
@@ -67,6 +70,15 @@ CatalogEntry Resolve(const std::string& id_or_path, const std::vector<CatalogEnt
                           " (or a path to an MJCF file)"));
 }
 
+CatalogEntry MenagerieEntry(const std::string& name, const char* field) {
+  CatalogEntry entry;
+  entry.mjcf = ResolveMenagerieFile(name, field);
+  entry.id = entry.mjcf.stem().string();
+  entry.description = StrCat("MuJoCo Menagerie ", name.substr(std::string(kMenageriePrefix).size()),
+                             " (imported)");
+  return entry;
+}
+
 }  // namespace
 
 std::string ReadTextFile(const std::filesystem::path& path) {
@@ -82,11 +94,28 @@ std::vector<CatalogEntry> GripperCatalog() {
   return ScanFolder(DataDir() / "models" / "grippers");
 }
 
-CatalogEntry ResolveRobot(const std::string& id_or_path) {
-  return Resolve(id_or_path, RobotCatalog(), "robot");
+CatalogEntry ResolveRobot(const std::string& id_or_path, const std::string& flange) {
+  CatalogEntry entry = IsMenagerieName(id_or_path) ? MenagerieEntry(id_or_path, "robot")
+                                                   : Resolve(id_or_path, RobotCatalog(), "robot");
+  entry.xml = ReadTextFile(entry.mjcf);
+  if (IsMenagerieName(id_or_path) || !flange.empty() || !FollowsRobotConventions(entry.xml)) {
+    ImportedRobot imported = ImportRobot(entry.mjcf, RobotImportOptions{flange});
+    entry.xml = std::move(imported.xml);
+    entry.notes = std::move(imported.notes);
+  }
+  return entry;
 }
 CatalogEntry ResolveGripper(const std::string& id_or_path) {
-  return Resolve(id_or_path, GripperCatalog(), "gripper");
+  CatalogEntry entry = IsMenagerieName(id_or_path)
+                           ? MenagerieEntry(id_or_path, "gripper")
+                           : Resolve(id_or_path, GripperCatalog(), "gripper");
+  entry.xml = ReadTextFile(entry.mjcf);
+  if (IsMenagerieName(id_or_path) || !FollowsGripperConventions(entry.xml)) {
+    ImportedGripper imported = ImportGripper(entry.mjcf);
+    entry.xml = std::move(imported.xml);
+    entry.notes = std::move(imported.notes);
+  }
+  return entry;
 }
 
 }  // namespace jist

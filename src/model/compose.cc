@@ -13,6 +13,7 @@
 #include "common/rng.h"
 #include "model/catalog.h"
 #include "model/mujoco_load.h"
+#include "model/self_contact.h"
 
 namespace jist {
 namespace {
@@ -187,45 +188,6 @@ void HoldCtrl(const mjModel* m, const mjData* d, double* ctrl) {
       ctrl[a] = std::clamp(ctrl[a], m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
     }
   }
-}
-
-// Body pairs in contact in at least `fraction` of random configurations: pairs that touch by
-// construction (a link and the housing it turns in), which neither MuJoCo nor the planner's
-// collision checker should report.
-std::vector<std::pair<std::string, std::string>> FindAlwaysTouching(const mjModel* m,
-                                                                    int samples,
-                                                                    double fraction) {
-  MjDataPtr d(mj_makeData(m));
-  Rng rng(20180521);
-  std::map<std::pair<int, int>, int> counts;
-  for (int s = 0; s < samples; ++s) {
-    for (int j = 0; j < m->njnt; ++j) {
-      if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) continue;
-      double lo = -M_PI, hi = M_PI;
-      if (m->jnt_limited[j]) {
-        lo = m->jnt_range[2 * j];
-        hi = m->jnt_range[2 * j + 1];
-      }
-      d->qpos[m->jnt_qposadr[j]] = rng.Uniform(lo, hi);
-    }
-    mj_kinematics(m, d.get());
-    mj_collision(m, d.get());
-    std::set<std::pair<int, int>> seen;
-    for (int c = 0; c < d->ncon; ++c) {
-      int b1 = m->geom_bodyid[d->contact[c].geom1];
-      int b2 = m->geom_bodyid[d->contact[c].geom2];
-      if (b1 > b2) std::swap(b1, b2);
-      if (d->contact[c].dist < 0 && seen.insert({b1, b2}).second) ++counts[{b1, b2}];
-    }
-  }
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& [pair, count] : counts) {
-    if (count >= fraction * samples) {
-      out.emplace_back(mj_id2name(m, mjOBJ_BODY, pair.first),
-                       mj_id2name(m, mjOBJ_BODY, pair.second));
-    }
-  }
-  return out;
 }
 
 std::string PrintDocument(const XMLDocument& doc) {
@@ -525,15 +487,15 @@ void AddSealWelds(Composer& c, const mjModel* gripper, const std::vector<Part>& 
 
 std::vector<std::string> RobotArms(const std::string& robot_id_or_path) {
   const CatalogEntry entry = ResolveRobot(robot_id_or_path);
-  return ArmsOf(ParsePart(entry.mjcf.string(), ReadTextFile(entry.mjcf)));
+  return ArmsOf(ParsePart(entry.mjcf.string(), entry.xml));
 }
 
 ComposedModel Compose(const CompositionRequest& request) {
   // 1. Read and check the robot and end-effector files, alone.
-  const CatalogEntry robot_entry = ResolveRobot(request.robot);
+  const CatalogEntry robot_entry = ResolveRobot(request.robot, request.flange);
   const CatalogEntry gripper_entry = ResolveGripper(request.gripper);
-  const std::string robot_xml = ReadTextFile(robot_entry.mjcf);
-  const std::string gripper_xml = ReadTextFile(gripper_entry.mjcf);
+  const std::string& robot_xml = robot_entry.xml;
+  const std::string& gripper_xml = gripper_entry.xml;
   Part robot = ParsePart(robot_entry.mjcf.string(), robot_xml);
   Part gripper = ParsePart(gripper_entry.mjcf.string(), gripper_xml);
   CheckCompiler(robot);
@@ -548,6 +510,8 @@ ComposedModel Compose(const CompositionRequest& request) {
   ComposedModel out;
   out.robot_id = robot_entry.id;
   out.gripper_id = gripper_entry.id;
+  out.notes = robot_entry.notes;
+  out.notes.insert(out.notes.end(), gripper_entry.notes.begin(), gripper_entry.notes.end());
   out.arms = ArmsOf(robot);
   out.arm = ChooseArm(out.arms, request.arm, robot_entry.id);
 
@@ -609,7 +573,17 @@ ComposedModel Compose(const CompositionRequest& request) {
     auto probe = build({}, false);
     probe->Finish();
     const MjModelPtr m = LoadModelFromXml(PrintDocument(probe->doc()), "the composed model");
-    out.always_touching = FindAlwaysTouching(m.get(), 400, 0.95);
+    Rng rng(20180521);
+    for (const auto& [b1, b2] : AlwaysTouchingBodies(m.get(), 400, 0.95, rng)) {
+      const char* n1 = mj_id2name(m.get(), mjOBJ_BODY, b1);
+      const char* n2 = mj_id2name(m.get(), mjOBJ_BODY, b2);
+      if (n1 == nullptr || n2 == nullptr) {
+        throw InputError(StrCat("the composed model of ", out.robot_id, " + ", out.gripper_id,
+                                ": bodies #", b1, " and #", b2, " touch in every configuration, "
+                                "and an unnamed body cannot be excluded; name it in its file"));
+      }
+      out.always_touching.emplace_back(n1, n2);
+    }
   }
 
   // 5. Metadata, seal welds, then keyframes computed on the compiled model.

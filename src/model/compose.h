@@ -40,7 +40,8 @@ struct KeyframeSpec {
 };
 
 struct CompositionRequest {
-  std::string robot = "iiwa14";  ///< catalog id or MJCF path
+  std::string robot = "iiwa14";  ///< catalog id, MJCF path or "menagerie:FOLDER[/FILE.xml]"
+  std::string flange;            ///< an imported robot's flange site or body (empty: found)
   std::string gripper = "reflex";
   std::string arm;                 ///< empty: the robot's default arm ("right" if it has one)
   Transform X_WB = Transform::Identity();  ///< robot base in the world
@@ -58,6 +59,9 @@ struct ComposedModel {
   std::string gripper_id;
   std::string arm;
   std::vector<std::string> arms;  ///< every arm of the robot
+  /// What importing the robot or the end effector assumed or changed (empty for files that
+  /// follow the conventions).
+  std::vector<std::string> notes;
   /// Body pairs excluded because they touch in nearly every sampled configuration.
   std::vector<std::pair<std::string, std::string>> always_touching;
 };

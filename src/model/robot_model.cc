@@ -19,7 +19,7 @@ std::string CustomText(const mjModel* m, const char* name, const std::string& or
   return std::string(m->text_data + m->text_adr[id]);
 }
 
-std::vector<double> CustomNumeric(const mjModel* m, const char* name, const std::string& origin) {
+std::vector<double> RequiredNumeric(const mjModel* m, const char* name, const std::string& origin) {
   const int id = mj_name2id(m, mjOBJ_NUMERIC, name);
   if (id < 0) {
     throw InputError(StrCat(origin, " is not a jist composition: it has no <custom><numeric name=\"",
@@ -62,8 +62,8 @@ std::shared_ptr<const RobotModel> RobotModel::FromXml(const std::string& xml,
       has_commands ? SplitWords(CustomText(m, "jist_gripper_actuators", origin))
                    : std::vector<std::string>{};
   if (has_commands) {
-    robot->gripper_.open_ctrl = CustomNumeric(m, "jist_gripper_open", origin);
-    robot->gripper_.closed_ctrl = CustomNumeric(m, "jist_gripper_closed", origin);
+    robot->gripper_.open_ctrl = RequiredNumeric(m, "jist_gripper_open", origin);
+    robot->gripper_.closed_ctrl = RequiredNumeric(m, "jist_gripper_closed", origin);
   }
   if (robot->gripper_.open_ctrl.size() != actuators.size() ||
       robot->gripper_.closed_ctrl.size() != actuators.size()) {
@@ -234,6 +234,14 @@ void RobotModel::Initialize() {
   if (hull.size() < 4) throw InputError("composed model has fewer than 4 hull_<i> sites");
   hull_points_tcp_.resize(3, static_cast<int>(hull.size()));
   for (size_t i = 0; i < hull.size(); ++i) hull_points_tcp_.col(static_cast<int>(i)) = hull[i];
+}
+
+std::vector<double> RobotModel::CustomNumeric(const char* name) const {
+  const mjModel* m = model_.get();
+  const int id = mj_name2id(m, mjOBJ_NUMERIC, name);
+  if (id < 0) return {};
+  const double* data = m->numeric_data + m->numeric_adr[id];
+  return std::vector<double>(data, data + m->numeric_size[id]);
 }
 
 VecX RobotModel::KeyframeQpos(const std::string& key) const {

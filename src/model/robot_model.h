@@ -90,6 +90,9 @@ class RobotModel {
   const std::vector<std::pair<int, int>>& other_qpos_runs() const { return other_qpos_runs_; }
 
   const GripperCommands& gripper() const { return gripper_; }
+  /// A <custom><numeric> field of the composed model by name (e.g. an imported end effector's
+  /// "jist_parallel_geometry"); empty when the model has none.
+  std::vector<double> CustomNumeric(const char* name) const;
 
   /// Full qpos (nq) of a keyframe; throws InputError listing the keyframes if absent.
   VecX KeyframeQpos(const std::string& key) const;

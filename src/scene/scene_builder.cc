@@ -1,11 +1,13 @@
 #include "scene/scene_builder.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "collision/shapes.h"
 #include "common/check.h"
 #include "model/catalog.h"
 #include "model/mujoco_load.h"
+#include "scene/robot_placement.h"
 
 namespace jist {
 namespace {
@@ -89,8 +91,10 @@ void CheckStart(const std::string& xml, const std::string& origin) {
 Scene Compose(Scene scene) {
   const SceneRequest& request = scene.request;
   const SceneSpec& spec = scene.spec;
-  const std::string robot_id = ResolveRobot(request.robot).id;
-  const RobotPlacement& placement = spec.PlacementFor(robot_id);
+  const std::string robot_id = ResolveRobot(request.robot, request.flange).id;
+  const RobotPlacement* found = spec.FindPlacement(robot_id);
+  JIST_DEMAND(found != nullptr, "BuildScene places every robot before composing");
+  const RobotPlacement& placement = *found;
   scene.X_WB = MakeTransform(placement.base,
                              Quat(Eigen::AngleAxisd(placement.yaw, Vec3::UnitZ())));
 
@@ -98,6 +102,7 @@ Scene Compose(Scene scene) {
   c.robot = request.robot;
   c.gripper = request.gripper;
   c.arm = request.arm;
+  c.flange = request.flange;
   c.X_WB = scene.X_WB;
   c.add_floor = false;
   c.parts.push_back({spec.mjcf.string(), ReadTextFile(spec.mjcf)});
@@ -113,6 +118,11 @@ Scene Compose(Scene scene) {
   c.model_name = StrCat(robot_id, "_", ResolveGripper(request.gripper).id, "_", spec.id, "_seed",
                         request.seed, request.redraw > 0 ? StrCat("_draw", request.redraw) : "");
   scene.composed = jist::Compose(c);
+  for (const std::string& note : scene.composed.notes) {
+    if (std::find(scene.notes.begin(), scene.notes.end(), note) == scene.notes.end()) {
+      scene.notes.push_back(note);
+    }
+  }
   CheckStart(scene.composed.xml, StrCat("scene '", spec.id, "' with ", robot_id));
   return scene;
 }
@@ -167,6 +177,11 @@ Scene BuildScene(const SceneRequest& request) {
   Scene scene;
   scene.request = request;
   scene.spec = LoadSceneSpec(request.scene);
+  const std::string robot_id = ResolveRobot(request.robot, request.flange).id;
+  if (scene.spec.FindPlacement(robot_id) == nullptr) {
+    scene.spec.robots[robot_id] = PlaceRobot(
+        scene.spec, {request.robot, request.gripper, request.arm, request.flange}, &scene.notes);
+  }
   ClutterSettings settings;
   settings.count = request.objects >= 0 ? request.objects : scene.spec.clutter_count;
   settings.clearance = request.clearance >= 0 ? request.clearance : scene.spec.clearance;

@@ -17,6 +17,7 @@ struct SceneRequest {
   std::string robot = "iiwa14";
   std::string gripper = "reflex";
   std::string arm;             ///< empty: the robot's default arm
+  std::string flange;          ///< an imported robot's flange site or body (empty: found)
   std::string scene = "table"; ///< scene id or path to its JSON file
   uint64_t seed = 1;
   int objects = -1;            ///< clutter objects; -1: the scene's default

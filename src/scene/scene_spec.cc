@@ -93,13 +93,10 @@ SurfaceRegion ReadRegion(const Reader& r, const json& obj, const std::string& fi
 
 }  // namespace
 
-const RobotPlacement& SceneSpec::PlacementFor(const std::string& robot_id) const {
-  if (auto it = robots.find(robot_id); it != robots.end()) return it->second;
-  if (auto it = robots.find("default"); it != robots.end()) return it->second;
-  std::vector<std::string> names;
-  for (const auto& [name, p] : robots) names.push_back(name);
-  throw InputError(StrCat("scene '", id, "' has no placement for robot '", robot_id,
-                          "' and no \"default\" placement; it places: ", JoinNames(names)));
+const RobotPlacement* SceneSpec::FindPlacement(const std::string& robot_id) const {
+  if (auto it = robots.find(robot_id); it != robots.end()) return &it->second;
+  if (auto it = robots.find("default"); it != robots.end()) return &it->second;
+  return nullptr;
 }
 
 std::vector<std::string> SceneIds() {
@@ -189,8 +186,8 @@ SceneSpec LoadSceneSpec(const std::string& id_or_path) {
   if (spec.corridor_beyond < 0) r.Fail("clutter.corridor_beyond", "must be >= 0");
   spec.place = ReadRegion(r, r.Get(doc, "place", ""), "place", spec.surfaces);
 
-  const json& robots = r.Get(doc, "robots", "");
-  if (!robots.is_object() || robots.empty()) r.Fail("robots", "must be a non-empty object");
+  const json robots = doc.contains("robots") ? doc["robots"] : json::object();
+  if (!robots.is_object()) r.Fail("robots", "must be an object of robot id: placement");
   for (const auto& [name, p] : robots.items()) {
     const std::string field = "robots." + name;
     RobotPlacement placement;

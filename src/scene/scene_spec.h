@@ -74,13 +74,14 @@ struct SceneSpec {
   /// uniform jitter of this half-range (objects on a shelf stand square to it).
   double clutter_yaw = -1;
   SurfaceRegion place;                  ///< where a place task puts the held object
-  std::map<std::string, RobotPlacement> robots;  ///< by robot id; "default" for any other
+  /// By robot id; "default" for any other. A robot with neither is placed by the rule of
+  /// scene/robot_placement.h.
+  std::map<std::string, RobotPlacement> robots;
   std::vector<SceneObject> fixed_objects;        ///< objects given explicitly in the file
   SceneCamera camera;  ///< the view renders of this scene use by default
 
-  /// The placement for a robot id: its own entry, else "default"; throws InputError listing
-  /// the robots the scene has placements for.
-  const RobotPlacement& PlacementFor(const std::string& robot_id) const;
+  /// The placement for a robot id: its own entry, else "default", else nullptr.
+  const RobotPlacement* FindPlacement(const std::string& robot_id) const;
 };
 
 /// Scenes shipped in <data>/scenes (by JSON file stem), sorted.

@@ -16,7 +16,7 @@ using nlohmann::json;
 
 const std::vector<std::string>& FieldNames() {
   static const std::vector<std::string> names = {
-      "robot",          "gripper",    "arm",          "scene",      "seed",
+      "robot",          "gripper",    "arm",          "flange",     "scene",      "seed",
       "task",           "objects",    "clearance",    "planner",    "settings",
       "time",           "iterations", "first_solution", "paper_goal_test",
       "roadmap_vertices", "cache_dir", "execute",     "video",      "frames_dir",
@@ -111,6 +111,7 @@ TrialRequest TrialRequestFromJson(const std::string& text) {
   r.robot = String(doc, "robot", r.robot);
   r.gripper = String(doc, "gripper", r.gripper);
   r.arm = String(doc, "arm", r.arm);
+  r.flange = String(doc, "flange", r.flange);
   r.scene = String(doc, "scene", r.scene);
   r.seed = Unsigned(doc, "seed", r.seed, 0, std::numeric_limits<uint64_t>::max());
   r.task = ParseTask(String(doc, "task", "pick"));

@@ -121,6 +121,7 @@ SceneRequest TrialScene(const TrialRequest& request) {
   scene.robot = request.robot;
   scene.gripper = request.gripper;
   scene.arm = request.arm;
+  scene.flange = request.flange;
   scene.scene = request.scene;
   scene.seed = request.seed;
   scene.objects = request.objects;
@@ -132,6 +133,7 @@ void SetTrialScene(TrialRequest& request, const SceneRequest& scene) {
   request.robot = scene.robot;
   request.gripper = scene.gripper;
   request.arm = scene.arm;
+  request.flange = scene.flange;
   request.scene = scene.scene;
   request.seed = scene.seed;
   request.objects = scene.objects;
@@ -165,6 +167,7 @@ PlanResult PlanTrial(const ManipulationProblem& problem, const TrialRequest& req
     robot.robot = problem.scene.request.robot;
     robot.gripper = problem.scene.request.gripper;
     robot.arm = problem.scene.request.arm;
+    robot.flange = problem.scene.request.flange;
     EeRoadmapSettings settings;
     settings.vertices = request.roadmap_vertices;
     planning.roadmap = LoadOrBuildRoadmap(

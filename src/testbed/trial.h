@@ -40,6 +40,7 @@ struct TrialRequest {
   std::string robot = "iiwa14";    ///< robot id or MJCF path
   std::string gripper = "reflex";  ///< end-effector id or MJCF path
   std::string arm;                 ///< dual-arm robots: "left" or "right" (default right)
+  std::string flange;              ///< an imported robot's flange site or body (empty: found)
   std::string scene = "table";     ///< scene id or path to a scene JSON file
   uint64_t seed = 1;               ///< clutter and planner seed
   Task task = Task::kPick;

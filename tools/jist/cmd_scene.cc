@@ -9,12 +9,16 @@
 namespace jist::cli {
 
 void AddSceneOptions(CLI::App* cmd, SceneRequest& request) {
-  cmd->add_option("--robot", request.robot, "Robot id (see `jist models`) or MJCF path")
+  cmd->add_option("--robot", request.robot,
+                  "Robot: an id of `jist models`, an MJCF path, or menagerie:FOLDER[/FILE.xml] (MuJoCo Menagerie, from $MENAGERIE_ROOT or the mujoco-menagerie cache)")
       ->capture_default_str();
-  cmd->add_option("--gripper", request.gripper, "End-effector id or MJCF path")
+  cmd->add_option("--gripper", request.gripper, "End effector: an id of `jist models`, an MJCF path, or menagerie:FOLDER[/FILE.xml]")
       ->capture_default_str();
   cmd->add_option("--arm", request.arm,
                   "Planning arm of a dual-arm robot: left|right (default right)");
+  cmd->add_option("--flange", request.flange,
+                  "Flange site or body of a robot file written for plain MuJoCo (default: its "
+                  "attachment_site, else the chain's last link)");
   cmd->add_option("--scene", request.scene, "Scene id (table, shelf) or path to a scene .json")
       ->capture_default_str();
   cmd->add_option("--seed", request.seed, "Seed of the clutter generator")->capture_default_str();
