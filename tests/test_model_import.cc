@@ -218,6 +218,11 @@ TEST(RobotImport, RefusesMobileBasesAndNamesTheBody) {
   EXPECT_NE(error.find("body 'cart' has a free joint"), std::string::npos) << error;
 }
 
+TEST(RobotImport, AFlangeIsNotChosenForARobotWithFlangesOfItsOwn) {
+  const std::string error = ErrorOf([] { ResolveRobot("iiwa14", "iiwa_link_7"); });
+  EXPECT_NE(error.find("has sites <arm>_flange of its own"), std::string::npos) << error;
+}
+
 TEST(RobotImport, AFlangeNameThatIsNoSiteOrBodyListsTheSites) {
   const std::string path = Write("degree_arm2.xml", kDegreeArm);
   const std::string error = ErrorOf([&] { ImportRobot(path, {"wrist"}); });

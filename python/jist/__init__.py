@@ -98,7 +98,9 @@ def compose_xml(robot: str, gripper: str, scene: Optional[str] = None, seed: int
     """The composed world as standalone MJCF text: robot + end effector + scene + seeded clutter,
     with the keyframe ``start`` (the full initial state; for ``task="place"`` the object held).
 
-    robot, gripper: an id of ``jist models`` (e.g. "iiwa14", "reflex") or an MJCF path.
+    robot, gripper: an id of ``jist models`` (e.g. "iiwa14", "reflex"), an MJCF path, or a
+        MuJoCo Menagerie name "menagerie:FOLDER[/FILE.xml]" (from ``$MENAGERIE_ROOT`` or the
+        mujoco-menagerie cache); a file written for plain MuJoCo is imported (models/README.md).
     scene: "table", "shelf" or a scene JSON path; None: the table.
     """
     doc = _json.loads(_core.compose_xml(_json.dumps(

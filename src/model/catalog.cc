@@ -98,7 +98,14 @@ CatalogEntry ResolveRobot(const std::string& id_or_path, const std::string& flan
   CatalogEntry entry = IsMenagerieName(id_or_path) ? MenagerieEntry(id_or_path, "robot")
                                                    : Resolve(id_or_path, RobotCatalog(), "robot");
   entry.xml = ReadTextFile(entry.mjcf);
-  if (IsMenagerieName(id_or_path) || !flange.empty() || !FollowsRobotConventions(entry.xml)) {
+  const bool conventions = FollowsRobotConventions(entry.xml);
+  if (conventions && !flange.empty()) {
+    throw InputError(StrCat("flange '", flange, "': robot '", id_or_path, "' has sites "
+                            "<arm>_flange of its own (the project's conventions); a flange is "
+                            "chosen for robot files written for plain MuJoCo, and --arm picks "
+                            "among the arms of this one"));
+  }
+  if (!conventions) {
     ImportedRobot imported = ImportRobot(entry.mjcf, RobotImportOptions{flange});
     entry.xml = std::move(imported.xml);
     entry.notes = std::move(imported.notes);
@@ -110,7 +117,7 @@ CatalogEntry ResolveGripper(const std::string& id_or_path) {
                            ? MenagerieEntry(id_or_path, "gripper")
                            : Resolve(id_or_path, GripperCatalog(), "gripper");
   entry.xml = ReadTextFile(entry.mjcf);
-  if (IsMenagerieName(id_or_path) || !FollowsGripperConventions(entry.xml)) {
+  if (!FollowsGripperConventions(entry.xml)) {
     ImportedGripper imported = ImportGripper(entry.mjcf);
     entry.xml = std::move(imported.xml);
     entry.notes = std::move(imported.notes);
