@@ -137,11 +137,7 @@ ImportedGripper Import(const fs::path& file) {
 
   // Under a mounting body at the file's world frame, every name prefixed.
   const std::string prefix = out.model_name + "/";
-  SpecPtr parent(mj_makeSpec());
-  mjs_setString(parent->modelname, out.model_name.c_str());
-  parent->compiler.degree = 0;
-  parent->compiler.autolimits = 1;
-  parent->nuser_jnt = child->nuser_jnt;
+  SpecPtr parent = MakeRadianSpec(out.model_name, child->nuser_jnt);
   mjsBody* mount = mjs_addBody(mjs_findBody(parent.get(), "world"), nullptr);
   mjs_setName(mount->element, (prefix + "mount").c_str());
   mjsFrame* frame = mjs_addFrame(mount, nullptr);

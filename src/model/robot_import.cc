@@ -351,11 +351,7 @@ ImportedRobot Import(const fs::path& file, const RobotImportOptions& options) {
 
   // Into a fresh model in radians: attaching resolves the file's angles, Euler sequences and
   // defaults, so the text written below needs no compiler settings of its own.
-  SpecPtr parent(mj_makeSpec());
-  mjs_setString(parent->modelname, out.model_name.c_str());
-  parent->compiler.degree = 0;
-  parent->compiler.autolimits = 1;
-  parent->nuser_jnt = child->nuser_jnt;
+  SpecPtr parent = MakeRadianSpec(out.model_name, child->nuser_jnt);
   mjsFrame* frame = mjs_addFrame(mjs_findBody(parent.get(), "world"), nullptr);
   if (mjs_attach(frame->element, child->element, "", "") == nullptr) {
     throw InputError(StrCat("MuJoCo cannot import ", origin, ": ", mjs_getError(parent.get())));

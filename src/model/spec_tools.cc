@@ -19,6 +19,15 @@ std::string ModelName(const mjModel* m, mjtObj type, int id) {
   return n ? n : "";
 }
 
+SpecPtr MakeRadianSpec(const std::string& model_name, int nuser_jnt) {
+  SpecPtr spec(mj_makeSpec());
+  mjs_setString(spec->modelname, model_name.c_str());
+  spec->compiler.degree = 0;
+  spec->compiler.autolimits = 1;
+  spec->nuser_jnt = nuser_jnt;
+  return spec;
+}
+
 SpecPtr ParseSpecFile(const fs::path& file, const std::string& origin) {
   char error[2048] = "";
   SpecPtr spec(mj_parseXML(file.string().c_str(), nullptr, error, sizeof(error)));

@@ -30,6 +30,9 @@ std::string SpecName(mjsElement* e);
 /// A compiled model's name of an object ("" when unnamed).
 std::string ModelName(const mjModel* m, mjtObj type, int id);
 
+/// A fresh spec in radians with autolimits, for a part to be attached into.
+SpecPtr MakeRadianSpec(const std::string& model_name, int nuser_jnt);
+
 /// Parses an MJCF file (includes resolved). Throws InputError naming `origin`.
 SpecPtr ParseSpecFile(const std::filesystem::path& file, const std::string& origin);
 /// Compiles; throws InputError with MuJoCo's message naming `origin`.
