@@ -31,15 +31,6 @@ class MenagerieTest : public ::testing::Test {
   void TearDown() override { unsetenv("MENAGERIE_ROOT"); }
 };
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 std::string Write(const std::string& name, const std::string& text) {
   const std::string path = testing::TempDir() + "/" + name;
   std::ofstream(path) << text;
@@ -53,14 +44,16 @@ TEST_F(MenagerieTest, ResolvesAFolderToItsModelFile) {
 }
 
 TEST_F(MenagerieTest, UnknownFoldersAndFilesSayWhereTheyWereSought) {
-  const std::string missing = ErrorOf([] { ResolveMenagerieFile("menagerie:no_such_arm", "robot"); });
+  const std::string missing = testing::InputErrorMessage(
+      [] { ResolveMenagerieFile("menagerie:no_such_arm", "robot"); });
   EXPECT_NE(missing.find("no Menagerie folder 'no_such_arm'"), std::string::npos) << missing;
   EXPECT_NE(missing.find("MENAGERIE_ROOT="), std::string::npos) << missing;
   EXPECT_NE(missing.find("prefetch no_such_arm"), std::string::npos) << missing;
   const std::string file =
-      ErrorOf([] { ResolveMenagerieFile("menagerie:universal_robots_ur5e/nope.xml", "robot"); });
+      testing::InputErrorMessage(
+          [] { ResolveMenagerieFile("menagerie:universal_robots_ur5e/nope.xml", "robot"); });
   EXPECT_NE(file.find("has no file 'nope.xml'; its models: ur5e.xml"), std::string::npos) << file;
-  EXPECT_NE(ErrorOf([] { ResolveMenagerieFile("menagerie:../etc", "robot"); })
+  EXPECT_NE(testing::InputErrorMessage([] { ResolveMenagerieFile("menagerie:../etc", "robot"); })
                 .find("is not a Menagerie name"),
             std::string::npos);
 }
@@ -214,18 +207,18 @@ TEST(RobotImport, RefusesMobileBasesAndNamesTheBody) {
     <body name="cart"><freejoint/><geom type="box" size="0.2 0.2 0.1"/>
       <body name="arm"><joint name="q" axis="0 0 1"/><geom type="capsule" fromto="0 0 0 0 0 0.4" size="0.03"/></body>
     </body></worldbody></mujoco>)");
-  const std::string error = ErrorOf([&] { ImportRobot(path, {}); });
+  const std::string error = testing::InputErrorMessage([&] { ImportRobot(path, {}); });
   EXPECT_NE(error.find("body 'cart' has a free joint"), std::string::npos) << error;
 }
 
 TEST(RobotImport, AFlangeIsNotChosenForARobotWithFlangesOfItsOwn) {
-  const std::string error = ErrorOf([] { ResolveRobot("iiwa14", "iiwa_link_7"); });
+  const std::string error = testing::InputErrorMessage([] { ResolveRobot("iiwa14", "iiwa_link_7"); });
   EXPECT_NE(error.find("has sites <arm>_flange of its own"), std::string::npos) << error;
 }
 
 TEST(RobotImport, AFlangeNameThatIsNoSiteOrBodyListsTheSites) {
   const std::string path = Write("degree_arm2.xml", kDegreeArm);
-  const std::string error = ErrorOf([&] { ImportRobot(path, {"wrist"}); });
+  const std::string error = testing::InputErrorMessage([&] { ImportRobot(path, {"wrist"}); });
   EXPECT_NE(error.find("flange 'wrist' is neither a site nor a body"), std::string::npos) << error;
   const ImportedRobot by_body = ImportRobot(path, {"tool"});
   EXPECT_NE(JoinNames(by_body.notes).find("body 'tool'"), std::string::npos);
@@ -273,7 +266,7 @@ TEST(GripperImport, AHandWithoutActuatorsOrJawsIsRefused) {
   const std::string none = Write("probe.xml", R"(<mujoco><worldbody>
     <body name="probe"><geom type="capsule" fromto="0 0 0 0 0 0.1" size="0.01"/></body>
     </worldbody></mujoco>)");
-  EXPECT_NE(ErrorOf([&] { ImportGripper(none); }).find("has no actuators"), std::string::npos);
+  EXPECT_NE(testing::InputErrorMessage([&] { ImportGripper(none); }).find("has no actuators"), std::string::npos);
   const std::string one_finger = Write("one_finger.xml", R"(<mujoco><worldbody>
     <body name="palm"><geom type="box" size="0.03 0.03 0.01"/>
       <body name="finger" pos="0.02 0 0.02"><joint name="f" type="slide" axis="1 0 0" range="0 0.03"/>
@@ -281,7 +274,7 @@ TEST(GripperImport, AHandWithoutActuatorsOrJawsIsRefused) {
         <body name="tip" pos="0.01 0 0.03"><geom type="box" size="0.005 0.01 0.01"/></body></body>
     </body></worldbody>
     <actuator><position joint="f" kp="100" ctrlrange="0 0.03"/></actuator></mujoco>)");
-  EXPECT_NE(ErrorOf([&] { ImportGripper(one_finger); }).find("all on one side"), std::string::npos);
+  EXPECT_NE(testing::InputErrorMessage([&] { ImportGripper(one_finger); }).find("all on one side"), std::string::npos);
 }
 
 TEST_F(MenagerieTest, AScenePlacesARobotItDoesNotNameWithinReach) {

@@ -107,16 +107,6 @@ MjModelPtr LoadUrdfWithMujoco(const std::string& path) {
   return m;
 }
 
-std::string MessageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected InputError";
-  return "";
-}
-
 class UrdfImport : public MujocoTest {
  protected:
   std::string Convert(const std::string& urdf, UrdfImportOptions options = {}) {
@@ -343,10 +333,10 @@ TEST_F(UrdfImport, HomeIsZerosClampedIntoTheLimitsOrTheValuesGiven) {
   EXPECT_DOUBLE_EQ(m->key_qpos[2], -1);
 
   options.home = {0.5, 0.1};
-  EXPECT_NE(MessageOf([&] { Convert(kArm, options); }).find("3 actuated joints: j1, j2, j3"),
+  EXPECT_NE(testing::InputErrorMessage([&] { Convert(kArm, options); }).find("3 actuated joints: j1, j2, j3"),
             std::string::npos);
   options.home = {0.5, 0.3, 0};
-  EXPECT_NE(MessageOf([&] { Convert(kArm, options); }).find("joint 'j2' is outside its range"),
+  EXPECT_NE(testing::InputErrorMessage([&] { Convert(kArm, options); }).find("joint 'j2' is outside its range"),
             std::string::npos);
 }
 
@@ -419,7 +409,7 @@ std::string BranchedArm() {
 }
 
 TEST_F(UrdfImport, FlangeMustBeNamedWhenTheTreeHasSeveralLeaves) {
-  const std::string message = MessageOf([&] { Convert(BranchedArm()); });
+  const std::string message = testing::InputErrorMessage([&] { Convert(BranchedArm()); });
   EXPECT_NE(message.find("2 leaf links (tool, camera)"), std::string::npos) << message;
 
   UrdfImportOptions options;
@@ -428,7 +418,7 @@ TEST_F(UrdfImport, FlangeMustBeNamedWhenTheTreeHasSeveralLeaves) {
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_SITE, "arm_flange"), 0);
 
   options.flanges = {"tool", "camera"};
-  EXPECT_NE(MessageOf([&] { Convert(BranchedArm(), options); }).find("--arms"), std::string::npos);
+  EXPECT_NE(testing::InputErrorMessage([&] { Convert(BranchedArm(), options); }).find("--arms"), std::string::npos);
   options.arms = {"left", "right"};
   m = LoadModelFromXml(Convert(BranchedArm(), options), "converted");
   EXPECT_EQ(m->site_bodyid[mj_name2id(m.get(), mjOBJ_SITE, "left_flange")],
@@ -438,12 +428,12 @@ TEST_F(UrdfImport, FlangeMustBeNamedWhenTheTreeHasSeveralLeaves) {
 
   options.flanges = {"wrist"};
   options.arms = {};
-  EXPECT_NE(MessageOf([&] {
+  EXPECT_NE(testing::InputErrorMessage([&] {
               Convert(BranchedArm(), options);
             }).find("flange link 'wrist' does not exist"),
             std::string::npos);
   options.flanges = {"base"};
-  EXPECT_NE(MessageOf([&] { Convert(BranchedArm(), options); }).find("no moving joint"),
+  EXPECT_NE(testing::InputErrorMessage([&] { Convert(BranchedArm(), options); }).find("no moving joint"),
             std::string::npos);
 }
 
@@ -477,10 +467,10 @@ TEST_F(UrdfImport, MimicJointsBecomeJointEqualities) {
 TEST_F(UrdfImport, MissingVelocityOrEffortNeedsADefault) {
   const std::string no_velocity =
       Replace(kArm, "effort=\"100\" velocity=\"1.5\"", "effort=\"100\"");
-  std::string message = MessageOf([&] { Convert(no_velocity); });
+  std::string message = testing::InputErrorMessage([&] { Convert(no_velocity); });
   EXPECT_NE(message.find("<joint name=\"j1\"> has no velocity limit"), std::string::npos)
       << message;
-  EXPECT_NE(MessageOf([&] {
+  EXPECT_NE(testing::InputErrorMessage([&] {
               Convert(Replace(kArm, "velocity=\"1.5\"", "velocity=\"0\""));
             }).find("<joint name=\"j1\"> has no velocity limit"),
             std::string::npos);
@@ -491,7 +481,7 @@ TEST_F(UrdfImport, MissingVelocityOrEffortNeedsADefault) {
   EXPECT_TRUE(NoteContains("velocity limit 1.25 (the default given) for j1"));
 
   const std::string no_effort = Replace(kArm, "effort=\"50\" velocity=\"2\"", "velocity=\"2\"");
-  message = MessageOf([&] { Convert(no_effort); });
+  message = testing::InputErrorMessage([&] { Convert(no_effort); });
   EXPECT_NE(message.find("<joint name=\"j3\"> has no effort limit"), std::string::npos) << message;
   options.default_effort = 30;
   EXPECT_NO_THROW(Convert(no_effort, options));
@@ -562,7 +552,7 @@ TEST_F(UrdfImport, MalformedUrdfGivesAnInputErrorNamingTheElement) {
   };
   for (const Malformed& c : cases) {
     SCOPED_TRACE(c.what);
-    const std::string message = MessageOf([&] { Convert(c.urdf); });
+    const std::string message = testing::InputErrorMessage([&] { Convert(c.urdf); });
     EXPECT_NE(message.find(c.expected), std::string::npos) << message;
   }
 }
@@ -611,7 +601,7 @@ TEST_F(UrdfImport, RandomlyDamagedUrdfGivesAResultOrAnInputError) {
 
 TEST_F(UrdfImport, MissingFileIsAnInputError) {
   const std::string path = testing::TempDir() + "/nowhere/robot.urdf";
-  const std::string message = MessageOf([&] { UrdfFileToMjcf(path, {}, nullptr); });
+  const std::string message = testing::InputErrorMessage([&] { UrdfFileToMjcf(path, {}, nullptr); });
   EXPECT_NE(message.find(path), std::string::npos) << message;
 }
 
@@ -697,7 +687,7 @@ TEST_F(UrdfImport, PrefixKeepsNamesUniqueAcrossParts) {
   EXPECT_GE(mj_name2id(m.get(), mjOBJ_ACTUATOR, "r_j1_vel"), 0);
   // Two URDF names that would collide once prefixed.
   const std::string clash = Replace(kArm, "<link name=\"tool\">", "<link name=\"r_l1\">");
-  const std::string message = MessageOf([&] {
+  const std::string message = testing::InputErrorMessage([&] {
     Convert(Replace(clash, "<child link=\"tool\"/>", "<child link=\"r_l1\"/>"), options);
   });
   EXPECT_NE(message.find("'l1' and 'r_l1' would both be named 'r_l1'"), std::string::npos)

@@ -26,27 +26,25 @@ std::shared_ptr<fcl::CollisionGeometryd> ConvexHullOfMesh(const mjModel* m, int 
   const float* vert = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
   std::unordered_map<int, int> local;
   local.reserve(numvert);
-  auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
-  vertices->reserve(numvert);
+  std::vector<Vec3> vertices;
+  vertices.reserve(numvert);
   for (int v = 0; v < numvert; ++v) {
     const int g = vert_globalid[v];
     local[g] = v;
-    vertices->emplace_back(vert[3 * g], vert[3 * g + 1], vert[3 * g + 2]);
+    vertices.emplace_back(vert[3 * g], vert[3 * g + 1], vert[3 * g + 2]);
   }
-  auto faces = std::make_shared<std::vector<int>>();
-  faces->reserve(4 * numface);
+  std::vector<std::array<int, 3>> triangles(numface);
   for (int f = 0; f < numface; ++f) {
-    faces->push_back(3);
     for (int k = 0; k < 3; ++k) {
       const auto it = local.find(face_globalid[3 * f + k]);
       if (it == local.end()) {
         throw InputError(StrCat("mesh '", mj_id2name(m, mjOBJ_MESH, mesh), "': its convex hull "
                                 "names a vertex that is not on the hull"));
       }
-      faces->push_back(it->second);
+      triangles[f][k] = it->second;
     }
   }
-  return std::make_shared<fcl::Convexd>(vertices, numface, faces, true);
+  return std::const_pointer_cast<fcl::CollisionGeometryd>(MakeFclConvex(vertices, triangles));
 }
 
 std::shared_ptr<fcl::CollisionGeometryd> MakeShape(const mjModel* m, int geom) {
@@ -76,6 +74,18 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeShape(const mjModel* m, int geom) {
 }
 
 }  // namespace
+
+FclShape MakeFclConvex(const std::vector<Vec3>& vertices,
+                       const std::vector<std::array<int, 3>>& triangles) {
+  auto points = std::make_shared<std::vector<fcl::Vector3d>>(vertices.begin(), vertices.end());
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->reserve(4 * triangles.size());
+  for (const auto& t : triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+  auto shape = std::make_shared<fcl::Convexd>(points, static_cast<int>(triangles.size()), faces,
+                                              true);
+  shape->computeLocalAABB();
+  return shape;
+}
 
 FclShape MakeFclShape(const mjModel* m, int geom) {
   std::shared_ptr<fcl::CollisionGeometryd> shape = MakeShape(m, geom);

@@ -1,7 +1,9 @@
 // FCL shapes built from MuJoCo geoms, and the pose conversions between the two.
 #pragma once
 
+#include <array>
 #include <memory>
+#include <vector>
 
 #include <fcl/fcl.h>
 #include <mujoco/mujoco.h>
@@ -17,6 +19,11 @@ using FclShape = std::shared_ptr<const fcl::CollisionGeometryd>;
 /// mesh (its convex hull, as MuJoCo collides meshes), with its local AABB computed
 /// (aabb_local). Throws InputError for other types.
 FclShape MakeFclShape(const mjModel* m, int geom);
+
+/// A convex FCL shape from a convex polyhedron's vertices and outward triangles, with its local
+/// AABB computed. Every vertex must be on some triangle (FCL refuses others).
+FclShape MakeFclConvex(const std::vector<Vec3>& vertices,
+                       const std::vector<std::array<int, 3>>& triangles);
 
 /// FCL transform from a MuJoCo position and row-major rotation matrix.
 inline fcl::Transform3d FclTransform(const double pos[3], const double mat9[9]) {

@@ -4,22 +4,10 @@
 #include <cmath>
 
 #include "common/check.h"
+#include "manipulation/mesh_grasps.h"
 
 namespace jist {
 namespace {
-
-// The grasp frame from its approach direction (z), closing direction (y, orthogonalised) and
-// the TCP position, all in the object frame.
-Transform GraspFrame(const Vec3& approach, const Vec3& closing, const Vec3& p_OG) {
-  const Vec3 z = approach.normalized();
-  const Vec3 y = (closing - closing.dot(z) * z).normalized();
-  Transform X = Transform::Identity();
-  X.linear().col(0) = y.cross(z);
-  X.linear().col(1) = y;
-  X.linear().col(2) = z;
-  X.translation() = p_OG;
-  return X;
-}
 
 struct Direction {
   Vec3 approach;  // into the object
@@ -208,6 +196,17 @@ std::vector<Grasp> Vacuum(const ObjectShape& s, const GraspGeometry& g) {
 
 }  // namespace
 
+Transform GraspFrame(const Vec3& approach, const Vec3& closing, const Vec3& p_OG) {
+  const Vec3 z = approach.normalized();
+  const Vec3 y = (closing - closing.dot(z) * z).normalized();
+  Transform X = Transform::Identity();
+  X.linear().col(0) = y.cross(z);
+  X.linear().col(1) = y;
+  X.linear().col(2) = z;
+  X.translation() = p_OG;
+  return X;
+}
+
 const char* GripperKindName(GripperKind kind) {
   switch (kind) {
     case GripperKind::kParallel: return "parallel";
@@ -241,6 +240,7 @@ GraspGeometry GraspGeometryOf(const RobotModel& model) {
 
 std::vector<Grasp> GenerateGrasps(GripperKind kind, const ObjectShape& shape,
                                   const GraspGeometry& geometry) {
+  if (shape.kind == ShapeKind::kMesh) return MeshGrasps(kind, *shape.mesh, geometry);
   switch (kind) {
     case GripperKind::kParallel: return Parallel(shape, geometry);
     case GripperKind::kReflex: return Reflex(shape, geometry);

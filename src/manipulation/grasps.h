@@ -1,5 +1,6 @@
-// Grasps for upright boxes and cylinders, per end effector: parallel-jaw antipodal grasps over
-// several approach directions, ReFlex power and pinch grasps with their preshape, and suction
+// Grasps for upright boxes, cylinders and meshes, per end effector: parallel-jaw antipodal
+// grasps over several approach directions, ReFlex power and pinch grasps with their preshape,
+// and suction
 // on the object's faces along their normals.
 //
 // A grasp is the pose of the tool centre point in the object frame, X_OG (z of G = approach
@@ -50,6 +51,7 @@ struct GraspGeometry {
   double reflex_palm_behind_tcp = 0.07;
   double reflex_tips_beyond_tcp = 0.05;
   Vec3 reflex_pinch_point = Vec3(0.0354, 0, 0.02);
+  double reflex_finger_spread = 0.026;  ///< fingers 1 and 2: this far either side along y
   // Vacuum: the cup's diameter (a face must be at least this wide) and the stand-off of the
   // grasp pose from the face (the cup seals when it is pressed on).
   double vacuum_cup_diameter = 0.034;
@@ -66,8 +68,13 @@ GraspGeometry GraspGeometryOf(const RobotModel& model);
 
 /// Every grasp of the object for the end effector, in the object frame. Deterministic; the
 /// order is from the most natural (straight from the front, then from above) to the others.
+/// Meshes get the grasps of manipulation/mesh_grasps.h.
 std::vector<Grasp> GenerateGrasps(GripperKind kind, const ObjectShape& shape,
                                   const GraspGeometry& geometry = {});
+
+/// The grasp frame from its approach direction (z), closing direction (y, orthogonalised
+/// against z) and the TCP position, all in the object frame.
+Transform GraspFrame(const Vec3& approach, const Vec3& closing, const Vec3& p_OG);
 
 /// The grasp pose moved back along its approach by `distance` (the pre-grasp, 2 cm in the paper).
 Transform BackOff(const Transform& X_G, double distance);

@@ -17,6 +17,32 @@ Vec3 FirstJointAnchor(const RobotModel& robot, Workspace& ws, const VecX& q) {
   return Vec3(a[0], a[1], a[2]);
 }
 
+// The end effector has no grasp of the target at all (a shape too big or too small for it).
+struct NoGraspError : InputError {
+  using InputError::InputError;
+};
+
+// Why the end effector has no grasp of the target at all: what it holds against the object.
+std::string NoGraspNote(const ManipulationProblem& p) {
+  const GraspGeometry g = GraspGeometryOf(*p.robot);
+  const std::string what = StrCat("the ", GripperKindName(KindOf(*p.robot)), " end effector '",
+                                  p.robot->gripper_id(), "' has no grasp of the target, a ",
+                                  p.scene.target().shape.Describe(), ": ");
+  switch (KindOf(*p.robot)) {
+    case GripperKind::kParallel:
+      return StrCat(what, "its jaws hold a width of ", g.parallel_closed_gap + 0.003, " to ",
+                    g.parallel_open_gap - 2 * g.finger_clearance,
+                    " m between two faces that face each other");
+    case GripperKind::kReflex:
+      return StrCat(what, "it holds a width of up to ",
+                    g.reflex_power_max_width - 2 * g.finger_clearance, " m");
+    case GripperKind::kVacuum:
+      return StrCat(what, "its cup needs a face ", g.vacuum_cup_diameter,
+                    " m across that is flat under its lip");
+  }
+  return what;
+}
+
 // The end effector can fly from the final pose back to the goal pose: both ends and the
 // middle are free.
 bool ApproachFree(const CollisionModel& model, CollisionWorkspace& ws, const Transform& X_goal,
@@ -102,7 +128,10 @@ void ChoosePostGraspStart(ManipulationProblem& p, const ProblemSettings& setting
   ik.restarts = 0;
   const int target_body = mj_name2id(p.robot->mj(), mjOBJ_BODY, "target");
   std::vector<Grasp> grasps;
-  for (const Grasp& grasp : GenerateGrasps(KindOf(*p.robot), target.shape, GraspGeometryOf(*p.robot))) {
+  const std::vector<Grasp> all =
+      GenerateGrasps(KindOf(*p.robot), target.shape, GraspGeometryOf(*p.robot));
+  if (all.empty()) throw NoGraspError(StrCat("place task: ", NoGraspNote(p)));
+  for (const Grasp& grasp : all) {
     if (GripperPoseFree(*p.collision, cws, target.X_WO * grasp.X_OG)) grasps.push_back(grasp);
   }
   // Rounds of IK over every free grasp, from the start first, then from random
@@ -219,6 +248,7 @@ ManipulationProblem MakeProblemOnce(const SceneRequest& request, Task task,
   const Vec3 anchor = FirstJointAnchor(*p.robot, cws.kin, p.q_start);
   p.goals = task == Task::kPick ? PickGoals(p, settings, cws, anchor, p.report)
                                 : PlaceGoals(p, settings, cws, anchor, p.report);
+  if (p.report.generated == 0) p.notes.push_back(NoGraspNote(p));
   if (task == Task::kPick && settings.check_follow_up) {
     p.follow_up_ignore_body = mj_name2id(p.robot->mj(), mjOBJ_BODY, "target");
     for (const GoalPose& goal : p.goals) {
@@ -236,11 +266,18 @@ ManipulationProblem MakeProblem(const SceneRequest& request, Task task,
                                 const ProblemSettings& settings) {
   SceneRequest draw = request;
   std::string last_error;
+  // A scene whose target has one shape keeps it on every draw: when the end effector has no
+  // grasp of it, drawing the clutter again cannot help.
+  const bool target_fixed = LoadSceneSpec(request.scene).target_shapes.size() == 1;
   for (draw.redraw = request.redraw; draw.redraw <= request.redraw + settings.max_redraws;
        ++draw.redraw) {
     ManipulationProblem p;
     try {
       p = MakeProblemOnce(draw, task, settings);
+    } catch (const NoGraspError& e) {
+      if (target_fixed) throw;
+      last_error = e.what();
+      continue;
     } catch (const InputError& e) {
       // A place whose clutter leaves no post-grasp start: draw again, report if none works.
       if (task != Task::kPlace || settings.max_redraws == 0) throw;
@@ -248,7 +285,7 @@ ManipulationProblem MakeProblem(const SceneRequest& request, Task task,
       continue;
     }
     p.redraws = draw.redraw - request.redraw;
-    if (settings.max_redraws == 0) return p;
+    if (settings.max_redraws == 0 || (target_fixed && p.report.generated == 0)) return p;
     if (auto q = FeasibleGoalConfiguration(p, settings)) {
       p.q_feasible_goal = *q;
       if (p.redraws > 0) {

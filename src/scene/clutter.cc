@@ -35,9 +35,17 @@ const Vec3 kClutterColours[] = {{0.25, 0.4, 0.7}, {0.55, 0.55, 0.6}, {0.6, 0.45,
 
 // The target fits every end effector: 35-55 mm across for the parallel jaws (25-67 mm), a top
 // face wider than the 34 mm suction cup, short enough for a shelf bin.
-SceneObject DrawTarget(Rng& rng) {
+SceneObject DrawTarget(const SceneSpec& spec, Rng& rng) {
   SceneObject t;
   t.name = "target";
+  t.rgb = Vec3(0.2, 0.8, 0.25);
+  if (!spec.target_shapes.empty()) {
+    const ObjectPrototype& proto = spec.target_shapes[rng.UniformIndex(spec.target_shapes.size())];
+    t.label = proto.label;
+    t.shape = proto.shape;
+    t.mass = proto.mass;
+    return t;
+  }
   if (rng.Bernoulli(0.5)) {
     t.label = "box";
     t.shape.kind = ShapeKind::kBox;
@@ -50,7 +58,6 @@ SceneObject DrawTarget(Rng& rng) {
     t.shape.half_size = Vec3(r, r, rng.Uniform(0.10, 0.15) / 2);
   }
   t.mass = rng.Uniform(0.15, 0.3);
-  t.rgb = Vec3(0.2, 0.8, 0.25);
   return t;
 }
 
@@ -123,7 +130,7 @@ ClutterResult GenerateClutter(const SceneSpec& spec, const ClutterSettings& sett
   SceneObject target;
   bool target_placed = false;
   for (int attempt = 0; attempt < settings.attempts_per_object && !target_placed; ++attempt) {
-    target = DrawTarget(rng);
+    target = DrawTarget(spec, rng);
     const Eigen::Vector2d xy(rng.Uniform(-1, 1) * spec.target.half_size.x(),
                              rng.Uniform(-1, 1) * spec.target.half_size.y());
     target.X_WO = Upright(spec.target.centre + xy,
@@ -153,18 +160,26 @@ ClutterResult GenerateClutter(const SceneSpec& spec, const ClutterSettings& sett
   for (int i = 0; i < settings.count; ++i) {
     bool placed = false;
     for (int attempt = 0; attempt < settings.attempts_per_object && !placed; ++attempt) {
-      const Prototype& proto = kClutter[rng.UniformIndex(std::size(kClutter))];
       SceneObject o;
       o.name = StrCat("clutter_", result.placed);
-      o.label = proto.label;
-      o.shape.kind = proto.kind;
-      const double scale = rng.Uniform(0.9, 1.1);
-      o.shape.half_size = Vec3(proto.x, proto.y, proto.z) * (scale / 2);
-      if (o.shape.height() > clutter_surface.max_height - 0.01) {
-        o.shape.half_size.z() = (clutter_surface.max_height - 0.03) / 2;
-        if (o.shape.half_size.z() < 0.02) continue;
+      if (spec.clutter_shapes.empty()) {
+        const Prototype& proto = kClutter[rng.UniformIndex(std::size(kClutter))];
+        o.label = proto.label;
+        o.shape.kind = proto.kind;
+        const double scale = rng.Uniform(0.9, 1.1);
+        o.shape.half_size = Vec3(proto.x, proto.y, proto.z) * (scale / 2);
+        if (o.shape.height() > clutter_surface.max_height - 0.01) {
+          o.shape.half_size.z() = (clutter_surface.max_height - 0.03) / 2;
+          if (o.shape.half_size.z() < 0.02) continue;
+        }
+        o.mass = proto.mass * scale * scale * scale;
+      } else {
+        const ObjectPrototype& proto =
+            spec.clutter_shapes[rng.UniformIndex(spec.clutter_shapes.size())];
+        o.label = proto.label;
+        o.shape = proto.shape;
+        o.mass = proto.mass;
       }
-      o.mass = proto.mass * scale * scale * scale;
       o.rgb = kClutterColours[rng.UniformIndex(std::size(kClutterColours))];
       Eigen::Vector2d xy;
       if (rng.Uniform01() < settings.front_fraction) {

@@ -13,6 +13,20 @@ namespace {
 
 using Vec2 = Eigen::Vector2d;
 
+std::string XmlEscape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 // A footprint as a convex polygon (boxes) or a circle (cylinders).
 struct Footprint {
   bool circle = false;
@@ -83,12 +97,48 @@ double PolygonPolygon(const std::array<Vec2, 4>& p, const std::array<Vec2, 4>& q
 
 }  // namespace
 
-const char* ShapeKindName(ShapeKind kind) { return kind == ShapeKind::kBox ? "box" : "cylinder"; }
+const char* ShapeKindName(ShapeKind kind) {
+  switch (kind) {
+    case ShapeKind::kBox: return "box";
+    case ShapeKind::kCylinder: return "cylinder";
+    case ShapeKind::kMesh: return "mesh";
+  }
+  return "?";
+}
 
 ShapeKind ParseShapeKind(const std::string& name, const std::string& field) {
   if (name == "box") return ShapeKind::kBox;
   if (name == "cylinder") return ShapeKind::kCylinder;
-  throw InputError(StrCat(field, ": unknown object type '", name, "'; valid types: box, cylinder"));
+  if (name == "mesh") return ShapeKind::kMesh;
+  throw InputError(StrCat(field, ": unknown object type '", name,
+                          "'; valid types: box, cylinder, mesh"));
+}
+
+std::string ObjectShape::Describe() const {
+  std::ostringstream out;
+  out.precision(3);
+  switch (kind) {
+    case ShapeKind::kBox:
+      out << "box " << 2 * half_size.x() << " x " << 2 * half_size.y() << " x "
+          << 2 * half_size.z() << " m";
+      break;
+    case ShapeKind::kCylinder:
+      out << "cylinder " << 2 * half_size.x() << " m across, " << 2 * half_size.z() << " m high";
+      break;
+    case ShapeKind::kMesh:
+      out << "mesh " << (mesh ? mesh->file.filename().string() : "?") << " (" << 2 * half_size.x()
+          << " x " << 2 * half_size.y() << " x " << 2 * half_size.z() << " m)";
+      break;
+  }
+  return out.str();
+}
+
+ObjectShape MeshObjectShape(std::shared_ptr<const MeshShape> mesh) {
+  ObjectShape shape;
+  shape.kind = ShapeKind::kMesh;
+  shape.half_size = mesh->half_size;
+  shape.mesh = std::move(mesh);
+  return shape;
 }
 
 double FootprintGap(const SceneObject& a, const SceneObject& b) {
@@ -116,7 +166,15 @@ std::string ObjectsMjcf(const std::vector<SceneObject>& objects) {
          "autolimits=\"true\"/>\n  <default>\n    <default class=\"object\">\n"
          "      <geom group=\"2\" contype=\"1\" conaffinity=\"1\" condim=\"4\" "
          "friction=\"1 0.01 0.0005\" solref=\"0.005 1\"/>\n    </default>\n  </default>\n"
-         "  <worldbody>\n";
+         "  <asset>\n";
+  // A mesh geom's pose in its body is the file frame's pose in the object frame.
+  for (const SceneObject& o : objects) {
+    if (o.shape.kind != ShapeKind::kMesh) continue;
+    const double s = o.shape.mesh->scale;
+    out << "    <mesh name=\"" << o.name << "_mesh\" file=\"" << XmlEscape(o.shape.mesh->file.string())
+        << "\" scale=\"" << s << " " << s << " " << s << "\" inertia=\"convex\"/>\n";
+  }
+  out << "  </asset>\n  <worldbody>\n";
   for (const SceneObject& o : objects) {
     const Vec3 p = o.X_WO.translation();
     const Quat q(o.X_WO.linear());
@@ -128,8 +186,14 @@ std::string ObjectsMjcf(const std::vector<SceneObject>& objects) {
         << "\" size=\"";
     if (o.shape.kind == ShapeKind::kBox) {
       out << o.shape.half_size.x() << " " << o.shape.half_size.y() << " " << o.shape.half_size.z();
-    } else {
+    } else if (o.shape.kind == ShapeKind::kCylinder) {
       out << o.shape.half_size.x() << " " << o.shape.half_size.z();
+    } else {
+      const Transform& X = o.shape.mesh->X_OF;
+      const Quat qm(X.linear());
+      out << "0 0 0\" mesh=\"" << o.name << "_mesh\" pos=\"" << X.translation().x() << " "
+          << X.translation().y() << " " << X.translation().z() << "\" quat=\"" << qm.w() << " "
+          << qm.x() << " " << qm.y() << " " << qm.z();
     }
     out << "\" mass=\"" << o.mass << "\" rgba=\"" << o.rgb.x() << " " << o.rgb.y() << " "
         << o.rgb.z() << " 1\"/>\n    </body>\n";

@@ -145,11 +145,17 @@ class RobotAtStart {
 
   // True when the object stays `margin` away from every robot geom.
   bool Clear(const SceneObject& o, double margin) const {
-    std::shared_ptr<fcl::CollisionGeometryd> shape;
-    if (o.shape.kind == ShapeKind::kBox) {
-      shape = std::make_shared<fcl::Boxd>(2 * o.shape.half_size);
-    } else {
-      shape = std::make_shared<fcl::Cylinderd>(o.shape.half_size.x(), 2 * o.shape.half_size.z());
+    FclShape shape;
+    switch (o.shape.kind) {
+      case ShapeKind::kBox:
+        shape = std::make_shared<fcl::Boxd>(2 * o.shape.half_size);
+        break;
+      case ShapeKind::kCylinder:
+        shape = std::make_shared<fcl::Cylinderd>(o.shape.half_size.x(), 2 * o.shape.half_size.z());
+        break;
+      case ShapeKind::kMesh:
+        shape = MakeFclConvex(o.shape.mesh->hull.vertices, o.shape.mesh->hull.triangles);
+        break;
     }
     fcl::Transform3d X = fcl::Transform3d::Identity();
     X.linear() = o.X_WO.linear();
@@ -199,6 +205,15 @@ Scene BuildScene(const SceneRequest& request) {
                                  " clutter objects: the clutter region holds no more at a ",
                                  settings.clearance, " m clearance around the target"));
   }
+  // Mesh objects that do not stand as their file has them, once per file.
+  std::vector<std::string> turned;
+  for (const SceneObject& o : scene.objects) {
+    if (o.shape.kind != ShapeKind::kMesh || o.shape.mesh->resting == "as in the file") continue;
+    const std::string note =
+        StrCat("mesh '", o.shape.mesh->file.string(), "' stands ", o.shape.mesh->resting);
+    if (std::find(turned.begin(), turned.end(), note) == turned.end()) turned.push_back(note);
+  }
+  scene.notes.insert(scene.notes.end(), turned.begin(), turned.end());
   return Compose(std::move(scene));
 }
 

@@ -49,6 +49,11 @@ class Reader {
     return v.get<std::string>();
   }
 
+  std::string StringOr(const json& obj, const std::string& key, const std::string& field,
+                       const std::string& fallback) const {
+    return obj.is_object() && obj.contains(key) ? String(obj, key, field) : fallback;
+  }
+
   Eigen::VectorXd Vector(const json& obj, const std::string& key, const std::string& field,
                          int size) const {
     const json& v = Get(obj, key, field);
@@ -89,6 +94,62 @@ SurfaceRegion ReadRegion(const Reader& r, const json& obj, const std::string& fi
     r.Fail(field + ".half_size", "must be positive");
   }
   return region;
+}
+
+// An object's shape: {"type": "box", "size": [x, y, z]}, {"type": "cylinder", "size":
+// [diameter, diameter, height]} or {"type": "mesh", "file": F, "scale": s} (F relative to the
+// scene file).
+ObjectShape ReadObjectShape(const Reader& r, const json& o, const std::string& field,
+                            const std::filesystem::path& scene_dir) {
+  ObjectShape shape;
+  shape.kind = ParseShapeKind(r.String(o, "type", field), field + ".type");
+  if (shape.kind == ShapeKind::kMesh) {
+    if (o.contains("size")) {
+      r.Fail(field + ".size", "is for boxes and cylinders; a mesh's size is its file's times "
+                              "\"scale\"");
+    }
+    std::filesystem::path file = r.String(o, "file", field);
+    if (file.is_relative()) file = scene_dir / file;
+    const double scale = r.NumberOr(o, "scale", field, 1.0);
+    if (scale <= 0) r.Fail(field + ".scale", StrCat("is ", scale, "; it must be positive"));
+    return MeshObjectShape(LoadMeshShape(std::filesystem::absolute(file).lexically_normal(), scale,
+                                         field + ".file"));
+  }
+  if (o.contains("file")) r.Fail(field + ".file", "is for type \"mesh\"");
+  const Eigen::VectorXd size = r.Vector(o, "size", field, 3);
+  if ((size.array() <= 0).any()) r.Fail(field + ".size", "must be positive (full extents, m)");
+  if (shape.kind == ShapeKind::kCylinder && std::abs(size[0] - size[1]) > 1e-9) {
+    r.Fail(field + ".size", StrCat("is [", size[0], ", ", size[1], ", ", size[2], "]; a cylinder's "
+                                   "size is [diameter, diameter, height]"));
+  }
+  shape.half_size = size / 2;
+  return shape;
+}
+
+// A list of object kinds for the generator, each fitting under the surface's height.
+std::vector<ObjectPrototype> ReadPrototypes(const Reader& r, const json& list,
+                                            const std::string& field, const Surface& surface,
+                                            const std::filesystem::path& scene_dir) {
+  if (!list.is_array() || list.empty()) {
+    r.Fail(field, "must be a non-empty array of objects {\"type\", \"size\" or \"file\", ...}");
+  }
+  std::vector<ObjectPrototype> out;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string f = StrCat(field, "[", i, "]");
+    ObjectPrototype proto;
+    proto.shape = ReadObjectShape(r, list[i], f, scene_dir);
+    proto.label = r.StringOr(list[i], "label", f, proto.shape.kind == ShapeKind::kMesh
+                                             ? proto.shape.mesh->file.stem().string()
+                                             : ShapeKindName(proto.shape.kind));
+    proto.mass = r.NumberOr(list[i], "mass", f, 0.3);
+    if (proto.mass <= 0) r.Fail(f + ".mass", "must be positive (kg)");
+    if (proto.shape.height() > surface.max_height) {
+      r.Fail(f, StrCat("is a ", proto.shape.Describe(), ", taller than the ", surface.max_height,
+                       " m that surface '", surface.name, "' holds"));
+    }
+    out.push_back(std::move(proto));
+  }
+  return out;
 }
 
 }  // namespace
@@ -137,7 +198,7 @@ SceneSpec LoadSceneSpec(const std::string& id_or_path) {
   if (format != "jist-scene/1") {
     r.Fail("format", StrCat("is '", format, "'; this version reads \"jist-scene/1\""));
   }
-  spec.title = doc.value("title", spec.id);
+  spec.title = r.StringOr(doc, "title", "", spec.id);
   spec.mjcf = file.parent_path() / r.String(doc, "mjcf", "");
   {
     std::error_code ec;
@@ -166,8 +227,16 @@ SceneSpec LoadSceneSpec(const std::string& id_or_path) {
   spec.target = ReadRegion(r, r.Get(doc, "target", ""), "target", spec.surfaces);
   spec.target_yaw = r.NumberOr(doc["target"], "yaw", "target", M_PI / 4);
   if (spec.target_yaw < 0 || spec.target_yaw > M_PI) r.Fail("target.yaw", "must be in [0, pi]");
+  if (doc["target"].contains("shapes")) {
+    spec.target_shapes = ReadPrototypes(r, doc["target"]["shapes"], "target.shapes",
+                                        spec.surfaces.at(spec.target.surface), file.parent_path());
+  }
   const json& clutter = r.Get(doc, "clutter", "");
   spec.clutter = ReadRegion(r, clutter, "clutter", spec.surfaces);
+  if (clutter.contains("shapes")) {
+    spec.clutter_shapes = ReadPrototypes(r, clutter["shapes"], "clutter.shapes",
+                                         spec.surfaces.at(spec.clutter.surface), file.parent_path());
+  }
   spec.clutter_count = static_cast<int>(r.Number(clutter, "count", "clutter"));
   if (spec.clutter_count < 0) r.Fail("clutter.count", "must be >= 0");
   spec.clearance = r.Number(clutter, "clearance", "clutter");
@@ -215,15 +284,9 @@ SceneSpec LoadSceneSpec(const std::string& id_or_path) {
       const std::string field = StrCat("objects[", i, "]");
       const json& o = objects[i];
       SceneObject object;
-      object.name = o.value("name", StrCat("object_", i));
-      object.label = o.value("label", object.name);
-      object.shape.kind = ParseShapeKind(r.String(o, "type", field), field + ".type");
-      const Eigen::VectorXd size = r.Vector(o, "size", field, 3);
-      if ((size.array() <= 0).any()) r.Fail(field + ".size", "must be positive");
-      object.shape.half_size = size / 2;  // full extents (x, y, z) in the file
-      if (object.shape.kind == ShapeKind::kCylinder) {
-        object.shape.half_size.y() = object.shape.half_size.x();
-      }
+      object.name = r.StringOr(o, "name", field, StrCat("object_", i));
+      object.label = r.StringOr(o, "label", field, object.name);
+      object.shape = ReadObjectShape(r, o, field, file.parent_path());
       const std::string surface = r.String(o, "surface", field);
       if (spec.surfaces.count(surface) == 0) {
         r.Fail(field + ".surface", StrCat("names unknown surface '", surface, "'"));

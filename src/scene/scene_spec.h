@@ -58,7 +58,13 @@ struct SceneSpec {
   std::map<std::string, Surface> surfaces;
   SurfaceRegion target;                 ///< the target's centre is drawn from here
   double target_yaw = M_PI / 4;         ///< the target's yaw is drawn from [-this, this]
+  /// The target is one of these, drawn uniformly; empty: a box or a cylinder of the sizes every
+  /// end effector grasps (scene/clutter.h).
+  std::vector<ObjectPrototype> target_shapes;
   SurfaceRegion clutter;                ///< clutter objects stand here
+  /// Clutter objects are drawn uniformly from these; empty: everyday objects (cans, bottles,
+  /// boxes) at 0.9-1.1 of their usual sizes.
+  std::vector<ObjectPrototype> clutter_shapes;
   int clutter_count = 10;               ///< default number of clutter objects
   double clearance = 0.05;              ///< default gap left around the target (m)
   /// Unit vector (xy) from the target toward the robot: "in front of the target".

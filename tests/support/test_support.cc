@@ -7,9 +7,20 @@
 
 #include <unistd.h>
 
+#include "common/check.h"
 #include "model/compose.h"
 
 namespace jist::testing {
+
+std::string InputErrorMessage(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return "";
+}
 
 RobotModelPtr ComposeRobot(const std::string& robot, const std::string& gripper,
                            const std::string& arm) {

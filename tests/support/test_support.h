@@ -1,6 +1,7 @@
 // Shared helpers for the test programs.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -23,6 +24,9 @@ class MujocoTest : public ::testing::Test {
 /// Composes robot + gripper (on `arm`, default arm when empty) and builds the RobotModel.
 RobotModelPtr ComposeRobot(const std::string& robot, const std::string& gripper,
                            const std::string& arm = "");
+
+/// The message of the InputError `f` throws; a test failure and "" when it throws none.
+std::string InputErrorMessage(const std::function<void()>& f);
 
 /// A fresh temporary directory for the running test, removed at exit.
 std::string TempDir();

@@ -1,0 +1,81 @@
+// End to end with mesh targets: the table of scenes/table_objects.json with the target fixed to
+// one of its meshes (a jar, a juice carton), among mesh and primitive clutter: scene, grasps
+// on the mesh, JIST plan, execution in MuJoCo physics, verdict.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "common/data_dir.h"
+#include "support/e2e_request.h"
+#include "support/test_support.h"
+#include "testbed/trial.h"
+
+namespace jist {
+namespace {
+
+namespace fs = std::filesystem;
+
+// scenes/table_objects.json with its target drawn from one mesh only, written next to the
+// test's other files (its paths made absolute).
+std::string SceneWithTarget(const std::string& mesh) {
+  const fs::path scenes = DataDir() / "scenes";
+  nlohmann::json scene = nlohmann::json::parse(std::ifstream(scenes / "table_objects.json"));
+  scene["mjcf"] = (scenes / scene["mjcf"].get<std::string>()).string();
+  for (auto& shape : scene["clutter"]["shapes"]) {
+    if (shape.contains("file")) shape["file"] = (scenes / shape["file"].get<std::string>()).string();
+  }
+  scene["target"]["shapes"] = nlohmann::json::array(
+      {{{"type", "mesh"}, {"file", (scenes / "objects" / mesh).string()}, {"mass", 0.3}}});
+  const std::string path = testing::TempDir() + "/table_" + fs::path(mesh).stem().string() + ".json";
+  std::ofstream(path) << scene.dump(2);
+  return path;
+}
+
+struct Case {
+  const char* gripper;
+  const char* mesh;
+  Task task;
+  uint64_t seed;
+};
+
+class MeshTarget : public testing::MujocoTest, public ::testing::WithParamInterface<Case> {};
+
+TEST_P(MeshTarget, PlansExecutesAndHoldsOrPlacesTheMesh) {
+  const Case& c = GetParam();
+  const TrialResult result = RunTrial(testing::EndToEndRequest(
+      "iiwa14", c.gripper, SceneWithTarget(c.mesh), c.seed, c.task, "e2e_mesh_objects"));
+  ASSERT_EQ(result.problem.scene.target().shape.kind, ShapeKind::kMesh);
+  ASSERT_TRUE(result.plan.solved()) << result.summary;
+  EXPECT_TRUE(result.validation.valid) << result.validation.reason;
+  ASSERT_TRUE(result.executed);
+  EXPECT_TRUE(result.success) << result.summary;
+  const ExecutionReport& e = result.execution;
+  EXPECT_EQ(e.failure, Failure::kNone) << e.reason;
+  if (c.task == Task::kPick) {
+    EXPECT_GE(e.lift, 0.08) << result.summary;
+    EXPECT_TRUE(e.in_hand);
+    EXPECT_LT(e.slip, 0.01);
+  } else {
+    EXPECT_LT(e.place_position_error, 0.01);
+    EXPECT_LT(e.place_tilt, 0.05);
+  }
+  EXPECT_TRUE(e.warnings.empty());
+}
+
+std::string Name(const ::testing::TestParamInfo<Case>& info) {
+  return std::string(info.param.gripper) + "_" + fs::path(info.param.mesh).stem().string() + "_" +
+         TaskName(info.param.task) + "_seed" + std::to_string(info.param.seed);
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, MeshTarget,
+                         ::testing::Values(Case{"parallel", "jar.obj", Task::kPick, 1},
+                                           Case{"reflex", "jar.obj", Task::kPick, 2},
+                                           Case{"vacuum", "carton.obj", Task::kPick, 3},
+                                           Case{"parallel", "carton.obj", Task::kPlace, 1}),
+                         Name);
+
+}  // namespace
+}  // namespace jist
