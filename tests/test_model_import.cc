@@ -8,10 +8,13 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "common/check.h"
+#include "common/data_dir.h"
 #include "kinematics/forward.h"
 #include "manipulation/grasps.h"
+#include "manipulation/problem.h"
 #include "model/catalog.h"
 #include "model/compose.h"
 #include "model/gripper_import.h"
@@ -292,6 +295,27 @@ TEST_F(MenagerieTest, AScenePlacesARobotItDoesNotNameWithinReach) {
   // On a pedestal beside the table, not on the floor.
   EXPECT_GT(scene.X_WB.translation().z(), 0.5);
   EXPECT_LT(scene.X_WB.translation().x(), -0.4);
+}
+
+// A scene file's robots taken out: each robot is placed by the rule where some goal of the
+// shelf's middle bin has a collision-free arm configuration.
+TEST(RobotPlacement, RobotsTheShelfDoesNotNameReachIntoItsBin) {
+  nlohmann::json shelf =
+      nlohmann::json::parse(std::ifstream(DataDir() / "scenes" / "shelf.json"));
+  shelf["robots"] = nlohmann::json::object();
+  shelf["mjcf"] = (DataDir() / "scenes" / "shelf.xml").string();
+  const std::string path = testing::TempDir() + "/shelf_no_robots.json";
+  std::ofstream(path) << shelf.dump();
+  for (const auto& [robot, gripper] : {std::pair<std::string, std::string>{"iiwa14", "reflex"},
+                                       {"baxter", "parallel"}, {"sda10f", "vacuum"}}) {
+    SceneRequest request;
+    request.robot = robot;
+    request.gripper = gripper;
+    request.scene = path;
+    request.seed = 2;
+    const ManipulationProblem p = MakeProblem(request, Task::kPick);
+    EXPECT_GT(p.q_feasible_goal.size(), 0) << robot << ": " << JoinNames(p.notes, "; ");
+  }
 }
 
 }  // namespace

@@ -3,15 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "collision/shapes.h"
 #include "common/check.h"
 #include "common/rng.h"
 #include "kinematics/forward.h"
+#include "kinematics/steering.h"
 #include "model/catalog.h"
 #include "model/compose.h"
 #include "model/mujoco_load.h"
 #include "model/robot_model.h"
+#include "model/spec_tools.h"
 
 namespace jist {
 namespace {
@@ -20,22 +23,42 @@ namespace {
 constexpr int kReachSamples = 500;
 constexpr uint64_t kReachSeed = 20180521;
 constexpr double kShoulderAboveSurface = 0.25;  // x reach
-constexpr double kFirstDistance = 0.35;         // x reach
-constexpr double kMaxDistance = 0.85;           // x reach
+constexpr double kBinHeight = 0.5;              // x reach: a lower ceiling makes a bin
+constexpr double kFirstDistance = 0.55;         // x reach
+constexpr double kMaxDistance = 0.95;           // x reach
 constexpr double kStep = 0.02;                  // m
 constexpr double kClearance = 0.02;             // m
 constexpr double kAboveSurface = 0.05;          // m: the target's and the place's centre height
 constexpr double kMinPedestalHalfSize = 0.1;    // m
+constexpr double kPreGraspBack = 0.02;          // m: the probes stand as a pre-grasp does
+constexpr double kAboveTop = 0.15;              // m: the probe from above, over the surface
+constexpr double kFrontProbeHeight = 0.08;      // m: the probe from the front, over the surface
+constexpr double kSameDirection = 0.996;        // cos 5 degrees
+constexpr double kLift = 0.10;                  // m: the probes' lift after the grasp
+constexpr int kProbeAttempts = 32;              // IK starts per probe: home, then random
 
 struct PosedShape {
   FclShape shape;
   fcl::Transform3d X;  // in the robot's base frame for the robot, the world for the scene
 };
 
-}  // namespace
+// A TCP pose with its z along `approach` and its y horizontal.
+Transform ApproachPose(const Vec3& p, const Vec3& approach) {
+  const Vec3 z = approach.normalized();
+  Vec3 y = Vec3::UnitZ().cross(z);
+  if (y.norm() < 1e-6) y = Vec3::UnitY();
+  y.normalize();
+  Transform X = Transform::Identity();
+  X.linear().col(0) = y.cross(z);
+  X.linear().col(1) = y;
+  X.linear().col(2) = z;
+  X.translation() = p;
+  return X;
+}
 
-RobotPlacement PlaceRobot(const SceneSpec& spec, const PlacementRequest& request,
-                          std::vector<std::string>* notes) {
+// The rule, searched.
+RobotPlacement FindPlacement(const SceneSpec& spec, const PlacementRequest& request,
+                             std::vector<std::string>* notes) {
   // The robot alone, its base at the origin.
   CompositionRequest c;
   c.robot = request.robot;
@@ -104,11 +127,15 @@ RobotPlacement PlaceRobot(const SceneSpec& spec, const PlacementRequest& request
   if (std::hypot(home_tcp.x(), home_tcp.y()) > 0.01) {
     facing -= std::atan2(home_tcp.y(), home_tcp.x());
   }
-  const double base_z = std::max(0.0, target.z() - kAboveSurface + kShoulderAboveSurface * reach -
-                                          shoulder.z());
-  const auto pedestal = base_z > 0 ? std::make_shared<fcl::Boxd>(2 * footprint, 2 * footprint, base_z)
-                                   : nullptr;
-
+  // Over an open surface the shoulder stands above it, to reach down; into a bin (a surface
+  // with a ceiling lower than half the reach) level with the front probe first, to reach in,
+  // then above it as over an open surface.
+  const Surface& target_surface = spec.surfaces.at(spec.target.surface);
+  std::vector<double> shoulder_heights;
+  if (target_surface.max_height < kBinHeight * reach) shoulder_heights.push_back(kFrontProbeHeight);
+  shoulder_heights.push_back(kShoulderAboveSurface * reach);
+  double base_z = 0;
+  std::shared_ptr<fcl::Boxd> pedestal;
   auto clear = [&](const Transform& X_WB) {
     fcl::DistanceRequestd dreq;
     fcl::DistanceResultd dres;
@@ -132,36 +159,119 @@ RobotPlacement PlaceRobot(const SceneSpec& spec, const PlacementRequest& request
     return true;
   };
 
-  // The nearest clear stand for each quarter turn of the base, the home pose facing the target
-  // first; the nearest of them wins.
+  // The arm reaches a region when, standing at X_WB, it has a collision-free IK solution
+  // (against the scene and the pedestal) for a pre-grasp there: level, 8 cm above the surface
+  // at the region's centre, coming along -front or along the horizontal from the shoulder; or
+  // from above, 15 cm above the surface.
+  std::vector<std::pair<int, FclShape>> arm_geoms;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] == 0 || (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0)) {
+      continue;
+    }
+    arm_geoms.emplace_back(g, MakeFclShape(m, g));
+  }
+  // The arm at configuration q, standing at X_WB, touches neither the scene nor the pedestal.
+  auto arm_free = [&](const Transform& X_WB, const VecX& q) {
+    UpdateKinematics(*robot, ws, q);
+    const fcl::Transform3d X = FclTransform(X_WB);
+    fcl::Transform3d X_ped = fcl::Transform3d::Identity();
+    X_ped.translation() << X_WB.translation().x(), X_WB.translation().y(), base_z / 2;
+    fcl::CollisionRequestd request;
+    for (const auto& [g, shape] : arm_geoms) {
+      const fcl::Transform3d X_g =
+          X * FclTransform(ws.data->geom_xpos + 3 * g, ws.data->geom_xmat + 9 * g);
+      for (const PosedShape& sh : scene_shapes) {
+        fcl::CollisionResultd result;
+        if (fcl::collide(shape.get(), X_g, sh.shape.get(), sh.X, request, result) > 0) return false;
+      }
+      if (pedestal && robot->BodyMovesWithArm(m->geom_bodyid[g])) {
+        fcl::CollisionResultd result;
+        if (fcl::collide(shape.get(), X_g, pedestal.get(), X_ped, request, result) > 0) return false;
+      }
+    }
+    return true;
+  };
+  // A probe is a short motion: the pre-grasp, then (seeded from it) the grasp 2 cm on and the
+  // lift 10 cm up, as the executor moves after a pick; each pose with a free arm.
+  auto reaches = [&](const Transform& X_WB, const Vec3& centre) {
+    const Transform X_BW = X_WB.inverse();
+    Vec3 from_shoulder = centre - X_WB * shoulder;
+    from_shoulder.z() = 0;
+    const Vec3 along_front(-front.x(), -front.y(), 0);
+    const Vec3 level(centre.x(), centre.y(), centre.z() - kAboveSurface + kFrontProbeHeight);
+    std::vector<Transform> grasps = {
+        ApproachPose(level, along_front),
+        ApproachPose(Vec3(centre.x(), centre.y(), centre.z() - kAboveSurface + kAboveTop),
+                     -Vec3::UnitZ())};
+    if (from_shoulder.norm() > 1e-6 &&
+        from_shoulder.normalized().dot(along_front) < kSameDirection) {
+      grasps.push_back(ApproachPose(level, from_shoulder.normalized()));
+    }
+    Rng probe_rng(kReachSeed);
+    IkSettings ik;
+    ik.restarts = 0;
+    for (const Transform& X_WG : grasps) {
+      Transform X_pre = X_WG;
+      X_pre.translation() -= kPreGraspBack * X_WG.linear().col(2);
+      Transform X_lift = X_WG;
+      X_lift.translation().z() += kLift;
+      for (int attempt = 0; attempt < kProbeAttempts; ++attempt) {
+        const VecX seed = attempt == 0 ? home : RandomConfiguration(*robot, probe_rng);
+        const auto q_pre = SolveIk(*robot, ws, X_BW * X_pre, seed, probe_rng, ik);
+        if (!q_pre || !arm_free(X_WB, *q_pre)) continue;
+        const auto q_grasp = SolveIk(*robot, ws, X_BW * X_WG, *q_pre, probe_rng, ik);
+        if (!q_grasp || !arm_free(X_WB, *q_grasp)) continue;
+        const auto q_lift = SolveIk(*robot, ws, X_BW * X_lift, *q_grasp, probe_rng, ik);
+        if (q_lift && arm_free(X_WB, *q_lift)) return true;
+      }
+    }
+    return false;
+  };
+  std::optional<Vec3> place_centre;
+  if (!spec.place.surface.empty()) {
+    place_centre = Vec3(spec.place.centre.x(), spec.place.centre.y(),
+                        spec.surfaces.at(spec.place.surface).z + kAboveSurface);
+  }
+
+  // At each shoulder height in turn, the nearest clear stand that reaches for each quarter
+  // turn of the base, the home pose facing the target first; the nearest of them wins.
   Transform X_WB = Transform::Identity();
   Vec3 shoulder_W = Vec3::Zero();
-  double yaw = 0, best = std::numeric_limits<double>::infinity();
-  for (int quarter = 0; quarter < 4; ++quarter) {
-    const double turn = std::remainder(facing + quarter * M_PI / 2, 2 * M_PI);
-    const Mat3 R = Eigen::AngleAxisd(turn, Vec3::UnitZ()).toRotationMatrix();
-    const Vec3 offset = R * shoulder;  // base to shoulder, in the world's axes
-    for (double dist = kFirstDistance * reach; dist <= kMaxDistance * reach + 1e-9 && dist < best;
-         dist += kStep) {
-      const Vec3 s_W(target.x() + front.x() * dist, target.y() + front.y() * dist,
-                     base_z + shoulder.z());
-      const Transform X = MakeTransform(Vec3(s_W.x() - offset.x(), s_W.y() - offset.y(), base_z),
-                                        Quat(R));
-      if (clear(X)) {
-        best = dist;
-        X_WB = X;
-        shoulder_W = s_W;
-        yaw = turn;
+  double yaw = 0, best = std::numeric_limits<double>::infinity(), best_z = 0;
+  for (size_t h = 0; h < shoulder_heights.size() && !std::isfinite(best); ++h) {
+    base_z = std::max(0.0, target_surface.z + shoulder_heights[h] - shoulder.z());
+    pedestal = base_z > 0 ? std::make_shared<fcl::Boxd>(2 * footprint, 2 * footprint, base_z)
+                          : nullptr;
+    for (int quarter = 0; quarter < 4; ++quarter) {
+      const double turn = std::remainder(facing + quarter * M_PI / 2, 2 * M_PI);
+      const Mat3 R = Eigen::AngleAxisd(turn, Vec3::UnitZ()).toRotationMatrix();
+      const Vec3 offset = R * shoulder;  // base to shoulder, in the world's axes
+      for (double dist = kFirstDistance * reach;
+           dist <= kMaxDistance * reach + 1e-9 && dist < best; dist += kStep) {
+        const Vec3 s_W(target.x() + front.x() * dist, target.y() + front.y() * dist,
+                       base_z + shoulder.z());
+        const Transform X = MakeTransform(
+            Vec3(s_W.x() - offset.x(), s_W.y() - offset.y(), base_z), Quat(R));
+        if (clear(X) && reaches(X, target) && (!place_centre || reaches(X, *place_centre))) {
+          best = dist;
+          best_z = base_z;
+          X_WB = X;
+          shoulder_W = s_W;
+          yaw = turn;
+        }
       }
     }
   }
+  base_z = best_z;
   const bool found = std::isfinite(best);
   const std::string who = StrCat("robot '", request.robot, "' (reach ", reach, " m)");
   if (!found) {
     throw InputError(StrCat("scene '", spec.id, "' does not place ", who, ", and no base along its "
-                            "front direction within ", kMaxDistance, " of the reach of the target "
-                            "keeps the robot ", kClearance, " m from the scene; add a placement "
-                            "for it under \"robots\" in ", spec.file.string()));
+                            "front direction between ", kFirstDistance, " and ", kMaxDistance,
+                            " of the reach from the target keeps the robot at home ", kClearance,
+                            " m from the scene and reaches the target and the place region with "
+                            "a collision-free arm; add a placement for it under \"robots\" in ",
+                            spec.file.string()));
   }
   const double to_target = (target - shoulder_W).norm();
   std::string place_text;
@@ -191,6 +301,27 @@ RobotPlacement PlaceRobot(const SceneSpec& spec, const PlacementRequest& request
                             place_text, " (the placement rule: scenes/README.md)"));
   }
   return placement;
+}
+
+}  // namespace
+
+RobotPlacement PlaceRobot(const SceneSpec& spec, const PlacementRequest& request,
+                          std::vector<std::string>* notes) {
+  // The search runs IK at every candidate stand; a scene is built once per trial, so keep the
+  // answer per scene file (as edited), robot, end effector, arm and flange.
+  struct Found {
+    RobotPlacement placement;
+    std::vector<std::string> notes;
+  };
+  const std::string variant = StrCat(request.robot, "|", request.gripper, "|", request.arm, "|",
+                                     request.flange);
+  const Found found = CachedPerFile<Found>(spec.file, variant, [&](const std::filesystem::path&) {
+    Found f;
+    f.placement = FindPlacement(spec, request, &f.notes);
+    return f;
+  });
+  if (notes != nullptr) notes->insert(notes->end(), found.notes.begin(), found.notes.end());
+  return found.placement;
 }
 
 }  // namespace jist

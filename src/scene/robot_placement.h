@@ -3,14 +3,17 @@
 //
 // The rule (scenes/README.md): the arm's reach R is the largest distance from its first joint's
 // axis point (the shoulder) to the tool centre point over 500 random configurations. The robot
-// stands on a pedestal that puts the shoulder 0.25 R above the target's surface. Along the
-// scene's `front` direction from the target, the shoulder starts 0.35 R away and moves out in
-// 2 cm steps until the robot at its start pose and its pedestal keep 2 cm from every geom of
-// the scene; this for the base turned so that the home pose's tool centre point points from
-// the shoulder toward the target, and turned by a quarter, a half and three quarters more; the
-// nearest stand wins (the first turn on a tie). The target's and the place region's centres
-// (5 cm above their surfaces) must then lie within 0.85 R of the shoulder, or the scene is
-// refused as out of reach.
+// stands on a pedestal that puts the shoulder 0.25 R above the target's surface; when that
+// surface is a bin (its max_height below R / 2), level with a point 8 cm above it first. Along
+// the scene's `front` direction from the target, the shoulder starts 0.55 R away and moves
+// out in 2 cm steps, up to 0.95 R, until the robot at its start pose and its pedestal keep
+// 2 cm from every geom of the scene and the arm reaches the target's and the place region's
+// centres: a collision-free IK solution (32 starts, the home pose first) for a pre-grasp 8 cm
+// above the surface coming level along -front or from the shoulder, or 15 cm above it from
+// above. This for the base turned so that the home pose's tool centre point points from the
+// shoulder toward the target, and turned by a quarter, a half and three quarters more; the
+// nearest stand wins (the first turn on a tie). The answer is kept per scene file, robot, end
+// effector, arm and flange for the life of the process.
 #pragma once
 
 #include <string>
@@ -29,7 +32,7 @@ struct PlacementRequest {
 
 /// Places the robot in the scene by the rule above. `notes` receives one line saying where it
 /// stands and why. Throws InputError when no base position along `front` leaves the robot clear
-/// of the scene, or when the target or the place region is out of reach from there.
+/// of the scene with the target and the place region in reach.
 RobotPlacement PlaceRobot(const SceneSpec& spec, const PlacementRequest& request,
                           std::vector<std::string>* notes);
 
