@@ -297,6 +297,20 @@ TEST_F(MenagerieTest, AScenePlacesARobotItDoesNotNameWithinReach) {
   EXPECT_LT(scene.X_WB.translation().x(), -0.4);
 }
 
+TEST_F(MenagerieTest, TheFoldersOnTheMachineAreListedFromTheRootAndTheCache) {
+  const std::string cache = testing::TempDir() + "/menagerie_cache";
+  std::filesystem::create_directories(cache + "/models/franka_fr3-0123abcd");
+  std::ofstream(cache + "/models/franka_fr3-0123abcd/.complete") << "";
+  std::ofstream(cache + "/models/franka_fr3-0123abcd/fr3.xml") << "<mujoco/>";
+  std::filesystem::create_directories(cache + "/models/half_fetched-89ab");  // no .complete
+  std::ofstream(cache + "/models/half_fetched-89ab/arm.xml") << "<mujoco/>";
+  setenv("MENAGERIE_CACHE_DIR", cache.c_str(), 1);
+  const std::vector<std::string> folders = MenagerieFolders();
+  unsetenv("MENAGERIE_CACHE_DIR");
+  EXPECT_EQ(folders, (std::vector<std::string>{"franka_fr3", "robotiq_2f85",
+                                               "universal_robots_ur5e"}));
+}
+
 // A scene file's robots taken out: each robot is placed by the rule where some goal of the
 // shelf's middle bin has a collision-free arm configuration.
 TEST(RobotPlacement, RobotsTheShelfDoesNotNameReachIntoItsBin) {

@@ -94,7 +94,8 @@ def _progress(callback: Optional[Progress]):
 
 
 def compose_xml(robot: str, gripper: str, scene: Optional[str] = None, seed: int = 1,
-                arm: Optional[str] = None, task: str = "pick") -> str:
+                arm: Optional[str] = None, task: str = "pick",
+                flange: Optional[str] = None) -> str:
     """The composed world as standalone MJCF text: robot + end effector + scene + seeded clutter,
     with the keyframe ``start`` (the full initial state; for ``task="place"`` the object held).
 
@@ -102,27 +103,31 @@ def compose_xml(robot: str, gripper: str, scene: Optional[str] = None, seed: int
         MuJoCo Menagerie name "menagerie:FOLDER[/FILE.xml]" (from ``$MENAGERIE_ROOT`` or the
         mujoco-menagerie cache); a file written for plain MuJoCo is imported (models/README.md).
     scene: "table", "shelf" or a scene JSON path; None: the table.
+    flange: the flange site or body of a robot file written for plain MuJoCo (as ``--flange``);
+        None: its ``attachment_site``, else the chain's last link.
     """
     doc = _json.loads(_core.compose_xml(_json.dumps(
-        _request(robot, gripper, scene or "table", seed, arm, task, time=1.0))))
+        _request(robot, gripper, scene or "table", seed, arm, task, time=1.0, flange=flange))))
     return doc["xml"]
 
 
 def compose(robot: str, gripper: str, scene: Optional[str] = None, seed: int = 1,
-            arm: Optional[str] = None, task: str = "pick") -> mujoco.MjModel:
+            arm: Optional[str] = None, task: str = "pick",
+            flange: Optional[str] = None) -> mujoco.MjModel:
     """The composed world (see compose_xml) compiled by MuJoCo: a ``mujoco.MjModel`` whose
     keyframe ``start`` holds the initial state, e.g. ``mujoco.mj_resetDataKeyframe(model, data,
     model.key("start").id)``."""
-    xml = compose_xml(robot, gripper, scene, seed, arm, task)
+    xml = compose_xml(robot, gripper, scene, seed, arm, task, flange)
     # jist's libmujoco is mujoco's: the model it compiles is handed over without a copy.
     return mujoco.MjModel._from_model_ptr(_core.compile_model(xml))
 
 
 def tcp_pose(robot: str, gripper: str, q: Sequence[float], scene: Optional[str] = None,
-             seed: int = 1, arm: Optional[str] = None, task: str = "pick") -> np.ndarray:
+             seed: int = 1, arm: Optional[str] = None, task: str = "pick",
+             flange: Optional[str] = None) -> np.ndarray:
     """The tool centre point's world pose [x, y, z, qw, qx, qy, qz] at planning-joint values q,
     from jist's own kinematics, in the composed world of the same arguments."""
-    req = _request(robot, gripper, scene or "table", seed, arm, task, time=1.0)
+    req = _request(robot, gripper, scene or "table", seed, arm, task, time=1.0, flange=flange)
     return np.array(_core.tcp_pose(_json.dumps(req), [float(v) for v in q]))
 
 
@@ -226,7 +231,8 @@ def plan(robot: str, gripper: str, scene: str, task: str = "pick", seed: int = 1
          settings: Optional[dict] = None, first_solution: bool = False,
          arm: Optional[str] = None, objects: Optional[int] = None,
          clearance: Optional[float] = None, paper_goal_test: bool = False,
-         cache_dir: Optional[str] = None, progress: Optional[Progress] = None) -> PlanResult:
+         cache_dir: Optional[str] = None, progress: Optional[Progress] = None,
+         flange: Optional[str] = None) -> PlanResult:
     """Plans a pick (to a pre-grasp) or a place (to a pre-placement, the object held) in the
     composed scene, as ``jist plan`` does with the same arguments.
 
@@ -238,10 +244,12 @@ def plan(robot: str, gripper: str, scene: str, task: str = "pick", seed: int = 1
     objects, clearance: clutter count and gap around the target (m); None: the scene's.
     paper_goal_test: the paper's goal test (without the collision-free approach and lift).
     progress: called with {"stage", "elapsed", "iterations"} while it runs.
+    flange: an imported robot's flange site or body, as for compose_xml().
     """
     req = _request(robot, gripper, scene, seed, arm, task, objects, clearance, planner=planner,
                    settings=settings or None, first_solution=first_solution,
-                   paper_goal_test=paper_goal_test, cache_dir=cache_dir, **_budget(time, iterations))
+                   paper_goal_test=paper_goal_test, cache_dir=cache_dir, flange=flange,
+                   **_budget(time, iterations))
     doc = _json.loads(_core.plan(_json.dumps(req), _progress(progress)))
     return PlanResult._from(doc["plan"], doc["trial"]["plan"].get("validation"),
                             doc["scene"]["notes"], doc["scene"]["xml"])
@@ -288,13 +296,15 @@ def run(robot: str, gripper: str, scene: str, task: str = "pick", seed: int = 1,
         arm: Optional[str] = None, objects: Optional[int] = None,
         clearance: Optional[float] = None, video: Optional[str] = None,
         frames_dir: Optional[str] = None, size: Sequence[int] = (640, 480),
-        cache_dir: Optional[str] = None, progress: Optional[Progress] = None) -> RunResult:
+        cache_dir: Optional[str] = None, progress: Optional[Progress] = None,
+        flange: Optional[str] = None) -> RunResult:
     """Plans (as plan()) and executes in MuJoCo physics, as ``jist run``: approach, close, lift
     10 cm and hold (a pick), or lower, release and retreat (a place); the verdict says whether
-    the object was really picked or placed. video: an MP4 path; frames_dir: key-frame PNGs."""
+    the object was really picked or placed. video: an MP4 path; frames_dir: key-frame PNGs.
+    flange: an imported robot's flange site or body, as for compose_xml()."""
     req = _request(robot, gripper, scene, seed, arm, task, objects, clearance, planner=planner,
                    settings=settings or None, first_solution=first_solution, cache_dir=cache_dir,
-                   video=video, frames_dir=frames_dir, width=int(size[0]), height=int(size[1]),
+                   flange=flange, video=video, frames_dir=frames_dir, width=int(size[0]), height=int(size[1]),
                    **_budget(time, iterations))
     return _run(req, "", progress)
 
@@ -305,7 +315,7 @@ def execute(plan: PlanResult | str | _os.PathLike, objects: Optional[int] = None
             progress: Optional[Progress] = None) -> RunResult:
     """Executes a given plan (a PlanResult or a jist-plan/1 file) in MuJoCo physics, as
     ``jist run --plan``: its scene is composed again from the plan's robot, gripper, arm,
-    scene, seed and task (objects and clearance as it was planned with)."""
+    flange, scene, seed and task (objects and clearance as it was planned with)."""
     with _tempfile.TemporaryDirectory() as tmp:
         if isinstance(plan, PlanResult):
             path = _pathlib.Path(tmp) / "plan.json"
@@ -314,7 +324,8 @@ def execute(plan: PlanResult | str | _os.PathLike, objects: Optional[int] = None
             path = _pathlib.Path(plan)
         doc = _json.loads(_core.read_plan(str(path)))
         req = _request(doc["robot"], doc["gripper"], doc["scene_name"], doc["seed"], doc["arm"],
-                       doc["task"], objects, clearance, planner=doc["planner"], video=video,
+                       doc["task"], objects, clearance, planner=doc["planner"],
+                       flange=doc.get("flange"), video=video,
                        frames_dir=frames_dir, width=int(size[0]), height=int(size[1]), time=1.0)
         return _run(req, str(path), progress)
 

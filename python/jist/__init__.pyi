@@ -11,11 +11,14 @@ MUJOCO_VERSION: str
 Progress = Callable[[dict], Any]
 
 def compose_xml(robot: str, gripper: str, scene: Optional[str] = ..., seed: int = ...,
-                arm: Optional[str] = ..., task: str = ...) -> str: ...
+                arm: Optional[str] = ..., task: str = ...,
+                flange: Optional[str] = ...) -> str: ...
 def compose(robot: str, gripper: str, scene: Optional[str] = ..., seed: int = ...,
-            arm: Optional[str] = ..., task: str = ...) -> mujoco.MjModel: ...
+            arm: Optional[str] = ..., task: str = ...,
+            flange: Optional[str] = ...) -> mujoco.MjModel: ...
 def tcp_pose(robot: str, gripper: str, q: Sequence[float], scene: Optional[str] = ...,
-             seed: int = ..., arm: Optional[str] = ..., task: str = ...) -> np.ndarray: ...
+             seed: int = ..., arm: Optional[str] = ..., task: str = ...,
+             flange: Optional[str] = ...) -> np.ndarray: ...
 
 @dataclass
 class PlanResult:
@@ -53,13 +56,14 @@ def plan(robot: str, gripper: str, scene: str, task: str = ..., seed: int = ...,
          settings: Optional[dict] = ..., first_solution: bool = ..., arm: Optional[str] = ...,
          objects: Optional[int] = ..., clearance: Optional[float] = ...,
          paper_goal_test: bool = ..., cache_dir: Optional[str] = ...,
-         progress: Optional[Progress] = ...) -> PlanResult: ...
+         progress: Optional[Progress] = ..., flange: Optional[str] = ...) -> PlanResult: ...
 def run(robot: str, gripper: str, scene: str, task: str = ..., seed: int = ...,
         planner: str = ..., time: Optional[float] = ..., iterations: Optional[int] = ...,
         settings: Optional[dict] = ..., first_solution: bool = ..., arm: Optional[str] = ...,
         objects: Optional[int] = ..., clearance: Optional[float] = ...,
         video: Optional[str] = ..., frames_dir: Optional[str] = ..., size: Sequence[int] = ...,
-        cache_dir: Optional[str] = ..., progress: Optional[Progress] = ...) -> RunResult: ...
+        cache_dir: Optional[str] = ..., progress: Optional[Progress] = ...,
+        flange: Optional[str] = ...) -> RunResult: ...
 def execute(plan: PlanResult | str | os.PathLike, objects: Optional[int] = ...,
             clearance: Optional[float] = ..., video: Optional[str] = ...,
             frames_dir: Optional[str] = ..., size: Sequence[int] = ...,

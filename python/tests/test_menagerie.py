@@ -45,3 +45,27 @@ def test_a_menagerie_arm_plans_and_the_plan_starts_at_the_start_pose():
 def test_an_unknown_menagerie_folder_is_a_value_error_naming_the_search():
     with pytest.raises(ValueError, match="no Menagerie folder 'no_such_arm'.*MENAGERIE_ROOT="):
         jist.compose_xml("menagerie:no_such_arm", "parallel")
+
+
+def test_a_flange_chosen_by_name_carries_the_end_effector():
+    at_link = jist.compose(UR5E, "parallel", "table", seed=1, flange="wrist_3_link")
+    at_site = jist.compose(UR5E, "parallel", "table", seed=1)
+    for model in (at_link, at_site):
+        mount = model.body("gripper_mount")
+        assert model.body(mount.parentid[0]).name == "wrist_3_link"
+    # The link's own origin, not Menagerie's attachment_site 10 cm along its y.
+    np.testing.assert_allclose(at_link.body("gripper_mount").pos, [0, 0, 0], atol=1e-9)
+    assert np.linalg.norm(at_site.body("gripper_mount").pos) > 0.09
+    with pytest.raises(ValueError, match="no_such_site"):
+        jist.compose_xml(UR5E, "parallel", flange="no_such_site")
+
+
+def test_a_saved_plan_of_a_menagerie_arm_is_executed_again_from_its_file(tmp_path):
+    p = jist.plan(UR5E, "parallel", "table", seed=1, planner="ik-birrt", iterations=3000)
+    assert p.solved, p.status
+    path = tmp_path / "ur5e.plan.json"
+    p.save(path)
+    # The plan names the robot as it was asked for, so it loads again anywhere.
+    assert p.document["robot"] == UR5E
+    run = jist.execute(str(path))
+    assert run.success, run.reason

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -47,14 +48,25 @@ Transform ReadPose(const json& j, const std::string& path, const std::string& fi
 
 }  // namespace
 
+std::string PortableName(const std::string& name) {
+  const std::filesystem::path path(name);
+  if (name.rfind("menagerie:", 0) == 0 ||
+      (name.find('/') == std::string::npos && path.extension().empty())) {
+    return name;
+  }
+  return std::filesystem::absolute(path).lexically_normal().string();
+}
+
 PlanFile MakePlanFile(const ManipulationProblem& problem, const PlanResult& result,
                       const std::string& planner, const std::string& scene_file) {
   PlanFile f;
+  const SceneRequest& request = problem.scene.request;
   f.scene = scene_file;
-  f.robot = problem.robot->robot_id();
-  f.gripper = problem.robot->gripper_id();
+  f.robot = PortableName(request.robot);
+  f.gripper = PortableName(request.gripper);
   f.arm = problem.robot->arm();
-  f.scene_name = problem.scene.spec.id;
+  f.flange = request.flange;
+  f.scene_name = PortableName(request.scene);
   f.task = TaskName(problem.task);
   f.seed = problem.scene.request.seed;
   f.planner = planner;
@@ -87,6 +99,7 @@ json PlanFileJson(const PlanFile& f) {
   doc["robot"] = f.robot;
   doc["gripper"] = f.gripper;
   doc["arm"] = f.arm;
+  if (!f.flange.empty()) doc["flange"] = f.flange;
   doc["scene_name"] = f.scene_name;
   doc["task"] = f.task;
   doc["seed"] = f.seed;
@@ -163,6 +176,7 @@ PlanFile ReadPlanFile(const std::string& path) {
     f.robot = Field(doc, "robot", path).get<std::string>();
     f.gripper = Field(doc, "gripper", path).get<std::string>();
     f.arm = Field(doc, "arm", path).get<std::string>();
+    if (doc.contains("flange")) f.flange = doc["flange"].get<std::string>();
     f.scene_name = Field(doc, "scene_name", path).get<std::string>();
     f.task = Field(doc, "task", path).get<std::string>();
     f.seed = Field(doc, "seed", path).get<uint64_t>();

@@ -15,7 +15,9 @@ namespace jist {
 
 struct PlanFile {
   std::string scene;        ///< path of the scene MJCF, relative to the plan file
-  std::string robot, gripper, arm, scene_name, task, planner, status, message;
+  /// robot, gripper, scene_name: what loads them again (an id of the shipped models and
+  /// scenes, a menagerie: name, or an absolute path); flange: an imported robot's ("" found).
+  std::string robot, gripper, arm, flange, scene_name, task, planner, status, message;
   uint64_t seed = 0;
   std::vector<std::string> joints;   ///< planning joints, in column order
   std::vector<VecX> path;            ///< waypoints; the first is the start keyframe's
@@ -33,6 +35,10 @@ struct PlanFile {
   std::vector<Improvement> solutions;
   PlanCounters counters;
 };
+
+/// How a plan file names a robot, end effector or scene given as `name`: unchanged when it is
+/// an id or a menagerie: name, else the file's absolute path.
+std::string PortableName(const std::string& name);
 
 /// The plan file of a result for a problem (scene_file: the MJCF path relative to the plan).
 PlanFile MakePlanFile(const ManipulationProblem& problem, const PlanResult& result,

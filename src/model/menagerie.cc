@@ -70,6 +70,29 @@ std::vector<fs::path> MenagerieSearchPath() {
   return dirs;
 }
 
+std::vector<std::string> MenagerieFolders() {
+  const bool from_root = std::getenv("MENAGERIE_ROOT") != nullptr &&
+                         *std::getenv("MENAGERIE_ROOT") != '\0';
+  const std::vector<fs::path> dirs = MenagerieSearchPath();
+  std::vector<std::string> folders;
+  std::error_code ec;
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    const bool cache_layout = !(from_root && i == 0);
+    for (const auto& item : fs::directory_iterator(cache_layout ? dirs[i] / "models" : dirs[i], ec)) {
+      if (!item.is_directory(ec) || ModelFiles(item.path()).empty()) continue;
+      std::string name = item.path().filename().string();
+      if (cache_layout) {
+        if (!fs::is_regular_file(item.path() / ".complete", ec)) continue;
+        name = name.substr(0, name.rfind('-'));  // NAME-<oid>
+      }
+      folders.push_back(name);
+    }
+  }
+  std::sort(folders.begin(), folders.end());
+  folders.erase(std::unique(folders.begin(), folders.end()), folders.end());
+  return folders;
+}
+
 fs::path ResolveMenagerieFile(const std::string& name, const char* field) {
   const std::string rest = name.substr(std::string(kMenageriePrefix).size());
   const size_t slash = rest.find('/');

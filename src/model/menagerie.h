@@ -28,4 +28,8 @@ std::filesystem::path ResolveMenagerieFile(const std::string& name, const char* 
 /// The directories searched for Menagerie folders, in order (existing or not).
 std::vector<std::filesystem::path> MenagerieSearchPath();
 
+/// The Menagerie folders on this machine, from every directory of the search path, sorted:
+/// the names "menagerie:FOLDER" accepts. Those that hold no model file are left out.
+std::vector<std::string> MenagerieFolders();
+
 }  // namespace jist

@@ -30,11 +30,13 @@ PlanResult PlanFromFile(const ManipulationProblem& problem, const PlanFile& f,
       Mismatch(path, field, StrCat("is '", plan, "', the problem's is '", here, "'"));
     }
   };
-  same("robot", f.robot, robot.robot_id());
-  same("gripper", f.gripper, robot.gripper_id());
+  const SceneRequest& request = problem.scene.request;
+  same("robot", f.robot, PortableName(request.robot));
+  same("gripper", f.gripper, PortableName(request.gripper));
   same("arm", f.arm, robot.arm());
+  same("flange", f.flange, request.flange);
   same("task", f.task, TaskName(problem.task));
-  same("scene_name", f.scene_name, problem.scene.spec.id);
+  same("scene_name", f.scene_name, PortableName(request.scene));
   if (f.seed != problem.scene.request.seed) {
     Mismatch(path, "seed", StrCat("is ", f.seed, ", the problem's is ", problem.scene.request.seed));
   }

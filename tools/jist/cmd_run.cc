@@ -142,6 +142,7 @@ void RegisterRun(CLI::App& app) {
       request->robot = saved.robot;
       request->gripper = saved.gripper;
       request->arm = saved.arm;
+      request->flange = saved.flange;
       request->scene = saved.scene_name;
       request->seed = saved.seed;
       o->task = saved.task;
