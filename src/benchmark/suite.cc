@@ -5,6 +5,7 @@
 #include <set>
 
 #include "common/check.h"
+#include "scene/families.h"
 
 namespace jist::bench {
 namespace {
@@ -12,7 +13,9 @@ namespace {
 BenchSetup Setup(Task task, const std::string& robot, const std::string& gripper,
                  const std::string& scene) {
   BenchSetup s;
-  s.id = StrCat(TaskName(task), "_", robot, "_", gripper, "_", scene);
+  std::string where = scene;
+  std::replace(where.begin(), where.end(), ':', '_');  // family:cubbies -> family_cubbies
+  s.id = StrCat(TaskName(task), "_", robot, "_", gripper, "_", where);
   s.robot = robot;
   s.gripper = gripper;
   s.scene = scene;
@@ -32,7 +35,7 @@ const char* CheckpointAxisName(CheckpointAxis axis) {
   return axis == CheckpointAxis::kTime ? "time" : "iterations";
 }
 
-std::vector<std::string> SuiteNames() { return {"paper", "quick", "tiny"}; }
+std::vector<std::string> SuiteNames() { return {"paper", "quick", "tiny", "families"}; }
 
 std::vector<BenchSetup> PaperSetups() {
   std::vector<BenchSetup> setups;
@@ -82,6 +85,19 @@ BenchSuite BuiltinSuite(const std::string& name) {
     s.trials = 5;
     s.time_limit = 2;
     s.roadmap_vertices = 5000;
+  } else if (name == "families") {
+    // Picks of the paper's robot + end effector pairs in every scene family, each trial's
+    // furniture drawn by its seed.
+    const std::pair<const char*, const char*> picks[] = {
+        {"iiwa14", "reflex"}, {"baxter", "parallel"}, {"sda10f", "reflex"}, {"sda10f", "vacuum"}};
+    for (const std::string& family : SceneFamilyNames()) {
+      for (const auto& [robot, gripper] : picks) {
+        s.setups.push_back(Setup(Task::kPick, robot, gripper, kFamilyPrefix + family));
+      }
+    }
+    s.trials = 10;
+    s.time_limit = 5;
+    s.roadmap_vertices = 25000;
   } else if (name == "tiny") {
     s.setups = {paper[0], paper[8]};  // iiwa14 pick on the table, sda10f place on the table
     s.trials = 2;

@@ -268,7 +268,7 @@ ManipulationProblem MakeProblem(const SceneRequest& request, Task task,
   std::string last_error;
   // A scene whose target has one shape keeps it on every draw: when the end effector has no
   // grasp of it, drawing the clutter again cannot help.
-  const bool target_fixed = LoadSceneSpec(request.scene).target_shapes.size() == 1;
+  const bool target_fixed = LoadSceneSpec(request.scene, request.seed).target_shapes.size() == 1;
   for (draw.redraw = request.redraw; draw.redraw <= request.redraw + settings.max_redraws;
        ++draw.redraw) {
     ManipulationProblem p;

@@ -108,7 +108,7 @@ RobotPlacement FindPlacement(const SceneSpec& spec, const PlacementRequest& requ
   footprint = std::min(footprint, 0.4);
 
   // The scene's static geometry.
-  const MjModelPtr scene_model = LoadModelFromXml(ReadTextFile(spec.mjcf), spec.mjcf.string());
+  const MjModelPtr scene_model = LoadModelFromXml(SceneMjcfText(spec), spec.mjcf.string());
   const mjModel* sm = scene_model.get();
   MjDataPtr sd(mj_makeData(sm));
   mj_kinematics(sm, sd.get());

@@ -105,7 +105,7 @@ Scene Compose(Scene scene) {
   c.flange = request.flange;
   c.X_WB = scene.X_WB;
   c.add_floor = false;
-  c.parts.push_back({spec.mjcf.string(), ReadTextFile(spec.mjcf)});
+  c.parts.push_back({spec.mjcf.string(), SceneMjcfText(spec)});
   if (placement.pedestal_height > 0) {
     c.parts.push_back({"the robot's pedestal", PedestalMjcf(placement, scene.X_WB)});
   }
@@ -182,7 +182,7 @@ class RobotAtStart {
 Scene BuildScene(const SceneRequest& request) {
   Scene scene;
   scene.request = request;
-  scene.spec = LoadSceneSpec(request.scene);
+  scene.spec = LoadSceneSpec(request.scene, request.seed);
   const std::string robot_id = ResolveRobot(request.robot, request.flange).id;
   if (scene.spec.FindPlacement(robot_id) == nullptr) {
     scene.spec.robots[robot_id] = PlaceRobot(

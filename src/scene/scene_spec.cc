@@ -8,6 +8,7 @@
 #include "common/check.h"
 #include "common/data_dir.h"
 #include "model/catalog.h"
+#include "scene/families.h"
 
 namespace jist {
 namespace {
@@ -170,7 +171,12 @@ std::vector<std::string> SceneIds() {
   return ids;
 }
 
-SceneSpec LoadSceneSpec(const std::string& id_or_path) {
+std::string SceneMjcfText(const SceneSpec& spec) {
+  return spec.mjcf_text.empty() ? ReadTextFile(spec.mjcf) : spec.mjcf_text;
+}
+
+SceneSpec LoadSceneSpec(const std::string& id_or_path, uint64_t seed) {
+  if (IsFamilyScene(id_or_path)) return FamilySceneSpec(id_or_path, seed);
   std::filesystem::path file;
   if (id_or_path.find('/') != std::string::npos ||
       std::filesystem::path(id_or_path).extension() == ".json") {
@@ -179,8 +185,11 @@ SceneSpec LoadSceneSpec(const std::string& id_or_path) {
     file = DataDir() / "scenes" / (id_or_path + ".json");
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) {
+      std::vector<std::string> families;
+      for (const std::string& f : SceneFamilyNames()) families.push_back(kFamilyPrefix + f);
       throw InputError(StrCat("unknown scene '", id_or_path, "'; valid scenes: ",
-                              JoinNames(SceneIds()), " (or a path to a scene .json file)"));
+                              JoinNames(SceneIds()), ", the families ", JoinNames(families),
+                              " (or a path to a scene .json file)"));
     }
   }
   const std::string text = ReadTextFile(file);

@@ -54,6 +54,9 @@ struct SceneSpec {
   std::string id;                       ///< "table", or the file stem
   std::filesystem::path file;           ///< the JSON file
   std::filesystem::path mjcf;           ///< the static geometry
+  /// The static geometry's MJCF text when it is generated (a scene family), else empty: the
+  /// text of `mjcf`.
+  std::string mjcf_text;
   std::string title;
   std::map<std::string, Surface> surfaces;
   SurfaceRegion target;                 ///< the target's centre is drawn from here
@@ -93,9 +96,13 @@ struct SceneSpec {
 /// Scenes shipped in <data>/scenes (by JSON file stem), sorted.
 std::vector<std::string> SceneIds();
 
-/// Reads a scene by id ("table", "shelf") or by path to its JSON file. Every field is checked:
-/// a missing or malformed field is an InputError naming the file, the field and what is
-/// expected; an unknown id lists the valid ones.
-SceneSpec LoadSceneSpec(const std::string& id_or_path);
+/// Reads a scene by id ("table", "shelf"), by path to its JSON file, or generates the scene of
+/// a family ("family:cubbies", scene/families.h) with its dimensions drawn by `seed`. Every
+/// field is checked: a missing or malformed field is an InputError naming the file, the field
+/// and what is expected; an unknown id lists the valid ones.
+SceneSpec LoadSceneSpec(const std::string& id_or_path, uint64_t seed = 0);
+
+/// The MJCF text of the scene's static geometry.
+std::string SceneMjcfText(const SceneSpec& spec);
 
 }  // namespace jist

@@ -177,7 +177,9 @@ void RegisterBench(CLI::App& app) {
       "Suites: paper (the paper's 10 setups: picks with iiwa14+reflex, baxter+parallel,\n"
       "sda10f+reflex, sda10f+vacuum on the table and the shelf, places with sda10f+vacuum on\n"
       "both; 50 trials of 30 s, R_ee 25,000, kappa 20), quick (2 setups x 5 trials x 2 s), tiny\n"
-      "(2 setups x 2 trials, 300 iterations: deterministic). Trial k of every setup uses clutter\n"
+      "(2 setups x 2 trials, 300 iterations: deterministic), families (the paper's 4 pick\n"
+      "pairs in each of the 5 scene families, 10 trials of 5 s, the furniture drawn by each\n"
+      "trial's seed). Trial k of every setup uses clutter\n"
       "seed seed-base + k for every planner; its planner's random numbers depend only on the\n"
       "seed and the planner, so outcomes do not depend on --threads or --shard. Under an\n"
       "iteration cap every outcome field is deterministic; times are always measurements.\n"
@@ -190,7 +192,7 @@ void RegisterBench(CLI::App& app) {
       "without plots; `jist bench-merge` joins the slices. Progress (trials done, ETA) goes to\n"
       "stderr. Exit status: 0 done, 1 plots failed, 2 bad input.");
   auto o = std::make_shared<BenchOptions>();
-  cmd->add_option("--suite", o->suite, "paper | quick | tiny")->capture_default_str();
+  cmd->add_option("--suite", o->suite, "paper | quick | tiny | families")->capture_default_str();
   cmd->add_option("--trials", o->trials, "Trials per setup and planner (each a clutter seed)");
   cmd->add_option("--time", o->time, "Seconds per trial (anytime planners use all of it)");
   cmd->add_option("--iterations", o->iterations,

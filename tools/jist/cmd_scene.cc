@@ -19,9 +19,14 @@ void AddSceneOptions(CLI::App* cmd, SceneRequest& request) {
   cmd->add_option("--flange", request.flange,
                   "Flange site or body of a robot file written for plain MuJoCo (default: its "
                   "attachment_site, else the chain's last link)");
-  cmd->add_option("--scene", request.scene, "Scene id (table, shelf) or path to a scene .json")
+  cmd->add_option("--scene", request.scene,
+                  "Scene id (table, table_objects, shelf), path to a scene .json, or a scene "
+                  "family: family:bookshelf, family:cubbies, family:deep_shelf, family:cage, "
+                  "family:table_overhead (its dimensions drawn by --seed)")
       ->capture_default_str();
-  cmd->add_option("--seed", request.seed, "Seed of the clutter generator")->capture_default_str();
+  cmd->add_option("--seed", request.seed,
+                  "Seed of the clutter generator (and of a scene family's dimensions)")
+      ->capture_default_str();
   cmd->add_option("--objects", request.objects,
                   "Number of clutter objects (default: the scene's own, table 12, shelf 4)");
   cmd->add_option("--clearance", request.clearance,
