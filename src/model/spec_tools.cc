@@ -37,7 +37,13 @@ SpecPtr ParseSpecFile(const fs::path& file, const std::string& origin) {
 
 MjModelPtr CompileSpec(mjSpec* spec, const std::string& origin) {
   MjModelPtr m(mj_compile(spec, nullptr));
-  if (!m) throw InputError(StrCat("MuJoCo cannot compile ", origin, ": ", mjs_getError(spec)));
+  if (!m) {
+    // MuJoCo puts the element it failed on in a second line; one line reads better in a log.
+    std::string error = mjs_getError(spec);
+    std::replace(error.begin(), error.end(), '\n', ' ');
+    while (!error.empty() && error.back() == ' ') error.pop_back();
+    throw InputError(StrCat("MuJoCo cannot compile ", origin, ": ", error));
+  }
   return m;
 }
 
