@@ -115,6 +115,10 @@ TEST_F(MeshObjects, RaysLeaveAndEnterTheHullAtItsFaces) {
 TEST_F(MeshObjects, MeshesThatCannotBeUsedAreClearErrors) {
   const std::string flat = Write("flat.obj", "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0.1 0.1 0\nf 1 2 4 3\n");
   const std::string garbage = Write("garbage.obj", "this is not a mesh\n");
+  const std::string not_finite = Write("nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                                                  "f 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n");
+  const std::string empty = Write("empty.obj", "");
+  const std::string binary = Write("noise.stl", std::string(3000, '\x7f'));
   const std::string huge = (Objects() / "jar.obj").string();
   struct Bad {
     std::string file;
@@ -123,6 +127,8 @@ TEST_F(MeshObjects, MeshesThatCannotBeUsedAreClearErrors) {
   };
   for (const Bad& bad : {Bad{"/no/such/mug.obj", 1.0, "does not exist"},
                          Bad{flat, 1.0, "flat.obj"}, Bad{garbage, 1.0, "garbage.obj"},
+                         Bad{not_finite, 1.0, "nan.obj"}, Bad{empty, 1.0, "empty.obj"},
+                         Bad{binary, 1.0, "noise.stl"},
                          Bad{huge, 100.0, "objects are 5 mm to 2 m"},
                          Bad{huge, -1.0, "must be a positive number"}}) {
     const std::string error = testing::InputErrorMessage(
