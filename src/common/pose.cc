@@ -17,6 +17,17 @@ Transform TransformFromPosMat(const double pos[3], const double mat9[9]) {
   return X;
 }
 
+Transform FrameFromZY(const Vec3& z_axis, const Vec3& y_axis, const Vec3& p) {
+  const Vec3 z = z_axis.normalized();
+  const Vec3 y = (y_axis - y_axis.dot(z) * z).normalized();
+  Transform X = Transform::Identity();
+  X.linear().col(0) = y.cross(z);
+  X.linear().col(1) = y;
+  X.linear().col(2) = z;
+  X.translation() = p;
+  return X;
+}
+
 Transform MakeTransform(const Vec3& p, const Quat& q) {
   Transform X = Transform::Identity();
   X.linear() = q.normalized().toRotationMatrix();

@@ -22,6 +22,10 @@ Transform TransformFromPosQuat(const double pos[3], const double quat_wxyz[4]);
 Transform TransformFromPosMat(const double pos[3], const double mat9[9]);
 /// Transform from a position and an Eigen quaternion.
 Transform MakeTransform(const Vec3& p, const Quat& q);
+
+/// The frame at p with its z along `z` and its y along `y` made orthogonal to z (neither may be
+/// zero, nor y parallel to z); x = y x z.
+Transform FrameFromZY(const Vec3& z, const Vec3& y, const Vec3& p);
 /// Writes the quaternion of X as [w x y z] (w >= 0).
 void QuatWxyz(const Transform& X, double out[4]);
 

@@ -197,14 +197,7 @@ std::vector<Grasp> Vacuum(const ObjectShape& s, const GraspGeometry& g) {
 }  // namespace
 
 Transform GraspFrame(const Vec3& approach, const Vec3& closing, const Vec3& p_OG) {
-  const Vec3 z = approach.normalized();
-  const Vec3 y = (closing - closing.dot(z) * z).normalized();
-  Transform X = Transform::Identity();
-  X.linear().col(0) = y.cross(z);
-  X.linear().col(1) = y;
-  X.linear().col(2) = z;
-  X.translation() = p_OG;
-  return X;
+  return FrameFromZY(approach, closing, p_OG);
 }
 
 const char* GripperKindName(GripperKind kind) {

@@ -44,16 +44,8 @@ struct PosedShape {
 
 // A TCP pose with its z along `approach` and its y horizontal.
 Transform ApproachPose(const Vec3& p, const Vec3& approach) {
-  const Vec3 z = approach.normalized();
-  Vec3 y = Vec3::UnitZ().cross(z);
-  if (y.norm() < 1e-6) y = Vec3::UnitY();
-  y.normalize();
-  Transform X = Transform::Identity();
-  X.linear().col(0) = y.cross(z);
-  X.linear().col(1) = y;
-  X.linear().col(2) = z;
-  X.translation() = p;
-  return X;
+  const Vec3 y = Vec3::UnitZ().cross(approach.normalized());
+  return FrameFromZY(approach, y.norm() < 1e-6 ? Vec3(Vec3::UnitY()) : y, p);
 }
 
 // The rule, searched.
