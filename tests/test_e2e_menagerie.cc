@@ -31,12 +31,8 @@ TEST_P(MenageriePick, TheUr5ePlansExecutesAndLiftsTheTarget) {
   const TrialResult result =
       RunTrial(testing::EndToEndRequest("menagerie:universal_robots_ur5e", c.gripper, c.scene,
                                         c.seed, Task::kPick, "e2e_menagerie"));
-  ASSERT_TRUE(result.plan.solved()) << result.summary;
-  EXPECT_TRUE(result.validation.valid) << result.validation.reason;
-  ASSERT_TRUE(result.executed);
-  EXPECT_TRUE(result.success) << result.summary;
+  ASSERT_NO_FATAL_FAILURE(testing::ExpectSucceeded(result));
   const ExecutionReport& e = result.execution;
-  EXPECT_EQ(e.failure, Failure::kNone) << e.reason;
   EXPECT_GE(e.lift, 0.08) << result.summary;
   EXPECT_TRUE(e.in_hand);
   EXPECT_LT(e.path_deviation, 0.01) << "TCP off the planned path";

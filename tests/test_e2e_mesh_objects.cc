@@ -48,12 +48,8 @@ TEST_P(MeshTarget, PlansExecutesAndHoldsOrPlacesTheMesh) {
   const TrialResult result = RunTrial(testing::EndToEndRequest(
       "iiwa14", c.gripper, SceneWithTarget(c.mesh), c.seed, c.task, "e2e_mesh_objects"));
   ASSERT_EQ(result.problem.scene.target().shape.kind, ShapeKind::kMesh);
-  ASSERT_TRUE(result.plan.solved()) << result.summary;
-  EXPECT_TRUE(result.validation.valid) << result.validation.reason;
-  ASSERT_TRUE(result.executed);
-  EXPECT_TRUE(result.success) << result.summary;
+  ASSERT_NO_FATAL_FAILURE(testing::ExpectSucceeded(result));
   const ExecutionReport& e = result.execution;
-  EXPECT_EQ(e.failure, Failure::kNone) << e.reason;
   if (c.task == Task::kPick) {
     EXPECT_GE(e.lift, 0.08) << result.summary;
     EXPECT_TRUE(e.in_hand);

@@ -32,12 +32,8 @@ TEST_P(Pick, PlansExecutesAndLiftsTheTarget) {
   const TrialResult result = RunTrial(
       testing::EndToEndRequest(c.robot, c.gripper, c.scene, c.seed, Task::kPick, "e2e_pick"));
 
-  ASSERT_TRUE(result.plan.solved()) << result.summary;
-  EXPECT_TRUE(result.validation.valid) << result.validation.reason;
-  ASSERT_TRUE(result.executed);
-  EXPECT_TRUE(result.success) << result.summary;
+  ASSERT_NO_FATAL_FAILURE(testing::ExpectSucceeded(result));
   const ExecutionReport& e = result.execution;
-  EXPECT_EQ(e.failure, Failure::kNone) << e.reason;
   EXPECT_GE(e.lift, 0.08) << result.summary;
   EXPECT_TRUE(e.in_hand);
   EXPECT_LE(e.slip, 0.01);

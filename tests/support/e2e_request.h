@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "testbed/trial.h"
 
 namespace jist::testing {
@@ -33,6 +35,16 @@ inline TrialResult PlannedTrial(const TrialRequest& request) {
   Rng rng(request.seed);
   result.plan = PlanTrial(result.problem, request, rng, &result.timings, &result.validation);
   return result;
+}
+
+/// The outcome every end-to-end trial must have: solved, a valid path, executed, and the
+/// verdict a success with no failure. Use as ASSERT_NO_FATAL_FAILURE(ExpectSucceeded(result)).
+inline void ExpectSucceeded(const TrialResult& result) {
+  ASSERT_TRUE(result.plan.solved()) << result.summary;
+  EXPECT_TRUE(result.validation.valid) << result.validation.reason;
+  ASSERT_TRUE(result.executed);
+  EXPECT_TRUE(result.success) << result.summary;
+  EXPECT_EQ(result.execution.failure, Failure::kNone) << result.execution.reason;
 }
 
 }  // namespace jist::testing
