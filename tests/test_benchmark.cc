@@ -26,7 +26,7 @@
 #include "benchmark/suite.h"
 #include "benchmark/trial.h"
 #include "common/check.h"
-#include "jist/planner_registry.h"
+#include "planners/registry.h"
 #include "support/test_support.h"
 
 namespace jist::bench {

@@ -5,8 +5,8 @@
 
 #include "collision/checks.h"
 #include "collision/follow_up.h"
-#include "jist/path_tools.h"
-#include "jist/planning_problem.h"
+#include "planning/path_tools.h"
+#include "planning/planning_problem.h"
 #include "manipulation/problem.h"
 #include "support/test_support.h"
 

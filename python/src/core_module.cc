@@ -23,7 +23,7 @@
 #include "commands.h"
 #include "common/check.h"
 #include "common/version.h"
-#include "jist/plan_file.h"
+#include "planning/plan_file.h"
 #include "kinematics/forward.h"
 #include "model/mujoco_load.h"
 #include "testbed/request_json.h"

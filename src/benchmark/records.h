@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "benchmark/suite.h"
-#include "jist/plan_result.h"
+#include "planning/plan_result.h"
 
 namespace jist::bench {
 

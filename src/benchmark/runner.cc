@@ -16,7 +16,7 @@
 #include "common/check.h"
 #include "common/data_dir.h"
 #include "common/parallel.h"
-#include "jist/planner_registry.h"
+#include "planners/registry.h"
 
 namespace jist::bench {
 namespace {

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "common/check.h"
+#include "planners/registry.h"
 #include "scene/families.h"
 
 namespace jist::bench {

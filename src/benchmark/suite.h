@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "jist/planner_registry.h"
+#include "planning/planner_info.h"
 #include "manipulation/problem.h"
 
 namespace jist::bench {

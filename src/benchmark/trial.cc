@@ -8,8 +8,8 @@
 #include "common/check.h"
 #include "common/hash.h"
 #include "common/rng.h"
-#include "jist/path_tools.h"
-#include "jist/planner_registry.h"
+#include "planning/path_tools.h"
+#include "planners/registry.h"
 #include "planning/termination.h"
 
 namespace jist::bench {

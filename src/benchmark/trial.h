@@ -19,8 +19,8 @@
 #include "benchmark/records.h"
 #include "benchmark/suite.h"
 #include "jist/ee_roadmap.h"
-#include "jist/plan_result.h"
-#include "jist/planning_problem.h"
+#include "planning/plan_result.h"
+#include "planning/planning_problem.h"
 #include "manipulation/problem.h"
 
 namespace jist::bench {

@@ -10,7 +10,7 @@
 
 #include "collision/collision_model.h"
 #include "jist/ee_roadmap.h"
-#include "jist/planning_problem.h"
+#include "planning/planning_problem.h"
 #include "planning/kdtree.h"
 #include "planning/msmo_astar.h"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "collision/checks.h"
-#include "jist/path_tools.h"
+#include "planning/path_tools.h"
 #include "kinematics/disp.h"
 #include "kinematics/forward.h"
 

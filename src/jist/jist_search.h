@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "jist/jist_planner.h"
-#include "jist/path_retarget.h"
-#include "jist/path_shortcut.h"
+#include "planning/path_retarget.h"
+#include "planning/path_shortcut.h"
 #include "planning/kdtree.h"
 
 namespace jist::detail {

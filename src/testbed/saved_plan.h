@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "jist/path_tools.h"
-#include "jist/plan_file.h"
-#include "jist/plan_result.h"
+#include "planning/path_tools.h"
+#include "planning/plan_file.h"
+#include "planning/plan_result.h"
 #include "manipulation/problem.h"
 #include "testbed/trial.h"
 

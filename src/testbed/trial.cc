@@ -7,7 +7,8 @@
 #include "common/check.h"
 #include "common/data_dir.h"
 #include "jist/ee_roadmap.h"
-#include "jist/plan_file.h"
+#include "planners/registry.h"
+#include "planning/plan_file.h"
 #include "testbed/recorder.h"
 
 namespace jist {

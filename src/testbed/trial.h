@@ -26,9 +26,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "jist/path_tools.h"
-#include "jist/plan_result.h"
-#include "jist/planner_registry.h"
+#include "planning/path_tools.h"
+#include "planning/plan_result.h"
+#include "planning/planner_info.h"
 #include "manipulation/problem.h"
 #include "render/camera.h"
 #include "sim/executor.h"

@@ -11,10 +11,11 @@
 #include "benchmark/outputs.h"
 #include "benchmark/records.h"
 #include "benchmark/runner.h"
-#include "benchmark/summary.h"
 #include "benchmark/suite.h"
+#include "benchmark/summary.h"
 #include "commands.h"
 #include "common/check.h"
+#include "planners/registry.h"
 
 namespace jist::cli {
 namespace {

@@ -8,9 +8,9 @@
 #include "common/check.h"
 #include "common/data_dir.h"
 #include "jist/ee_roadmap.h"
-#include "jist/path_tools.h"
-#include "jist/plan_file.h"
-#include "jist/planner_registry.h"
+#include "planning/path_tools.h"
+#include "planning/plan_file.h"
+#include "planners/registry.h"
 #include "manipulation/problem.h"
 
 namespace jist::cli {

@@ -7,7 +7,7 @@
 #include "benchmark/trial.h"
 #include "commands.h"
 #include "common/check.h"
-#include "jist/plan_file.h"
+#include "planning/plan_file.h"
 #include "testbed/saved_plan.h"
 #include "testbed/trial.h"
 

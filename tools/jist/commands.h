@@ -4,8 +4,8 @@
 #include <CLI/CLI.hpp>
 
 #include "common/rng.h"
-#include "jist/plan_result.h"
-#include "jist/planning_problem.h"
+#include "planning/plan_result.h"
+#include "planning/planning_problem.h"
 #include "manipulation/problem.h"
 #include "scene/scene_builder.h"
 #include "testbed/trial.h"

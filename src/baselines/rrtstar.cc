@@ -1,4 +1,4 @@
-#include "jist/baseline_rrtstar.h"
+#include "baselines/rrtstar.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
-#include "jist/baseline_ompl.h"
-#include "jist/path_tools.h"
+#include "baselines/ompl_glue.h"
+#include "planning/path_tools.h"
 
 namespace jist {
 namespace {

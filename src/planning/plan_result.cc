@@ -1,4 +1,4 @@
-#include "jist/plan_result.h"
+#include "planning/plan_result.h"
 
 namespace jist {
 

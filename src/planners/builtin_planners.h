@@ -4,15 +4,15 @@
 
 #include <vector>
 
-#include "jist/planner_registry.h"
+#include "planning/planner_info.h"
 
 namespace jist {
 
 PlannerInfo JistPlannerInfo();      // jist/jist_planner.cc
-PlannerInfo GraspRrtPlannerInfo();  // jist/baseline_grasp_rrt.cc
-PlannerInfo IkBiRrtPlannerInfo();   // jist/baseline_ik_birrt.cc
-PlannerInfo RrtStarPlannerInfo();   // jist/baseline_rrtstar.cc
-PlannerInfo ChompPlannerInfo();     // jist/baseline_chomp.cc
+PlannerInfo GraspRrtPlannerInfo();  // baselines/grasp_rrt.cc
+PlannerInfo IkBiRrtPlannerInfo();   // baselines/ik_birrt.cc
+PlannerInfo RrtStarPlannerInfo();   // baselines/rrtstar.cc
+PlannerInfo ChompPlannerInfo();     // baselines/chomp.cc
 
 std::vector<PlannerInfo> BuiltinPlanners();
 

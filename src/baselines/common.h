@@ -10,8 +10,8 @@
 
 #include "collision/collision_model.h"
 #include "common/rng.h"
-#include "jist/plan_result.h"
-#include "jist/planning_problem.h"
+#include "planning/plan_result.h"
+#include "planning/planning_problem.h"
 #include "kinematics/steering.h"
 #include "planning/termination.h"
 

@@ -1,4 +1,4 @@
-#include "jist/builtin_planners.h"
+#include "planners/builtin_planners.h"
 
 namespace jist {
 

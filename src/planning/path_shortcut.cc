@@ -1,4 +1,4 @@
-#include "jist/path_shortcut.h"
+#include "planning/path_shortcut.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "jist/plan_file.h"
+#include "planning/plan_file.h"
 
 #include <cmath>
 #include <cstdio>

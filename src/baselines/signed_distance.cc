@@ -1,4 +1,4 @@
-#include "jist/baseline_sdf.h"
+#include "baselines/signed_distance.h"
 
 #include <algorithm>
 #include <cmath>

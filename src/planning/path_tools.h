@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "collision/collision_model.h"
-#include "jist/plan_result.h"
-#include "jist/planning_problem.h"
+#include "planning/plan_result.h"
+#include "planning/planning_problem.h"
 
 namespace jist {
 

@@ -1,11 +1,11 @@
-#include "jist/baseline_ik_birrt.h"
+#include "baselines/ik_birrt.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
-#include "jist/baseline_ompl.h"
-#include "jist/path_tools.h"
+#include "baselines/ompl_glue.h"
+#include "planning/path_tools.h"
 
 namespace jist {
 

@@ -12,8 +12,8 @@
 
 #include "collision/collision_model.h"
 #include "common/rng.h"
-#include "jist/path_tools.h"
-#include "jist/planning_problem.h"
+#include "planning/path_tools.h"
+#include "planning/planning_problem.h"
 
 namespace jist {
 

@@ -1,15 +1,15 @@
 // RRT* (Karaman and Frazzoli 2011), OMPL's implementation, as the asymptotically optimal
 // comparison: the same goal states as IK-BiRRT (collision-free IK solutions at the goal
-// poses), the same collision checker (baseline_ompl.h), and the DISP objective, so RRT*
+// poses), the same collision checker (ompl_glue.h), and the DISP objective, so RRT*
 // minimises exactly the cost every planner reports (a motion's cost is the DISP summed along
 // it at PathCost's 0.02 rad discretisation). Anytime: it keeps improving until the termination;
 // each improvement (ProblemDefinition's intermediate-solution callback) enters the history.
 #pragma once
 
-#include "jist/baseline_common.h"
-#include "jist/plan_result.h"
-#include "jist/planner_registry.h"
-#include "jist/planning_problem.h"
+#include "baselines/common.h"
+#include "planning/plan_result.h"
+#include "planning/planner_info.h"
+#include "planning/planning_problem.h"
 
 namespace jist {
 

@@ -1,9 +1,9 @@
-#include "jist/path_retarget.h"
+#include "planning/path_retarget.h"
 
 #include <algorithm>
 
 #include "collision/checks.h"
-#include "jist/path_tools.h"
+#include "planning/path_tools.h"
 #include "kinematics/disp.h"
 #include "kinematics/forward.h"
 

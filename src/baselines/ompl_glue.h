@@ -36,8 +36,8 @@
 
 #include "collision/collision_model.h"
 #include "common/rng.h"
-#include "jist/baseline_common.h"
-#include "jist/planning_problem.h"
+#include "baselines/common.h"
+#include "planning/planning_problem.h"
 #include "planning/termination.h"
 
 namespace jist {

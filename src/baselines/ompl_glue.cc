@@ -1,4 +1,4 @@
-#include "jist/baseline_ompl.h"
+#include "baselines/ompl_glue.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "jist/planning_problem.h"
+#include "planning/planning_problem.h"
 
 #include "manipulation/problem.h"
 

@@ -1,10 +1,10 @@
-#include "jist/baseline_common.h"
+#include "baselines/common.h"
 
 #include <algorithm>
 #include <numeric>
 
 #include "collision/checks.h"
-#include "jist/path_tools.h"
+#include "planning/path_tools.h"
 
 namespace jist {
 

@@ -21,10 +21,10 @@
 // The search goes on until the termination (anytime).
 #pragma once
 
-#include "jist/baseline_common.h"
-#include "jist/plan_result.h"
-#include "jist/planner_registry.h"
-#include "jist/planning_problem.h"
+#include "baselines/common.h"
+#include "planning/plan_result.h"
+#include "planning/planner_info.h"
+#include "planning/planning_problem.h"
 
 namespace jist {
 

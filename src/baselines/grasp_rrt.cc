@@ -1,12 +1,12 @@
-#include "jist/baseline_grasp_rrt.h"
+#include "baselines/grasp_rrt.h"
 
 #include <algorithm>
 #include <cmath>
 #include <unordered_set>
 
 #include "collision/checks.h"
-#include "jist/baseline_common.h"
-#include "jist/path_tools.h"
+#include "baselines/common.h"
+#include "planning/path_tools.h"
 #include "kinematics/disp.h"
 #include "kinematics/forward.h"
 #include "planning/kdtree.h"

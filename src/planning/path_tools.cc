@@ -1,4 +1,4 @@
-#include "jist/path_tools.h"
+#include "planning/path_tools.h"
 
 #include <algorithm>
 #include <cmath>

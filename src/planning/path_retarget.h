@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "collision/collision_model.h"
-#include "jist/planning_problem.h"
+#include "planning/planning_problem.h"
 #include "kinematics/steering.h"
 
 namespace jist {

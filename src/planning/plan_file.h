@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "jist/plan_result.h"
+#include "planning/plan_result.h"
 #include "manipulation/problem.h"
 
 namespace jist {

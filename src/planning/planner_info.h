@@ -1,5 +1,5 @@
-// Every planner behind one interface, by name: `jist plan --planner NAME`, the benchmarks and
-// users' own code choose them the same way.
+// What every planner is, independent of any one planner: its name, its description, its solve
+// function, and the settings it takes as `--set name=value` strings.
 #pragma once
 
 #include <functional>
@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "common/rng.h"
-#include "jist/plan_result.h"
-#include "jist/planning_problem.h"
+#include "planning/plan_result.h"
+#include "planning/planning_problem.h"
 #include "planning/termination.h"
 
 namespace jist {
@@ -27,15 +27,6 @@ struct PlannerInfo {
       solve;
   bool needs_roadmap = false;  ///< the problem must carry an end-effector roadmap
 };
-
-/// All planners, in the order `jist plan --help` lists them.
-const std::vector<PlannerInfo>& Planners();
-
-/// The planner of that name; throws InputError listing the valid names.
-const PlannerInfo& FindPlanner(const std::string& name);
-
-/// Adds a planner of the user's own (a name already taken is an InputError).
-void RegisterPlanner(PlannerInfo info);
 
 /// Helpers for planners parsing their options: the value of `name` as a number, with the
 /// valid range in the error; every key must be consumed (Finish lists unknown ones).

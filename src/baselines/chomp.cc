@@ -1,12 +1,12 @@
-#include "jist/baseline_chomp.h"
+#include "baselines/chomp.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "collision/checks.h"
-#include "jist/baseline_sdf.h"
-#include "jist/path_tools.h"
+#include "baselines/signed_distance.h"
+#include "planning/path_tools.h"
 #include "kinematics/forward.h"
 
 namespace jist {

@@ -12,9 +12,9 @@
 // found is returned (no smoothing).
 #pragma once
 
-#include "jist/plan_result.h"
-#include "jist/planner_registry.h"
-#include "jist/planning_problem.h"
+#include "planning/plan_result.h"
+#include "planning/planner_info.h"
+#include "planning/planning_problem.h"
 #include "kinematics/steering.h"
 
 namespace jist {

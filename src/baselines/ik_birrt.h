@@ -1,15 +1,15 @@
 // IK-BiRRT, the IK-based variant of CBiRRT the JIST paper compares against: inverse kinematics
 // at the goal poses gives collision-free goal configurations, which root the goal tree of a
 // bidirectional RRT (OMPL's RRTConnect, on a state space and validity checker built on this
-// project's collision checker, see baseline_ompl.h); when the start tree meets a goal tree the
+// project's collision checker, see ompl_glue.h); when the start tree meets a goal tree the
 // path is shortcut (OMPL's PathSimplifier with the DISP objective and our validity) and
 // returned. Not anytime: the raw path and the shortcut one are the two entries of the history.
 #pragma once
 
-#include "jist/baseline_common.h"
-#include "jist/plan_result.h"
-#include "jist/planner_registry.h"
-#include "jist/planning_problem.h"
+#include "baselines/common.h"
+#include "planning/plan_result.h"
+#include "planning/planner_info.h"
+#include "planning/planning_problem.h"
 
 namespace jist {
 
