@@ -330,7 +330,7 @@ def execute(plan: PlanResult | str | _os.PathLike, objects: Optional[int] = None
         return _run(req, str(path), progress)
 
 
-def bench(suite: str = "small", planners: Sequence[str] = ("jist",), trials: int = 5,
+def bench(suite: str, planners: Sequence[str] = ("jist",), trials: int = 5,
           time: Optional[float] = None, out: Optional[str] = None,
           args: Sequence[str] = ()) -> list:
     """Runs ``jist bench`` (the planning benchmark) and returns its records, one dict per

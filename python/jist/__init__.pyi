@@ -68,6 +68,6 @@ def execute(plan: PlanResult | str | os.PathLike, objects: Optional[int] = ...,
             clearance: Optional[float] = ..., video: Optional[str] = ...,
             frames_dir: Optional[str] = ..., size: Sequence[int] = ...,
             progress: Optional[Progress] = ...) -> RunResult: ...
-def bench(suite: str = ..., planners: Sequence[str] = ..., trials: int = ...,
+def bench(suite: str, planners: Sequence[str] = ..., trials: int = ...,
           time: Optional[float] = ..., out: Optional[str] = ...,
           args: Sequence[str] = ...) -> list[dict]: ...
