@@ -6,6 +6,7 @@
 
 #include "common/check.h"
 #include "common/data_dir.h"
+#include "common/files.h"
 #include "jist/ee_roadmap.h"
 #include "planners/registry.h"
 #include "planning/plan_file.h"
@@ -360,10 +361,7 @@ json TrialJson(const TrialResult& r) {
 }
 
 void WriteTrialJson(const TrialResult& result, const std::string& path) {
-  std::ofstream file(path);
-  if (!file) throw InputError(StrCat("cannot write the result file '", path, "'"));
-  file << TrialJson(result).dump(2) << "\n";
-  if (!file) throw InputError(StrCat("cannot write the result file '", path, "'"));
+  WriteFileReplacing(path, TrialJson(result).dump(2) + "\n", "the result file");
 }
 
 }  // namespace jist

@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "common/check.h"
 #include "common/data_dir.h"
+#include "common/files.h"
 #include "jist/ee_roadmap.h"
 #include "planning/path_tools.h"
 #include "planning/plan_file.h"
@@ -20,6 +21,29 @@ void AddBenchSeedFlag(CLI::App* cmd, bool& flag, const std::string& replays) {
                 "Seed the planner as `jist bench` does on this clutter seed (from --seed and "
                 "--planner) instead of with --seed itself; with the suite's settings (--set "
                 "kappa=20 for jist) " + replays);
+}
+
+void AddTrajectoryOptions(CLI::App* cmd, TrajectoryOptions& o) {
+  cmd->add_option("--trajectory", o.file,
+                  "Also write the plan's time-parameterised trajectory, as the executor follows "
+                  "it, in the shape of ROS's JointTrajectory (joint_names; points with "
+                  "positions, velocities, accelerations, time_from_start)");
+  cmd->add_option("--trajectory-rate", o.rate, "Samples per second of --trajectory")
+      ->check(CLI::Range(kMinTrajectoryRate, kMaxTrajectoryRate))
+      ->capture_default_str();
+}
+
+void WriteTrajectoryIfAsked(const TrajectoryOptions& o, const RobotModel& robot,
+                            const PlanResult& plan, const TimingSettings& timing) {
+  if (o.file.empty()) return;
+  if (!plan.solved()) {
+    std::printf("  no trajectory written: the plan is not solved\n");
+    return;
+  }
+  const nlohmann::json doc = PlanTrajectoryJson(robot, plan.path, timing, o.rate);
+  WriteTrajectoryFile(doc, o.file, "--trajectory");
+  std::printf("  wrote %s (%zu points, %.2f s)\n", o.file.c_str(), doc["points"].size(),
+              doc["duration"].get<double>());
 }
 
 void AddPlanningOptions(CLI::App* cmd, PlanningOptions& o) {
@@ -91,7 +115,11 @@ void RegisterPlan(CLI::App& app) {
                    "and --paper-goal-test this is the benchmark's trial, the same search "
                    "iteration by iteration");
   cmd->add_option("--out", *out, "Output plan file (JSON)")->required();
+  auto trajectory = std::make_shared<TrajectoryOptions>();
+  AddTrajectoryOptions(cmd, *trajectory);
   cmd->callback([=] {
+    CheckOutputPath(*out, "--out");
+    if (!trajectory->file.empty()) CheckOutputPath(trajectory->file, "--trajectory");
     TrialRequest trial = MakeTrialRequest(*request, *o);
     trial.problem.check_follow_up = !*paper_goal_test;
     const ManipulationProblem problem = PrepareTrial(trial);
@@ -162,6 +190,7 @@ void RegisterPlan(CLI::App& app) {
                   static_cast<unsigned long long>(c.rejected_follow_up));
     }
     std::printf("wrote %s and %s\n", out->c_str(), scene_path.string().c_str());
+    WriteTrajectoryIfAsked(*trajectory, *problem.robot, result, trial.execution.transit);
     if (!result.solved()) throw PlanNotSolved();
   });
 }

@@ -7,6 +7,7 @@
 #include "benchmark/trial.h"
 #include "commands.h"
 #include "common/check.h"
+#include "common/files.h"
 #include "planning/plan_file.h"
 #include "testbed/saved_plan.h"
 #include "testbed/trial.h"
@@ -134,8 +135,13 @@ void RegisterRun(CLI::App& app) {
                   "Camera: a model camera name, or azimuth,elevation[,distance[,x,y,z]] "
                   "(degrees, metres) replacing the scene's default view");
   cmd->add_option("--size", *size, "Image width and height")->expected(2)->capture_default_str();
+  auto trajectory = std::make_shared<TrajectoryOptions>();
+  AddTrajectoryOptions(cmd, *trajectory);
   cmd->callback([=] {
     const auto t0 = std::chrono::steady_clock::now();
+    if (!json_path->empty()) CheckOutputPath(*json_path, "--json");
+    if (!video->empty()) CheckOutputPath(*video, "--render");
+    if (!trajectory->file.empty()) CheckOutputPath(trajectory->file, "--trajectory");
     PlanFile saved;
     if (!plan_path->empty()) {
       saved = ReadPlanFile(*plan_path);
@@ -171,6 +177,8 @@ void RegisterRun(CLI::App& app) {
     } else {
       UseSavedPlan(result, saved, *plan_path);
     }
+    WriteTrajectoryIfAsked(*trajectory, *result.problem.robot, result.plan,
+                           result.request.execution.transit);
     ExecuteTrial(result);
     result.timings.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     PrintTrialSummary(result);
