@@ -8,6 +8,7 @@
 
 #include "support/e2e_request.h"
 #include "support/test_support.h"
+#include "testbed/trajectory_file.h"
 #include "testbed/trial.h"
 
 namespace jist {
@@ -43,6 +44,11 @@ TEST_P(Pick, PlansExecutesAndLiftsTheTarget) {
   EXPECT_LE(e.peak_velocity_ratio, 1.0 + 1e-9);
   EXPECT_LE(e.peak_acceleration_ratio, 1.0 + 1e-9);
   EXPECT_GT(e.transit_duration, 0);
+  // The exported trajectory is the transit the executor followed.
+  const nlohmann::json trajectory = PlanTrajectoryJson(
+      *result.problem.robot, result.plan.path, result.request.execution.transit, 50);
+  EXPECT_DOUBLE_EQ(trajectory.at("duration").get<double>(), e.transit_duration);
+  EXPECT_EQ(trajectory.at("joint_names"), result.problem.robot->joint_names());
   EXPECT_EQ(e.clutter.size(), result.problem.scene.objects.size() - 1);
   EXPECT_TRUE(e.warnings.empty());
   // Nothing was rendered: no video, no key frames.

@@ -201,6 +201,28 @@ class PlanResult:
             doc["scene"] = scene.name
         _write_atomic(path, _json.dumps(doc, indent=1) + "\n")
 
+    def trajectory(self, rate: float = 50.0) -> dict:
+        """The path time-parameterised as the executor follows it (its transit timing, within
+        the robot's joint velocity and acceleration limits), sampled ``rate`` times a second
+        and at its end: a dict in the shape of ROS's trajectory_msgs/JointTrajectory
+        (jist-trajectory/1, what ``jist plan --trajectory`` writes): ``joint_names`` and
+        ``points``, each with ``positions``, ``velocities``, ``accelerations`` and
+        ``time_from_start`` ({"sec", "nanosec"}), plus ``duration`` (s) and the timing used.
+        Raises ValueError when the plan is not solved or the rate is outside [1, 1000] Hz."""
+        if not self.solved:
+            raise ValueError(f"trajectory: the plan is not solved (status {self.status})")
+        if isinstance(rate, bool) or not isinstance(rate, (int, float, np.number)):
+            raise ValueError(f"rate {rate!r}: must be a number of samples per second")
+        d = self.document
+        req = _request(d["robot"], d["gripper"], d["scene_name"], d["seed"], d.get("arm"),
+                       d["task"], flange=d.get("flange"), time=1.0)
+        return _json.loads(_core.plan_trajectory(_json.dumps(req), self.path.tolist(),
+                                                 float(rate)))
+
+    def save_trajectory(self, path, rate: float = 50.0) -> None:
+        """Writes trajectory(rate) as JSON (replacing an existing file only once complete)."""
+        _write_atomic(_pathlib.Path(path), _json.dumps(self.trajectory(rate), indent=1) + "\n")
+
 
 def _write_atomic(path: _pathlib.Path, text: str) -> None:
     fd, tmp = _tempfile.mkstemp(dir=path.parent or ".", prefix=path.name, suffix=".partial")

@@ -28,6 +28,7 @@
 #include "model/mujoco_load.h"
 #include "testbed/request_json.h"
 #include "testbed/saved_plan.h"
+#include "testbed/trajectory_file.h"
 #include "testbed/trial.h"
 
 namespace nb = nanobind;
@@ -210,6 +211,18 @@ std::vector<double> TcpPoseOf(const std::string& request_json, const std::vector
   return {p.x(), p.y(), p.z(), quat[0], quat[1], quat[2], quat[3]};
 }
 
+std::string PlanTrajectory(const std::string& request_json,
+                           const std::vector<std::vector<double>>& path, double rate) {
+  const TrialRequest r = Request(request_json, nullptr);
+  std::vector<VecX> waypoints;
+  waypoints.reserve(path.size());
+  for (const std::vector<double>& row : path) {
+    waypoints.push_back(Eigen::Map<const VecX>(row.data(), static_cast<Eigen::Index>(row.size())));
+  }
+  nb::gil_scoped_release release;
+  return PlanTrajectoryJson(r, waypoints, rate).dump();
+}
+
 std::string ReadPlan(const std::string& path) { return PlanFileJson(ReadPlanFile(path)).dump(); }
 
 int Cli(const std::vector<std::string>& args, bool raise_input_errors) {
@@ -246,6 +259,9 @@ NB_MODULE(_core, m) {
         "Compiles MJCF text; returns the mjModel address, owned by the caller.");
   m.def("tcp_pose", &TcpPoseOf, nb::arg("request_json"), nb::arg("q"),
         "The TCP pose [x y z qw qx qy qz] at planning-joint values q, from jist's kinematics.");
+  m.def("plan_trajectory", &PlanTrajectory, nb::arg("request_json"), nb::arg("path"),
+        nb::arg("rate"),
+        "The path time-parameterised as the executor follows it: jist-trajectory/1 JSON.");
   m.def("read_plan", &ReadPlan, nb::arg("path"), "Reads and checks a jist-plan/1 file.");
   m.def("cli", &Cli, nb::arg("argv"), nb::arg("raise_input_errors") = false,
         "Runs the jist command line; returns its exit status (bad input: ValueError when "

@@ -37,6 +37,32 @@ def test_a_python_plan_equals_the_command_line_plan(tmp_path, run_cli, cache_dir
     assert cli.counters["iterations"] == p.counters["iterations"]
 
 
+def test_the_trajectory_is_the_command_lines_and_starts_and_ends_on_the_path(
+        tmp_path, run_cli, cache_dir):
+    p = jist.plan(**PICK, iterations=ITERATIONS, cache_dir=cache_dir)
+    assert p.solved, p.status
+    traj = tmp_path / "traj.json"
+    r = run_cli("plan", "--robot", "iiwa14", "--gripper", "parallel", "--scene", "table",
+                "--seed", "2", "--iterations", str(ITERATIONS), "--time", "0",
+                "--out", str(tmp_path / "cli.json"), "--trajectory", str(traj),
+                "--trajectory-rate", "100")
+    assert r.returncode == 0, r.stderr
+    mine = p.trajectory(rate=100)
+    assert mine == json.loads(traj.read_text())
+    assert mine["format"] == "jist-trajectory/1"
+    assert mine["joint_names"] == p.joint_names
+    points = mine["points"]
+    np.testing.assert_allclose(points[0]["positions"], p.path[0], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(points[-1]["positions"], p.path[-1], rtol=0, atol=1e-12)
+    times = [t["time_from_start"]["sec"] + 1e-9 * t["time_from_start"]["nanosec"] for t in points]
+    assert times[0] == 0 and all(b > a for a, b in zip(times, times[1:]))
+    assert times[-1] == pytest.approx(mine["duration"], abs=1e-9)
+    p.save_trajectory(tmp_path / "saved.json", rate=100)
+    assert json.loads((tmp_path / "saved.json").read_text()) == mine
+    with pytest.raises(ValueError, match="rate"):
+        p.trajectory(rate=0)
+
+
 def test_the_composed_model_puts_the_tcp_where_jist_kinematics_does(cache_dir):
     p = jist.plan(**PICK, iterations=ITERATIONS, cache_dir=cache_dir)
     model = jist.compose(PICK["robot"], PICK["gripper"], PICK["scene"], seed=PICK["seed"])

@@ -8,6 +8,7 @@
 #include "planning/planning_problem.h"
 #include "manipulation/problem.h"
 #include "scene/scene_builder.h"
+#include "testbed/trajectory_file.h"
 #include "testbed/trial.h"
 
 namespace jist::cli {
@@ -48,6 +49,17 @@ void AddPlanningOptions(CLI::App* cmd, PlanningOptions& options);
 /// --bench-seed: the planner seeded as `jist bench` seeds it (bench::PlannerSeed of --seed
 /// and --planner); `replays` says what the flag, with the suite's settings, then replays.
 void AddBenchSeedFlag(CLI::App* cmd, bool& flag, const std::string& replays);
+
+/// --trajectory FILE and --trajectory-rate HZ: the plan's time-parameterised trajectory
+/// (jist-trajectory/1, ROS JointTrajectory-shaped), shared by plan and run.
+struct TrajectoryOptions {
+  std::string file;
+  double rate = 50;
+};
+void AddTrajectoryOptions(CLI::App* cmd, TrajectoryOptions& options);
+/// Writes it when asked and the plan is solved (prints what it wrote; a note when unsolved).
+void WriteTrajectoryIfAsked(const TrajectoryOptions& options, const RobotModel& robot,
+                            const PlanResult& plan, const TimingSettings& timing);
 
 /// The testbed request of the scene and planning options (--set parsed, the budget checked).
 TrialRequest MakeTrialRequest(const SceneRequest& scene, const PlanningOptions& options);
