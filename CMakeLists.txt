@@ -60,5 +60,27 @@ if(JIST_BUILD_PYTHON)
 endif()
 
 if(NOT SKBUILD)
+  # The data the library and the command read (DataDir), and the benchmark's plot script.
   install(DIRECTORY models scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/jist)
+  install(PROGRAMS tools/bench_plots.py DESTINATION ${CMAKE_INSTALL_DATADIR}/jist/tools)
+
+  # The CMake package (find_package(jist), target jist::jist) and jist.pc.
+  include(CMakePackageConfigHelpers)
+  set(JIST_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/jist)
+  set(JIST_PACKAGE_DATA_DIR ${CMAKE_INSTALL_DATADIR}/jist)
+  install(EXPORT jistTargets NAMESPACE jist:: DESTINATION ${JIST_CMAKE_DIR})
+  configure_package_config_file(cmake/jistConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/jistConfig.cmake INSTALL_DESTINATION ${JIST_CMAKE_DIR}
+)
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/jistConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/jistConfig.cmake ${PROJECT_BINARY_DIR}/jistConfigVersion.cmake
+          DESTINATION ${JIST_CMAKE_DIR})
+  # Static libraries in dependency order, the most dependent first, for the linker.
+  set(JIST_PC_LIBS "")
+  foreach(lib IN LISTS JIST_EXPORTED_LIBRARIES)
+    set(JIST_PC_LIBS "-l${lib} ${JIST_PC_LIBS}")
+  endforeach()
+  configure_file(cmake/jist.pc.in ${PROJECT_BINARY_DIR}/jist.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/jist.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endif()

@@ -50,3 +50,7 @@ set_target_properties(mujoco::mujoco PROPERTIES
   IMPORTED_SONAME "${_jist_soname}"
   INTERFACE_INCLUDE_DIRECTORIES "${_jist_include}")
 message(STATUS "MuJoCo ${JIST_MUJOCO_VERSION}: ${_jist_library}")
+# For the installed CMake package and jist.pc.
+set(JIST_MUJOCO_LIBRARY "${_jist_library}")
+set(JIST_MUJOCO_INCLUDE_DIR "${_jist_include}")
+set(JIST_MUJOCO_SONAME "${_jist_soname}")

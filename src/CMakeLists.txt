@@ -1,16 +1,26 @@
-# One library per folder; the dependency arrows point down (see README "Architecture").
+# One library per folder; the dependency arrows point down (see README "Source layout").
+# Each is installed and exported as jist::<folder> (the JIST planner's as jist::planner);
+# jist::jist is all of them.
+set(JIST_EXPORTED_LIBRARIES "")
 function(jist_library name)
-  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "EXPORT_NAME" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc)
   add_library(jist_${name} STATIC ${sources})
-  target_include_directories(jist_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(jist_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/jist>)
   target_link_libraries(jist_${name} PUBLIC ${ARG_DEPS})
-  set_target_properties(jist_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(NOT ARG_EXPORT_NAME)
+    set(ARG_EXPORT_NAME ${name})
+  endif()
+  set_target_properties(jist_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON
+                                                EXPORT_NAME ${ARG_EXPORT_NAME})
+  set(JIST_EXPORTED_LIBRARIES ${JIST_EXPORTED_LIBRARIES} jist_${name} PARENT_SCOPE)
 endfunction()
 
 jist_library(common DEPS Eigen3::Eigen)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/common/version.h.in ${PROJECT_BINARY_DIR}/generated/common/version.h)
-target_include_directories(jist_common PUBLIC ${PROJECT_BINARY_DIR}/generated)
+target_include_directories(jist_common PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 target_compile_definitions(jist_common PRIVATE
   JIST_SOURCE_DATA_DIR="${JIST_SOURCE_DATA_DIR}"
   JIST_INSTALL_DATA_DIR="${JIST_INSTALL_DATA_DIR}")
@@ -20,7 +30,7 @@ jist_library(collision DEPS jist_kinematics fcl)
 jist_library(scene DEPS jist_collision nlohmann_json::nlohmann_json)
 jist_library(manipulation DEPS jist_scene)
 jist_library(planning DEPS jist_manipulation)
-jist_library(jist DEPS jist_planning Threads::Threads)
+jist_library(jist EXPORT_NAME planner DEPS jist_planning Threads::Threads)
 jist_library(baselines DEPS jist_planning ${OMPL_LIBRARIES})
 target_include_directories(jist_baselines SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 jist_library(planners DEPS jist_jist jist_baselines)
@@ -29,6 +39,18 @@ jist_library(sim DEPS jist_manipulation jist_render)
 jist_library(testbed DEPS jist_planners jist_sim jist_render)
 jist_library(benchmark DEPS jist_testbed nlohmann_json::nlohmann_json)
 
-# Everything, for the command-line program, tests and benchmarks.
+# Everything, for the command-line program, tests, benchmarks and users (jist::jist).
 add_library(jist_all INTERFACE)
-target_link_libraries(jist_all INTERFACE jist_common jist_model jist_kinematics jist_collision jist_scene jist_manipulation jist_planning jist_jist jist_baselines jist_planners jist_render jist_sim jist_testbed jist_benchmark)
+target_link_libraries(jist_all INTERFACE ${JIST_EXPORTED_LIBRARIES})
+set_target_properties(jist_all PROPERTIES EXPORT_NAME jist)
+add_library(jist::jist ALIAS jist_all)
+
+if(NOT SKBUILD)
+  install(TARGETS ${JIST_EXPORTED_LIBRARIES} jist_all EXPORT jistTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/jist
+          FILES_MATCHING PATTERN "*.h")
+  install(FILES ${PROJECT_BINARY_DIR}/generated/common/version.h
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/jist/common)
+endif()
+set(JIST_EXPORTED_LIBRARIES ${JIST_EXPORTED_LIBRARIES} PARENT_SCOPE)

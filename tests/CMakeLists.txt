@@ -38,3 +38,12 @@ set_tests_properties(slurm_bench PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 add_test(NAME bench_replay
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_replay_test.sh $<TARGET_FILE:jist>
                  ${CMAKE_CURRENT_BINARY_DIR}/bench_replay)
+
+# `cmake --install`, then a downstream project on find_package(jist) and jist::jist
+# (tests/downstream), jist.pc, and the installed `jist bench` with its plot script.
+if(NOT SKBUILD)
+  add_test(NAME install_package
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_package)
+  set_tests_properties(install_package PROPERTIES TIMEOUT 600)
+endif()

@@ -10,7 +10,9 @@ set_target_properties(jist_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(jist jist/main.cc)
 target_link_libraries(jist PRIVATE jist_cli)
-set_target_properties(jist PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The installed program finds libmujoco where the build did (the mujoco package's folder).
+set_target_properties(jist PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+                                      INSTALL_RPATH "${JIST_MUJOCO_LIBRARY_DIR}")
 if(NOT SKBUILD)
   install(TARGETS jist RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
