@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package the project needs to build, test, render and benchmark, and
-# the pinned Python packages of requirements.txt (MuJoCo among them) into .venv.
+# Installs the Debian 12 packages the project needs and the pinned Python packages of
+# requirements.txt (MuJoCo among them) into .venv.
+#
+#   tools/install-deps.sh              build jist, plan, execute, render, video, plots (the demo)
+#   tools/install-deps.sh --tests      also GoogleTest, Google Benchmark and a one-node Slurm
+#                                      cluster for the test suite (tools/test.sh)
+#   tools/install-deps.sh --cluster    also Slurm and munge, for `jist bench` on a cluster
+#
 # Idempotent: what is already present is skipped, so it is cheap to run before every build.
 set -euo pipefail
 
@@ -12,17 +18,29 @@ packages=(
   libtinyxml2-dev          # MJCF composition
   libosmesa6-dev           # off-screen OpenGL rendering without display or GPU
   libpng-dev zlib1g-dev    # PNG output
-  ffmpeg                   # MP4 encoding (H.264) and ffprobe in tests
+  ffmpeg                   # MP4 encoding (H.264)
   nlohmann-json3-dev       # plan and result files
   libcli11-dev             # command-line parsing
   libompl-dev              # baseline planners (RRTConnect, RRT*)
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev  # named by OMPL's CMake package
-  googletest libgtest-dev libgmock-dev  # tests
-  libbenchmark-dev         # micro-benchmarks
   python3 python3-venv     # .venv for MuJoCo from PyPI and the Python package
   python3-matplotlib       # benchmark plots
-  slurm-wlm munge          # jist bench on a cluster; tests/slurm_bench_test.sh runs a one-node cluster
 )
+cluster=(slurm-wlm munge)  # jist bench on a cluster (tools/slurm)
+tests=(
+  googletest libgtest-dev libgmock-dev  # the C++ tests
+  libbenchmark-dev         # micro-benchmarks
+  "${cluster[@]}"          # tests/slurm_bench_test.sh runs a one-node cluster
+)
+
+for arg in "$@"; do
+  case "$arg" in
+    --tests) packages+=("${tests[@]}") ;;
+    --cluster) packages+=("${cluster[@]}") ;;
+    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "install-deps: unknown option '$arg' (allowed: --tests, --cluster)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

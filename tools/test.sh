@@ -3,8 +3,8 @@
 # package (pip install . into .venv) with pytest. Installs whatever is missing first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./tools/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+./tools/install-deps.sh --tests
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DJIST_BUILD_TESTS=ON -DJIST_BUILD_BENCHMARKS=ON
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)"
 # The package, built in build/python so a rebuild is incremental, then its tests.
