@@ -163,7 +163,7 @@ BenchRecords RunBenchmark(const BenchSuite& suite, const RunOptions& options) {
               suite.setups[first.setup_index], suite.seed_base + uint64_t(first.trial),
               suite.follow_up);
           for (int i = unit_begin[u]; i < unit_begin[u + 1] && !cancel.load(); ++i) {
-            out.records[i] = RunTrial(context, problem, keys[i].setup_index, keys[i].trial,
+            out.records[i] = RunBenchTrial(context, problem, keys[i].setup_index, keys[i].trial,
                                       keys[i].planner_index);
             std::lock_guard<std::mutex> lock(mutex);
             ++done;

@@ -10,6 +10,7 @@
 #include "common/rng.h"
 #include "planning/path_tools.h"
 #include "planners/registry.h"
+#include "planners/solve.h"
 #include "planning/termination.h"
 
 namespace jist::bench {
@@ -68,15 +69,16 @@ TrialProblem MakeTrialProblem(const BenchSetup& setup, uint64_t seed, bool follo
   return out;
 }
 
-TrialRecord RunTrial(const TrialContext& context, int setup_index, int trial, int planner_index) {
+TrialRecord RunBenchTrial(const TrialContext& context, int setup_index, int trial,
+                          int planner_index) {
   const BenchSuite& suite = *context.suite;
   const TrialProblem problem = MakeTrialProblem(
       suite.setups.at(setup_index), suite.seed_base + static_cast<uint64_t>(trial), suite.follow_up);
-  return RunTrial(context, problem, setup_index, trial, planner_index);
+  return RunBenchTrial(context, problem, setup_index, trial, planner_index);
 }
 
-TrialRecord RunTrial(const TrialContext& context, const TrialProblem& trial_problem,
-                     int setup_index, int trial, int planner_index) {
+TrialRecord RunBenchTrial(const TrialContext& context, const TrialProblem& trial_problem,
+                          int setup_index, int trial, int planner_index) {
   const BenchSuite& suite = *context.suite;
   const BenchSetup& setup = suite.setups.at(setup_index);
   TrialRecord r;
@@ -111,16 +113,15 @@ TrialRecord RunTrial(const TrialContext& context, const TrialProblem& trial_prob
   }
 
   // 2. Plan within the budget.
-  PlannerOptions options;
+  SolveRequest solve{.planner = r.planner,
+                     .time_limit = suite.time_limit,
+                     .iteration_limit = suite.iteration_limit,
+                     .cancel = context.cancel};
   if (auto it = suite.planner_settings.find(r.planner); it != suite.planner_settings.end()) {
-    options = it->second;
+    solve.options = it->second;
   }
   Rng rng(PlannerSeed(r.seed, r.planner));
-  Termination termination;
-  if (suite.time_limit > 0) termination.SetTimeLimit(suite.time_limit);
-  if (suite.iteration_limit > 0) termination.SetIterationLimit(suite.iteration_limit);
-  if (context.cancel != nullptr) termination.SetCancelFlag(context.cancel);
-  const PlanResult result = planner.solve(planning, options, termination, rng);
+  const PlanResult result = Solve(planning, solve, rng);
   RecordResult(suite, result, r);
 
   // 3. Check the path: clearance at its waypoints, MuJoCo's own contacts along it; then run it.

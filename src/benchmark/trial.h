@@ -72,10 +72,11 @@ TrialProblem MakeTrialProblem(const BenchSetup& setup, uint64_t seed, bool follo
 /// Runs one trial on its seed's problem. A problem MakeProblem rejected is recorded with
 /// status kProblemErrorStatus (the planner does not run); an InputError from the planner (bad
 /// settings) propagates.
-TrialRecord RunTrial(const TrialContext& context, const TrialProblem& problem, int setup_index,
-                     int trial, int planner_index);
+TrialRecord RunBenchTrial(const TrialContext& context, const TrialProblem& problem,
+                          int setup_index, int trial, int planner_index);
 /// The same, making the problem first.
-TrialRecord RunTrial(const TrialContext& context, int setup_index, int trial, int planner_index);
+TrialRecord RunBenchTrial(const TrialContext& context, int setup_index, int trial,
+                          int planner_index);
 
 /// Fills the record's outcome fields from a planner's result (checkpoint costs from its
 /// history), without the path checks; exposed for tests.

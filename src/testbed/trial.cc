@@ -9,6 +9,7 @@
 #include "common/files.h"
 #include "jist/ee_roadmap.h"
 #include "planners/registry.h"
+#include "planners/solve.h"
 #include "planning/plan_file.h"
 #include "testbed/recorder.h"
 
@@ -177,14 +178,15 @@ PlanResult PlanTrial(const ManipulationProblem& problem, const TrialRequest& req
         request.verbose);
   }
   if (timings != nullptr) timings->roadmap = Since(t0);
-  Termination termination;
-  if (request.planning_time > 0) termination.SetTimeLimit(request.planning_time);
-  if (request.iterations > 0) termination.SetIterationLimit(request.iterations);
-  termination.SetStopAtFirstSolution(request.first_solution);
-  termination.SetCancelFlag(request.cancel);
-  termination.SetProgressCounter(request.progress_iterations);
+  SolveRequest solve{.planner = request.planner,
+                     .options = request.planner_options,
+                     .time_limit = request.planning_time,
+                     .iteration_limit = request.iterations,
+                     .first_solution = request.first_solution,
+                     .cancel = request.cancel,
+                     .progress_iterations = request.progress_iterations};
   t0 = Clock::now();
-  PlanResult result = planner.solve(planning, request.planner_options, termination, rng);
+  PlanResult result = Solve(planning, solve, rng);
   if (timings != nullptr) timings->planning = Since(t0);
   if (validation != nullptr && result.solved()) {
     *validation = ValidatePathWithMujoco(planning, result.path);
