@@ -358,7 +358,7 @@ TEST(BenchRecords, DigestSeesDeterministicFieldsOnly) {
 }
 
 TEST(BenchRecords, RecordsWithoutExecutionMarginsStillRead) {
-  // Records written before the margins were recorded (the same format) read as not measured.
+  // Records of the same format without the margins read them as not measured.
   const BenchRecords b = SyntheticRecords(CheckpointAxis::kIterations);
   const std::string dir = testing::TempDir() + "/old_records";
   std::filesystem::create_directories(dir);

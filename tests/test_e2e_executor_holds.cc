@@ -1,8 +1,8 @@
 // The executor holds what the planner assumes: the hand's fingers stay where the planner's
 // collision model has them while the arm swings the hand, and a suction seal lifts the target
-// with the cup from the pose it sealed at. Both were execution failures of the bench's trials
-// (a ReFlex thumb that sagged onto a shelf board; a box sealed 1 cm off the arm's reference,
-// dragged down against its support and lifted 7.9 of 10 cm).
+// with the cup from the pose it sealed at. Otherwise a sound plan fails in execution (a ReFlex
+// thumb sags onto a shelf board; a box sealed away from the arm's reference is dragged down
+// against its support and rises less than the hand).
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -18,7 +18,7 @@ namespace {
 
 // The largest change of any finger joint (the hand's hinges) during the transit, from its
 // value when the transit began. With `drop_feed_forward`, the finger joints' feed-forward
-// forces are removed before each step, as the executor was before it held them.
+// forces are removed before each step, as if the executor did not hold them.
 class FingerSag : public ExecutionObserver {
  public:
   FingerSag(const RobotModel& robot, bool drop_feed_forward) : drop_(drop_feed_forward) {
@@ -90,9 +90,9 @@ class HandRise : public ExecutionObserver {
 class SealedLift : public testing::MujocoTest,
                    public ::testing::WithParamInterface<std::pair<const char*, uint64_t>> {};
 
-// The sealed target rises with the hand. SDA10F + vacuum, shelf seed 3: the box, held by its
-// side, rose 6.9 cm as the hand rose 9.1 cm while the arm still drove the cup to where the
-// approach ended, 1 cm from where the lip had pushed it and the seal formed.
+// The sealed target rises with the hand. SDA10F + vacuum, shelf seed 3: the box is held by its
+// side, and the seal forms where the lip has pushed it, short of where the approach ends; an
+// arm still driving the cup to the approach's end would drag the box against its support.
 TEST_P(SealedLift, TheTargetRisesWithTheHand) {
   const auto& [scene, seed] = GetParam();
   TrialResult result = testing::PlannedTrial(

@@ -34,13 +34,13 @@ TEST_P(PlaceWithTheVacuumCup, TheObjectRestsUprightAtThePlacement) {
   EXPECT_LE(e.place_position_error, 0.01);
   // Well within it: the lowering is shifted across (or up) by how far the object, as the cup
   // really holds it (drawn in on the bellows, 7 mm along the approach), would miss the
-  // placement; without that correction the shelf's side-grasped placement rested 8.3 mm from
-  // it (the 1 mm left is its drop on release).
+  // placement; without that correction the shelf's side-grasped placement would rest about
+  // that draw-in from it, past this bound (the error that remains is its drop on release).
   EXPECT_LE(e.place_position_error, 0.003);
   EXPECT_LE(e.place_rotation_error, 5 * M_PI / 180);
   EXPECT_LE(e.place_tilt, 5 * M_PI / 180);
   // At rest: the rest phase lasts until the object's mean speed is below settle_speed (the
-  // shelf's cylinder, let go with a degree of tilt, rocks upright for about 3 s).
+  // shelf's cylinder, let go with a degree of tilt, rocks for a while before it stands upright).
   EXPECT_LE(e.object_speed, ExecutionSettings{}.settle_speed) << "the object should be at rest";
   EXPECT_LT(e.path_deviation, 0.01);
   // The phases of a place, in order.

@@ -133,7 +133,7 @@ TEST_F(Renders, VideoAndKeyFramesOfAPick) {
 
 // On the SDA10F + ReFlex shelf the scene's preset view meets the shelf's side before the
 // target, and the views turned toward the robot's approach meet its idle left arm or torso:
-// the key frames showed an arm and nothing of the grasp. The default view now counts the
+// key frames from them would show an arm and nothing of the grasp. The default view counts the
 // robot as in the way and looks from higher up until the target shows.
 TEST_F(Renders, TheDefaultViewSeesTheTargetPastTheRobot) {
   int hidden_by_preset = 0;

@@ -108,7 +108,7 @@ TEST_F(FollowUpTest, TheTargetMovedUpAFullBinMeetsTheBoardAboveAndACentimetreUpN
 
 // The held target moves with the hand on the lift. Baxter + parallel jaws, shelf seed 4: the
 // target's top stands above the jaws, so as the lift grows it meets the board above 1 cm
-// before the arm and the hand do. The arm's check alone passed such a lift.
+// before the arm and the hand do. The arm's check alone would pass such a lift.
 TEST_F(FollowUpTest, ALiftThatDrivesTheHeldTargetIntoTheBoardAboveIsNotFree) {
   const ManipulationProblem p = ShelfPick(true, "baxter", "parallel", 4);
   ASSERT_EQ(p.q_feasible_goal.size(), p.robot->num_joints()) << "no feasible goal was found";

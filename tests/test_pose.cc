@@ -18,8 +18,8 @@ Quat RandomQuat(Rng& rng) {
       .normalized();
 }
 
-// Interpolate as it was before PoseInterpolation: two matrix-to-quaternion conversions and
-// Eigen's slerp for every pose.
+// The reference: each pose interpolated on its own, with two matrix-to-quaternion conversions
+// and Eigen's slerp for every pose.
 Transform EigenInterpolate(const Transform& X_a, const Transform& X_b, double s) {
   const Quat q_a(X_a.linear()), q_b(X_b.linear());
   return MakeTransform((1.0 - s) * X_a.translation() + s * X_b.translation(), q_a.slerp(s, q_b));

@@ -334,7 +334,7 @@ TrialRecord RecordFromJson(const json& j, const std::string& where) {
   r.valid = x.Bool("valid");
   r.validation = x.Str("validation");
   r.execution = x.Str("execution");
-  // Optional: records written before the margins were recorded have none.
+  // Optional: a record of this format may lack the margins; they then read as not measured.
   const double nan = std::numeric_limits<double>::quiet_NaN();
   r.hold_slip = x.OptionalReal("hold_slip", nan);
   r.hold_turn = x.OptionalReal("hold_turn", nan);

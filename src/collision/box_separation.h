@@ -1,8 +1,8 @@
 // A cheap exact test between the narrow phase and the bounding spheres: two oriented boxes
 // (each geom's local bounding box, posed in the world) that a separating axis divides cannot
 // touch, so their geoms need no GJK. The spheres of long links overlap long before the links
-// do; on the paper's setups this test settles 30-80% of the pairs the spheres pass at about a
-// twentieth of an FCL query's cost.
+// do, so many of the pairs the spheres pass are apart, and this test settles them for a small
+// fraction of an FCL query's cost.
 #pragma once
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // A bounding-volume tree over the static geoms' world-aligned boxes, for the broad phase: which
 // static geoms can a sphere touch? A moving link in the paper's scenes is near 0-2 of the 20-40
-// static geoms, so testing its sphere against every box (the loop this replaces) spends most of
+// static geoms, so testing its sphere against every box in a loop would spend most of
 // a configuration check on pairs that are nowhere near each other.
 //
 // Exactness: a node's box is the union (min / max, no rounding) of its children's, so a sphere

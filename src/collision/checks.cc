@@ -106,7 +106,8 @@ void PoseArm(const CollisionModel& model, CollisionWorkspace& ws, const Eigen::R
 }
 
 // Poses moving geom i from the folded chain, unless PoseArm or an earlier call did. Forced
-// inline: it runs ~50 times per check, mostly to find the geom posed already.
+// inline: it runs for every candidate pair of a check, mostly to find the geom posed already,
+// so a call would cost more than the work it does.
 __attribute__((always_inline)) inline void PoseMoving(const CollisionModel& model,
                                                       CollisionWorkspace& ws, int i) {
   if (ws.moving_posed[i]) return;

@@ -36,8 +36,8 @@ bool ClosedForm(fcl::NODE_TYPE a, fcl::NODE_TYPE b) {
 // GJK's iterations, looking only for a plane that separates the shapes by more than
 // `tolerance`: true when one is found within kIterations. FCL's GJK, run for a yes/no answer,
 // goes on until its distance estimate converges, which on the cylinders and capsules of an arm
-// near a shelf board takes tens of iterations (16,000 instructions a call on the SDA10F + vacuum
-// shelf pick); a separating plane usually shows within two or three.
+// near a shelf board takes many iterations; a separating plane usually shows within the first
+// few.
 //
 // Exactness: w, the support point of the difference A - B in direction -v, is where v.x is
 // least over A - B; v.w > tolerance |v| puts every point of A - B farther than `tolerance` from

@@ -5,8 +5,8 @@
 // convex hull against anything but a sphere, a plane or a half-space; box against those),
 // FCL 0.7's independent GJK solver runs GJK and, when GJK finds the origin inside the
 // Minkowski difference, always runs EPA for a penetration depth, even when the request asks
-// for no contact. EPA allocates two arrays and expands a polytope; on the end effector's
-// free-flying checks of a shelf place it was a third of FCL's time. EPA never reports failure
+// for no contact. EPA allocates two arrays and expands a polytope, a large cost wherever shapes
+// often overlap (the end effector's free-flying checks of a shelf place). EPA never reports failure
 // (its fallback is a zero-depth contact), so "GJK says inside" is exactly FCL's verdict:
 // ConvexIntersect runs the same GJK with the same initial guess, iteration cap and tolerance,
 // and stops there; before it, a few iterations of its own settle the pairs a plane separates

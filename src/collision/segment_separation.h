@@ -1,10 +1,10 @@
 // A cheap exact test for the arm's most frequent narrow-phase queries: capsule and cylinder
 // links. The SDA10F's and the iiwa's links are capsules and cylinders; two links a joint or two
 // apart keep their bounding spheres and boxes overlapping over much of the joint range, so each
-// check ran FCL's GJK on them (about 6,000 instructions) to learn they are apart. A capsule is
+// check would run FCL's iterative GJK on them to learn they are apart. A capsule is
 // the set of points within its radius of a segment, and a cylinder lies inside the capsule of
-// its axis and radius, so the distance between the two segments settles these pairs in about a
-// hundred instructions.
+// its axis and radius, so the distance between the two segments, in closed form, settles these
+// pairs for a small fraction of GJK's cost.
 //
 // Exactness: a pair is declared apart only when the segments' distance exceeds the radii by
 // `margin`. FCL's GJK reports a collision only when its simplex holds the origin or comes
@@ -74,8 +74,8 @@ inline bool SegmentsApart(const LocalSegment& a, const fcl::Transform3d& X_a,
 /// frame, half extents `half`) shrunk by `depth` on every side: then the shape reaches at least
 /// that deep into the box, a certain collision for FCL's GJK when `depth` is well above its
 /// tolerance. The free-flying checks of the A* count every colliding pose along an edge, and
-/// a held cylinder or the suction cup inside a shelf board was a GJK run each (Liang-Barsky
-/// clipping of the segment against the box's slabs: about forty instructions).
+/// a held cylinder or the suction cup inside a shelf board would be a GJK run each (Liang-Barsky
+/// clipping of the segment against the box's slabs: a few operations per axis).
 inline bool SegmentInsideBox(const LocalSegment& segment, const fcl::Transform3d& X_s,
                              const Vec3& half, const fcl::Transform3d& X_box, double depth) {
   if (!segment.valid) return false;

@@ -1,7 +1,7 @@
 // Sine and cosine of one angle together, inlined, for the folded arm's forward kinematics
 // (model/arm_chain.cc): a sine and a cosine per joint in every configuration check and TCP
-// pose, where libm's sincos was 5% of a JIST search's instructions (callgrind, the SDA10F +
-// vacuum shelf pick) at about a hundred instructions a call.
+// pose, among a search's most frequent calls; libm's sincos is an out-of-line call built for
+// any argument, while joint angles need only the short reduction below.
 //
 // Reduction by multiples of pi/2 in two parts (Cody and Waite: the first part has 33
 // significant bits, so k times it is exact for |k| < 2^20), then Taylor polynomials on

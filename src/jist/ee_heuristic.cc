@@ -132,8 +132,8 @@ void EeHeuristic::Compute(const PlanningProblem& problem, CollisionWorkspace& ws
   std::vector<double> dists(k);
   const double resolution = roadmap_->settings().pose_resolution;
   // Costs are summed along the interpolated poses when the search first asks (LinkCost): of
-  // the ~10 links per extra vertex it reads few, and summing them all took as long as the
-  // search on tables with a hundred goals.
+  // the ~10 links per extra vertex it reads few, and summing them all up front would cost as
+  // much as the search itself when a problem has many goals.
   auto link = [&](int a, int b) {
     const double direct = DispStacked(hull(a), hull(b), dim_ / 3);
     const int steps = std::max(1, static_cast<int>(std::ceil(direct / resolution)));

@@ -27,9 +27,9 @@ struct EeHeuristicSettings {
   double approach_step = 0.04;  ///< m between corridor poses
   /// The search checks every `check_stride`-th pose along an edge (the end always) and counts
   /// each colliding one for the poses it stands for: f1 is a guide for the tree, not a
-  /// verdict. At 2 the A* on the shelves is 1.3-1.5 times faster (half the free-flying
-  /// checks, which are most of its time), but the changed guide cost the SDA10F + ReFlex
-  /// shelf seed 3 at 30 s in the paper suite; hence 1, every pose, the paper's.
+  /// verdict. A stride of 2 halves the free-flying checks, which are most of the A*'s time,
+  /// but changes the guide, and a coarser guide can lead the tree worse through a narrow
+  /// passage such as a shelf; hence 1, every pose, the paper's.
   int check_stride = 1;
 };
 

@@ -14,8 +14,8 @@ using ArmJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 /// Which of the moving frames a kinematics update computes. The planners' hot loops need few
 /// of them: a collision check, the collision geoms; a TCP pose, the TCP site. Both come from
-/// the workspace's folded ArmChain (arm_chain.h: equal to MuJoCo's frames to rounding, at
-/// half the cost); kAll is MuJoCo's own arithmetic, to the bit.
+/// the workspace's folded ArmChain (arm_chain.h: equal to MuJoCo's frames to rounding, for
+/// less work); kAll is MuJoCo's own arithmetic, to the bit.
 enum class Frames : uint8_t {
   kAll,        ///< bodies with their inertial frames, joints, geoms, sites (as mj_kinematics)
   kCollision,  ///< as kTcp, and the moving collision geoms
@@ -66,7 +66,8 @@ void SiteJacobian(const RobotModel& model, Workspace& ws, int site, ArmJacobian&
 /// Frames): column i is [a_i x (p - anchor_i); a_i] for a hinge, [a_i; 0] for a slide, which
 /// is what mj_jacSite computes from d->cdof (equal to 1e-12, tested). It skips mj_comPos, the
 /// composite inertias of every body in the model, which mj_jacSite needs only for an offset
-/// that cancels: in Jacobian steering that call cost a third of each step.
+/// that cancels: Jacobian steering needs a Jacobian every step, and that call would be a large
+/// share of the step.
 void TcpJacobian(const RobotModel& model, const Workspace& ws,
                  Eigen::Ref<Eigen::Matrix<double, 6, Eigen::Dynamic>> J);
 

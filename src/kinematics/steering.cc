@@ -75,7 +75,7 @@ SteerResult SteerToPose(const RobotModel& model, Workspace& ws, const Transform&
       Eigen::Matrix<double, 6, 6> JJt = J * J.transpose();
       JJt.diagonal().array() += s.damping * s.damping;
       // Positive definite for any J with damping > 0: Cholesky, without LDLT's pivoting
-      // (a third of a step's cost).
+      // (a large share of a step's cost, and not needed here).
       const Eigen::LLT<Eigen::Matrix<double, 6, 6>> solver(JJt);
       dq.noalias() = J.transpose() * solver.solve(de);
       if (s.limit_avoidance > 0) {

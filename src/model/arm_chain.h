@@ -2,13 +2,13 @@
 // loops (a collision check, a TCP pose, a Jacobian column).
 //
 // mj_kinematics composes every body of the moving subtree from quaternions, one small library
-// call per operation: on the SDA10F + vacuum shelf pick (10 moving bodies, 7 of them with a
-// planning joint; the ReFlex hand has 17) that was 44% of a JIST search's time. The joints the
+// call per operation, bodies without a planning joint included (the ReFlex hand has 17), and a
+// search does it for every configuration check and TCP pose: its dominant cost. The joints the
 // planner does not move hold still while it plans, so everything between two planning joints
 // is one constant: the chain keeps one link per planning joint (a constant from its parent
 // link, then the joint's turn or slide) and, per collision geom and for the TCP site, a
 // constant from the nearest link above it. A pose then costs a sine, a cosine and two small
-// products per link and one product per geom, inlined: half of MuJoCo's time for a TCP pose.
+// products per link and one product per geom, inlined: less work than MuJoCo's for a TCP pose.
 // The frames agree with mj_kinematics to rounding (1e-12 in the tests), not to the bit: the
 // products are ordered differently.
 //

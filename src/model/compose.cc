@@ -217,9 +217,9 @@ class Composer {
     option->SetAttribute("impratio", "10");
     size_ = Add(root_, "size");
     // One arena holds mjData's contacts, constraints and solver stack; a fixed size keeps
-    // mj_makeData cheap and predictable instead of MuJoCo's size heuristic. A 30-object scene
-    // with the arm sweeping through it peaks at about 100 contacts and 400 constraint rows,
-    // a few MB; 32 MB leaves ample headroom.
+    // mj_makeData cheap and predictable instead of MuJoCo's size heuristic. 32 MB is several
+    // times what the contacts and constraint rows of a cluttered scene with the arm sweeping
+    // through it take at their peak, so no scene runs out of arena.
     size_->SetAttribute("memory", "32M");
     XMLElement* visual = Add(root_, "visual");
     XMLElement* global = Add(visual, "global");

@@ -5,9 +5,8 @@
 // offsets, a lower bound for every point in it, is past the k-th best; a point's distance stops
 // being summed once it is past it. Both only skip work whose outcome is known, so the answer is
 // that of a scan of every point. Hints (a nearby query's answer) give the bound from the
-// start. On R_ee (25,000 poses, 24 coordinates) this halved the instructions of the SDA10F +
-// vacuum shelf place's 811 attachment queries (callgrind: 59 to 32 million; most are corridor
-// poses hinted by the pose 4 cm before them).
+// start. That suits JIST's attachment queries on R_ee: most are corridor poses, each hinted by
+// the answer for the pose 4 cm before it, so the bound is tight from the first point.
 //
 // Points are copied in. Build() indexes a batch; Insert() appends points that queries scan
 // linearly until the unindexed tail grows past half the indexed part, when the whole tree is

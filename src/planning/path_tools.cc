@@ -143,9 +143,9 @@ PathValidation ValidatePathWithMujoco(const PlanningProblem& problem,
   }
   const RobotModel& robot = *problem.robot;
   // A copy without contact margins or gaps: the question is whether geoms overlap, and a
-  // distance measured through shapes inflated by a margin is an estimate that can err (the
-  // vacuum lip 0.19 mm from an SDA10F wrist by FCL's two GJK solvers alike came out 0.58 mm
-  // deep that way). Without them a contact exists only when the shapes really overlap.
+  // distance measured through shapes inflated by a margin is an estimate that can err (a
+  // pair a fraction of a millimetre apart can come out penetrating, with either of FCL's GJK
+  // solvers). Without them a contact exists only when the shapes really overlap.
   MjModelPtr unpadded(mj_copyModel(nullptr, robot.mj()));
   mjModel* m = unpadded.get();
   for (int g = 0; g < m->ngeom; ++g) m->geom_margin[g] = m->geom_gap[g] = 0;
