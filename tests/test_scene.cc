@@ -2,11 +2,14 @@
 // the requested density, and clear errors for broken scene files.
 #include <filesystem>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "common/check.h"
 #include "common/data_dir.h"
+#include "model/mujoco_load.h"
 #include "scene/scene_builder.h"
 #include "support/test_support.h"
 
@@ -213,6 +216,66 @@ TEST_F(SceneFiles, ARobotBaseInsideTheTableIsAnError) {
 TEST_F(SceneFiles, NotJsonIsAnError) {
   const std::string path = EditedTable([](std::string& t) { t = "{ this is not json"; });
   EXPECT_NE(ErrorOf(path).find("is not valid JSON"), std::string::npos);
+}
+
+// --- cameras ---
+
+TEST_F(SceneFiles, EveryComposedSceneHasItsViewsAndAWristCameraAlongTheApproach) {
+  const Scene scene = BuildScene(Request("iiwa14", "table", 1));
+  const MjModelPtr m = LoadModelFromXml(scene.composed.xml, "the scene");
+  for (const char* name : {"view_main", "view_side", "wrist"}) {
+    EXPECT_GE(mj_name2id(m.get(), mjOBJ_CAMERA, name), 0) << name;
+  }
+  MjDataPtr d(mj_makeData(m.get()));
+  mj_resetDataKeyframe(m.get(), d.get(), mj_name2id(m.get(), mjOBJ_KEY, "start"));
+  mj_forward(m.get(), d.get());
+  const int wrist = mj_name2id(m.get(), mjOBJ_CAMERA, "wrist");
+  const int tcp = mj_name2id(m.get(), mjOBJ_SITE, "tcp");
+  EXPECT_EQ(m->cam_bodyid[wrist], m->site_bodyid[tcp]) << "the camera moves with the hand";
+  const Vec3 look(-d->cam_xmat[9 * wrist + 2], -d->cam_xmat[9 * wrist + 5],
+                  -d->cam_xmat[9 * wrist + 8]);
+  const Vec3 approach(d->site_xmat[9 * tcp + 2], d->site_xmat[9 * tcp + 5],
+                      d->site_xmat[9 * tcp + 8]);
+  EXPECT_GT(look.dot(approach), 0.85) << "looks along the approach";
+  // The two views look at the scene's lookat from different directions.
+  const int main = mj_name2id(m.get(), mjOBJ_CAMERA, "view_main");
+  const int side = mj_name2id(m.get(), mjOBJ_CAMERA, "view_side");
+  const Vec3 main_look(-d->cam_xmat[9 * main + 2], -d->cam_xmat[9 * main + 5],
+                       -d->cam_xmat[9 * main + 8]);
+  const Vec3 side_look(-d->cam_xmat[9 * side + 2], -d->cam_xmat[9 * side + 5],
+                       -d->cam_xmat[9 * side + 8]);
+  EXPECT_LT(main_look.dot(side_look), std::cos(40 * M_PI / 180));
+  const SceneCamera& c = scene.spec.camera;
+  const Vec3 eye(d->cam_xpos[3 * main], d->cam_xpos[3 * main + 1], d->cam_xpos[3 * main + 2]);
+  EXPECT_NEAR((eye - c.lookat).norm(), c.distance, 1e-4);
+  EXPECT_NEAR((c.lookat - eye).normalized().dot(main_look), 1.0, 1e-6);
+}
+
+TEST_F(SceneFiles, TheFilesViewsReplaceTheDefaultsAndBadOnesAreNamed) {
+  const std::string views = R"("views": [
+    {"name": "over_table", "lookat": [0, 0, 0.75], "distance": 1.5, "azimuth": 180, "elevation": -60},
+    {"name": "low", "lookat": [0, 0, 0.8], "distance": 1.2, "azimuth": 90, "elevation": -5}],
+  "camera":)";
+  const std::string path = EditedTable([&](std::string& t) { Replace(t, "\"camera\":", views); });
+  const Scene scene = BuildScene(Request("iiwa14", path, 1));
+  const MjModelPtr m = LoadModelFromXml(scene.composed.xml, "the scene");
+  EXPECT_GE(mj_name2id(m.get(), mjOBJ_CAMERA, "over_table"), 0);
+  EXPECT_GE(mj_name2id(m.get(), mjOBJ_CAMERA, "low"), 0);
+  EXPECT_LT(mj_name2id(m.get(), mjOBJ_CAMERA, "view_main"), 0);
+  for (const auto& [bad, words] : std::vector<std::pair<std::string, std::string>>{
+           {R"("views": [{"name": "wrist", "lookat": [0,0,1], "distance": 1, "azimuth": 0, "elevation": -10}], "camera":)",
+            "views[0].name 'wrist'"},
+           {R"("views": [{"name": "a b", "lookat": [0,0,1], "distance": 1, "azimuth": 0, "elevation": -10}], "camera":)",
+            "views[0].name 'a b'"},
+           {R"("views": [{"name": "v", "lookat": [0,0,1], "distance": 0, "azimuth": 0, "elevation": -10}], "camera":)",
+            "views[0].distance 0"},
+           {R"("views": [{"name": "v", "lookat": [0,0,1], "distance": 1, "azimuth": 0, "elevation": -90}], "camera":)",
+            "views[0].elevation -90"},
+           {R"("views": [], "camera":)", "views must be a non-empty array"}}) {
+    const std::string edited = EditedTable([&](std::string& t) { Replace(t, "\"camera\":", bad); });
+    const std::string error = ErrorOf(edited);
+    EXPECT_NE(error.find(words), std::string::npos) << error;
+  }
 }
 
 }  // namespace

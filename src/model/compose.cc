@@ -376,6 +376,57 @@ XMLElement* GripperRootBody(const Part& gripper) {
   return body;
 }
 
+// A camera named "wrist" on the end effector looking along the approach (the tcp's z), as a
+// wrist camera is mounted: just outside the hull (its hull_<i> sites), off the closing axis
+// (the tcp's y, kept horizontal in the image), a little behind the tcp and aimed beyond it,
+// so the fingers and what they hold are in view rather than the palm.
+void AddWristCamera(XMLElement* gripper_root, const mjModel* gripper, const std::string& origin) {
+  const int tcp = mj_name2id(gripper, mjOBJ_SITE, "tcp");
+  JIST_DEMAND(tcp >= 0, "the end effector ", origin, " has no tcp site");
+  const int body = gripper->site_bodyid[tcp];
+  XMLElement* element = gripper_root;
+  if (body != 1) {
+    const char* name = mj_id2name(gripper, mjOBJ_BODY, body);
+    element = name != nullptr ? FindByName(gripper_root, "body", name) : nullptr;
+    if (element == nullptr) {
+      throw InputError(StrCat("end effector MJCF ", origin, ": the body of site 'tcp' needs a "
+                              "name, so the wrist camera can be mounted on it"));
+    }
+  }
+  // Poses in the tcp's body frame B.
+  const Transform X_BT = TransformFromPosQuat(gripper->site_pos + 3 * tcp,
+                                              gripper->site_quat + 4 * tcp);
+  // Hull sites may sit on other bodies: their positions at qpos0, in the tcp frame.
+  MjDataPtr d(mj_makeData(gripper));
+  mj_kinematics(gripper, d.get());
+  const Transform X_TW =
+      (TransformFromPosMat(d->xpos + 3 * body, d->xmat + 9 * body) * X_BT).inverse();
+  double side = 0.03, back = 0;
+  for (int i = 0; i < gripper->nsite; ++i) {
+    const char* name = mj_id2name(gripper, mjOBJ_SITE, i);
+    if (name == nullptr || std::string(name).rfind("hull_", 0) != 0) continue;
+    const Vec3 p_T = X_TW * Vec3(d->site_xpos[3 * i], d->site_xpos[3 * i + 1],
+                                 d->site_xpos[3 * i + 2]);
+    side = std::max(side, std::abs(p_T.x()));
+    back = std::min(back, p_T.z());
+  }
+  const Vec3 eye_T(side + 0.03, 0, std::max(back, -0.08));
+  const Vec3 aim_T(0, 0, 0.05);
+  const Vec3 z_cam = (eye_T - aim_T).normalized();  // MuJoCo cameras look along their -z
+  Vec3 x_cam = Vec3::UnitY() - Vec3::UnitY().dot(z_cam) * z_cam;
+  x_cam.normalize();
+  const Vec3 y_cam = z_cam.cross(x_cam);
+  const Eigen::Matrix3d& R = X_BT.linear();
+  const Vec3 pos = X_BT * eye_T, x = R * x_cam, y = R * y_cam;
+  XMLElement* camera = element->GetDocument()->NewElement("camera");
+  camera->SetAttribute("name", "wrist");
+  camera->SetAttribute("pos", FormatNumbers(pos.data(), 3).c_str());
+  const double axes[6] = {x.x(), x.y(), x.z(), y.x(), y.y(), y.z()};
+  camera->SetAttribute("xyaxes", FormatNumbers(axes, 6).c_str());
+  camera->SetAttribute("fovy", 70);
+  element->InsertEndChild(camera);
+}
+
 void AddCustomText(Composer& c, const char* name, const std::string& data) {
   XMLElement* t = c.Add(c.section("custom"), "text");
   t->SetAttribute("name", name);
@@ -532,6 +583,9 @@ ComposedModel Compose(const CompositionRequest& request) {
     if (const char* v = flange->Attribute(attr)) mount->SetAttribute(attr, v);
   }
   XMLElement* gripper_body = GripperRootBody(gripper);
+  if (FindByName(gripper_body, "camera", "wrist") == nullptr) {
+    AddWristCamera(gripper_body, gripper_alone.get(), gripper.origin);
+  }
   mount->InsertEndChild(gripper_body->DeepClone(robot.doc.get()));
   flange_body->InsertEndChild(mount);
   flange->SetAttribute("name", "flange");

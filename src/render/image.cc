@@ -28,7 +28,8 @@ void PngError(png_structp png, png_const_charp message) {
 void PngWarning(png_structp, png_const_charp) {}
 
 // Plain-C style on purpose: nothing with a destructor lives in this frame across setjmp.
-bool WriteRows(std::FILE* file, int width, int height, png_bytep* rows, PngErrorState* state) {
+bool WriteRows(std::FILE* file, int width, int height, png_bytep* rows, PngErrorState* state,
+               int bit_depth = 8, int color_type = PNG_COLOR_TYPE_RGB) {
   png_structp png =
       png_create_write_struct(PNG_LIBPNG_VER_STRING, state, PngError, PngWarning);
   if (png == nullptr) {
@@ -43,10 +44,11 @@ bool WriteRows(std::FILE* file, int width, int height, png_bytep* rows, PngError
   }
   png_init_io(png, file);
   png_set_compression_level(png, 9);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height),
+               bit_depth, color_type, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
+  if (bit_depth == 16) png_set_swap(png);  // the rows hold host-order (little-endian) words
   png_write_image(png, rows);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
@@ -80,6 +82,29 @@ void WritePng(const Image& image, const std::string& path) {
   }
   PngErrorState state;
   const bool ok = WriteRows(file, image.width, image.height, rows.data(), &state);
+  const bool closed = std::fclose(file) == 0;
+  if (!ok || !closed) {
+    std::remove(path.c_str());
+    throw InputError(StrCat("cannot write PNG '", path, "': ",
+                            ok ? "error closing the file" : state.message));
+  }
+}
+
+void WritePngGray16(const std::vector<uint16_t>& values, int width, int height,
+                    const std::string& path) {
+  JIST_DEMAND(width > 0 && height > 0 && values.size() == static_cast<size_t>(width) * height,
+              "a ", width, "x", height, " image needs ", width * height, " values, not ",
+              values.size());
+  std::vector<png_bytep> rows(height);
+  for (int y = 0; y < height; ++y) {
+    rows[y] = reinterpret_cast<png_bytep>(const_cast<uint16_t*>(&values[static_cast<size_t>(y) * width]));
+  }
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  if (file == nullptr) {
+    throw InputError(StrCat("cannot write PNG '", path, "': ", std::strerror(errno)));
+  }
+  PngErrorState state;
+  const bool ok = WriteRows(file, width, height, rows.data(), &state, 16, PNG_COLOR_TYPE_GRAY);
   const bool closed = std::fclose(file) == 0;
   if (!ok || !closed) {
     std::remove(path.c_str());

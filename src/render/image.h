@@ -26,6 +26,11 @@ struct Image {
 /// the file cannot be written. Requires a non-empty image with rgb.size() == 3 * width * height.
 void WritePng(const Image& image, const std::string& path);
 
+/// Writes a 16-bit greyscale PNG of width x height values, row-major, top row first (depth in
+/// millimetres, segmentation ids). Throws InputError naming the path when it cannot be written.
+void WritePngGray16(const std::vector<uint16_t>& values, int width, int height,
+                    const std::string& path);
+
 /// Reads a PNG file of any colour type, converted to 8-bit RGB (alpha dropped, composed over
 /// black). Throws InputError naming the path when it is missing or not a valid PNG.
 Image ReadPng(const std::string& path);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <GL/osmesa.h>
 
@@ -213,14 +214,23 @@ Image Renderer::Render(mjData* d) {
   return image;
 }
 
-void Renderer::Render(mjData* d, Image& out) {
-  // Stages: bind the context, build the abstract scene, draw it, draw the overlay, read back.
+void Renderer::DrawScene(mjData* d, bool segmentation) {
   gl_->MakeCurrent();
   mjv_updateScene(m_, d, &option_, nullptr, &mjcamera_, mjCAT_ALL, &scene_);
   AddGhostGeoms(d);
+  scene_.flags[mjRND_SEGMENT] = segmentation;
+  scene_.flags[mjRND_IDCOLOR] = segmentation;
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   const mjrRect viewport = {0, 0, width_, height_};
   mjr_render(viewport, &scene_, &context_);
+  scene_.flags[mjRND_SEGMENT] = 0;
+  scene_.flags[mjRND_IDCOLOR] = 0;
+}
+
+void Renderer::Render(mjData* d, Image& out) {
+  // Stages: bind the context, build the abstract scene, draw it, draw the overlay, read back.
+  DrawScene(d, false);
+  const mjrRect viewport = {0, 0, width_, height_};
   if (!overlay_left_.empty() || !overlay_right_.empty()) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay_left_.c_str(),
                 overlay_right_.c_str(), &context_);
@@ -231,6 +241,67 @@ void Renderer::Render(mjData* d, Image& out) {
   glPixelStorei(GL_PACK_ALIGNMENT, 1);  // rows of 3 * width bytes, no padding
   mjr_readPixels(out.rgb.data(), nullptr, viewport, &context_);
   FlipRows(out);
+}
+
+void Renderer::RenderDepth(mjData* d, DepthImage& out) {
+  DrawScene(d, false);
+  const mjrRect viewport = {0, 0, width_, height_};
+  const size_t n = static_cast<size_t>(width_) * height_;
+  std::vector<float> buffer(n);
+  context_.readDepthMap = mjDEPTH_ZERONEAR;
+  mjr_readPixels(nullptr, buffer.data(), viewport, &context_);
+  // The depth buffer holds the projection's non-linear z in [0, 1] (0 at the near plane);
+  // undone here for a perspective or an orthographic camera.
+  const double extent = m_->stat.extent;
+  const double near = m_->vis.map.znear * extent;
+  const double far = m_->vis.map.zfar * extent;
+  const bool orthographic = scene_.camera[0].orthographic != 0;
+  out.width = width_;
+  out.height = height_;
+  out.metres.resize(n);
+  for (int y = 0; y < height_; ++y) {
+    const float* row = &buffer[static_cast<size_t>(height_ - 1 - y) * width_];  // bottom-up
+    float* dst = &out.metres[static_cast<size_t>(y) * width_];
+    for (int x = 0; x < width_; ++x) {
+      const double z = row[x];
+      if (z >= 1.0) {
+        dst[x] = std::numeric_limits<float>::infinity();
+      } else if (orthographic) {
+        dst[x] = static_cast<float>(near + z * (far - near));
+      } else {
+        dst[x] = static_cast<float>(near * far / (far - z * (far - near)));
+      }
+    }
+  }
+}
+
+void Renderer::RenderSegmentation(mjData* d, SegmentationImage& out) {
+  // Multisampling would blend the id colours of neighbouring geoms at their edges.
+  DrawScene(d, true);
+  const mjrRect viewport = {0, 0, width_, height_};
+  const size_t n = static_cast<size_t>(width_) * height_;
+  std::vector<uint8_t> rgb(3 * n);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  mjr_readPixels(rgb.data(), nullptr, viewport, &context_);
+  // Colour k + 1 is the scene geom whose segid is k; 0 is the background.
+  std::vector<int32_t> geom_of(static_cast<size_t>(scene_.ngeom) + 1, -1);
+  for (int i = 0; i < scene_.ngeom; ++i) {
+    const mjvGeom& g = scene_.geoms[i];
+    if (g.segid >= 0 && g.segid < scene_.ngeom && g.objtype == mjOBJ_GEOM) {
+      geom_of[static_cast<size_t>(g.segid) + 1] = g.objid;
+    }
+  }
+  out.width = width_;
+  out.height = height_;
+  out.geom.resize(n);
+  for (int y = 0; y < height_; ++y) {
+    const uint8_t* row = &rgb[3 * static_cast<size_t>(height_ - 1 - y) * width_];
+    int32_t* dst = &out.geom[static_cast<size_t>(y) * width_];
+    for (int x = 0; x < width_; ++x) {
+      const uint32_t id = row[3 * x] | (row[3 * x + 1] << 8) | (row[3 * x + 2] << 16);
+      dst[x] = id < geom_of.size() ? geom_of[id] : -1;
+    }
+  }
 }
 
 }  // namespace jist

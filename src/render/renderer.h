@@ -29,6 +29,24 @@ namespace jist {
 
 class OsmesaContext;
 
+/// Depth in metres along the camera's view axis (planar depth, as RGB-D cameras report it),
+/// row-major, top row first; +infinity where no surface is nearer than the far plane.
+struct DepthImage {
+  int width = 0;
+  int height = 0;
+  std::vector<float> metres;  ///< (width * height)
+  float at(int x, int y) const { return metres[static_cast<size_t>(y) * width + x]; }
+};
+
+/// The model geom seen at each pixel, row-major, top row first; -1 where none is (background,
+/// or decoration such as ghosts).
+struct SegmentationImage {
+  int width = 0;
+  int height = 0;
+  std::vector<int32_t> geom;  ///< (width * height)
+  int32_t at(int x, int y) const { return geom[static_cast<size_t>(y) * width + x]; }
+};
+
 /// One line of overlay text: a label in the left column and a value in the right one.
 struct OverlayLine {
   std::string label;
@@ -94,9 +112,16 @@ class Renderer {
   Image Render(mjData* d);
   /// The same, into an existing image (reuses its buffer, for video frames).
   void Render(mjData* d, Image& out);
+  /// Depth of the state d from the current camera (no overlay). The near and far planes are
+  /// the model's <visual><map znear zfar> times its extent.
+  void RenderDepth(mjData* d, DepthImage& out);
+  /// Which model geom each pixel shows, from the current camera: MuJoCo's segmentation
+  /// rendering, without lighting or multisampling, so every pixel is one geom's id colour.
+  void RenderSegmentation(mjData* d, SegmentationImage& out);
 
  private:
   void EnsureSceneCapacity();
+  void DrawScene(mjData* d, bool segmentation);
   void AddGhostGeoms(const mjData* d);
 
   const mjModel* m_;

@@ -88,6 +88,25 @@ void CheckStart(const std::string& xml, const std::string& origin) {
   }
 }
 
+// The scene's views as fixed world cameras. A view looks as MuJoCo's free camera with the same
+// lookat, distance, azimuth and elevation does: along (cos el cos az, cos el sin az, sin el),
+// its image's x axis level.
+std::string ViewsMjcf(const SceneSpec& spec) {
+  std::string xml = "<mujoco><worldbody>\n";
+  for (const SceneView& view : SceneViews(spec)) {
+    const SceneCamera& c = view.camera;
+    const double az = c.azimuth * M_PI / 180, el = c.elevation * M_PI / 180;
+    const Vec3 forward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    const Vec3 eye = c.lookat - c.distance * forward;
+    const Vec3 x = forward.cross(Vec3::UnitZ()).normalized();
+    const Vec3 y = (-forward).cross(x);
+    xml += StrCat("  <camera name=\"", view.name, "\" pos=\"", eye.x(), " ", eye.y(), " ",
+                  eye.z(), "\" xyaxes=\"", x.x(), " ", x.y(), " ", x.z(), " ", y.x(), " ",
+                  y.y(), " ", y.z(), "\"/>\n");
+  }
+  return xml + "</worldbody></mujoco>\n";
+}
+
 Scene Compose(Scene scene) {
   const SceneRequest& request = scene.request;
   const SceneSpec& spec = scene.spec;
@@ -110,6 +129,7 @@ Scene Compose(Scene scene) {
     c.parts.push_back({"the robot's pedestal", PedestalMjcf(placement, scene.X_WB)});
   }
   c.parts.push_back({"the scene's objects", ObjectsMjcf(scene.objects)});
+  c.parts.push_back({"the scene's views", ViewsMjcf(spec)});
   KeyframeSpec start;
   start.name = "start";
   for (const auto& [joint, value] : placement.start_joints) start.joint_qpos[joint] = {value};

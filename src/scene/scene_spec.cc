@@ -1,6 +1,7 @@
 #include "scene/scene_spec.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -175,6 +176,55 @@ std::string SceneMjcfText(const SceneSpec& spec) {
   return spec.mjcf_text.empty() ? ReadTextFile(spec.mjcf) : spec.mjcf_text;
 }
 
+
+namespace {
+
+// The "views" array: {"name", "lookat", "distance", "azimuth", "elevation"} each.
+std::vector<SceneView> ReadViews(const Reader& r, const json& doc) {
+  std::vector<SceneView> views;
+  if (!doc.contains("views")) return views;
+  const json& list = doc["views"];
+  if (!list.is_array() || list.empty()) r.Fail("views", "must be a non-empty array of views");
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string field = StrCat("views[", i, "]");
+    SceneView view;
+    view.name = r.String(list[i], "name", field);
+    const bool valid_name = !view.name.empty() &&
+        std::all_of(view.name.begin(), view.name.end(),
+                    [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; });
+    if (!valid_name || view.name == "wrist") {
+      r.Fail(Reader::Join(field, "name"), StrCat("'", view.name, "' must be letters, digits and _ "
+                                         "(and not 'wrist', the end effector's camera)"));
+    }
+    for (const SceneView& other : views) {
+      if (other.name == view.name) r.Fail(Reader::Join(field, "name"), StrCat("'", view.name, "' is taken"));
+    }
+    view.camera.lookat = r.Vector(list[i], "lookat", field, 3);
+    view.camera.distance = r.Number(list[i], "distance", field);
+    if (!(view.camera.distance > 0)) {
+      r.Fail(Reader::Join(field, "distance"), StrCat(view.camera.distance, " must be > 0 (m)"));
+    }
+    view.camera.azimuth = r.Number(list[i], "azimuth", field);
+    view.camera.elevation = r.Number(list[i], "elevation", field);
+    if (std::abs(view.camera.elevation) >= 90) {
+      r.Fail(Reader::Join(field, "elevation"), StrCat(view.camera.elevation,
+                                              " must be within (-90, 90) degrees"));
+    }
+    views.push_back(view);
+  }
+  return views;
+}
+
+}  // namespace
+
+std::vector<SceneView> SceneViews(const SceneSpec& spec) {
+  if (!spec.views.empty()) return spec.views;
+  SceneCamera side = spec.camera;
+  side.azimuth = spec.camera.azimuth + 60;
+  side.elevation = std::max(-80.0, spec.camera.elevation - 20);
+  return {{"view_main", spec.camera}, {"view_side", side}};
+}
+
 SceneSpec LoadSceneSpec(const std::string& id_or_path, uint64_t seed) {
   if (IsFamilyScene(id_or_path)) return FamilySceneSpec(id_or_path, seed);
   std::filesystem::path file;
@@ -325,6 +375,7 @@ SceneSpec LoadSceneSpec(const std::string& id_or_path, uint64_t seed) {
     spec.camera.azimuth = r.Number(c, "azimuth", "camera");
     spec.camera.elevation = r.Number(c, "elevation", "camera");
   }
+  spec.views = ReadViews(r, doc);
   return spec;
 }
 

@@ -50,6 +50,12 @@ struct SceneCamera {
   double elevation = -25;  ///< degrees
 };
 
+/// A named fixed camera of the composed scene (MJCF <camera name>), looking as a SceneCamera.
+struct SceneView {
+  std::string name;
+  SceneCamera camera;
+};
+
 struct SceneSpec {
   std::string id;                       ///< "table", or the file stem
   std::filesystem::path file;           ///< the JSON file
@@ -88,6 +94,7 @@ struct SceneSpec {
   std::map<std::string, RobotPlacement> robots;
   std::vector<SceneObject> fixed_objects;        ///< objects given explicitly in the file
   SceneCamera camera;  ///< the view renders of this scene use by default
+  std::vector<SceneView> views;  ///< the file's "views" (empty: SceneViews' defaults)
 
   /// The placement for a robot id: its own entry, else "default", else nullptr.
   const RobotPlacement* FindPlacement(const std::string& robot_id) const;
@@ -95,6 +102,10 @@ struct SceneSpec {
 
 /// Scenes shipped in <data>/scenes (by JSON file stem), sorted.
 std::vector<std::string> SceneIds();
+
+/// The scene's named cameras: the file's "views", else two from different sides of its default
+/// view: "view_main" (that view) and "view_side" (60 degrees around it, 20 degrees higher).
+std::vector<SceneView> SceneViews(const SceneSpec& spec);
 
 /// Reads a scene by id ("table", "shelf"), by path to its JSON file, or generates the scene of
 /// a family ("family:cubbies", scene/families.h) with its dimensions drawn by `seed`. Every

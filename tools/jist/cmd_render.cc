@@ -1,8 +1,12 @@
-// `jist render`: one PNG of a composed robot + end effector, or of an MJCF file.
+// `jist render`: one PNG of a composed robot + end effector, or of an MJCF file (a scene from
+// `jist scene`), from any of its cameras; optionally its depth and segmentation.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -29,6 +33,8 @@ struct RenderOptions {
   std::string camera;
   std::vector<std::string> overlay;
   std::string out;
+  std::string depth;         // 16-bit PNG, millimetres
+  std::string segmentation;  // 16-bit PNG, geom id + 1
 };
 
 // "x y z" or "x,y,z" into a finite 3-vector.
@@ -122,6 +128,45 @@ void Run(const RenderOptions& o) {
   renderer.SetOverlay(lines);
 
   WritePng(renderer.Render(data.get()), o.out);
+  if (!o.depth.empty()) {
+    DepthImage depth;
+    renderer.RenderDepth(data.get(), depth);
+    std::vector<uint16_t> mm(depth.metres.size());
+    double nearest = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < mm.size(); ++i) {
+      const double z = depth.metres[i];
+      nearest = std::min(nearest, z);
+      mm[i] = std::isfinite(z) ? static_cast<uint16_t>(std::clamp(std::lround(z * 1000), 1L, 65535L))
+                               : 0;
+    }
+    WritePngGray16(mm, depth.width, depth.height, o.depth);
+    std::printf("wrote %s (depth in mm, 16-bit; 0: nothing within the far plane; nearest %.3f m)\n",
+                o.depth.c_str(), nearest);
+  }
+  if (!o.segmentation.empty()) {
+    SegmentationImage seg;
+    renderer.RenderSegmentation(data.get(), seg);
+    std::vector<uint16_t> ids(seg.geom.size());
+    std::map<int, int> pixels;
+    for (size_t i = 0; i < ids.size(); ++i) {
+      ids[i] = static_cast<uint16_t>(seg.geom[i] + 1);
+      if (seg.geom[i] >= 0) ++pixels[seg.geom[i]];
+    }
+    WritePngGray16(ids, seg.width, seg.height, o.segmentation);
+    std::printf("wrote %s (geom id + 1 per pixel, 16-bit; 0: none); %zu geoms seen:",
+                o.segmentation.c_str(), pixels.size());
+    int shown = 0;
+    for (const auto& [geom, count] : pixels) {
+      if (shown++ == 12) {
+        std::printf(" ...");
+        break;
+      }
+      const char* name = mj_id2name(m, mjOBJ_GEOM, geom);
+      std::printf(" %d%s%s%s (%d px)", geom, name ? " '" : "", name ? name : "", name ? "'" : "",
+                  count);
+    }
+    std::printf("\n");
+  }
   const CameraSpec& c = renderer.camera();
   std::printf("wrote %s (%dx%d, %.0f KB): %s, keyframe %s\n", o.out.c_str(), o.width, o.height,
               std::filesystem::file_size(o.out) / 1024.0, what.c_str(),
@@ -196,6 +241,12 @@ void RegisterRender(CLI::App& app) {
                   "A line of text in the top-left corner, \"label=value\" or plain text; repeat "
                   "for more lines");
   cmd->add_option("--out", o->out, "Output PNG file")->required();
+  cmd->add_option("--depth", o->depth,
+                  "Also write the depth image: a 16-bit greyscale PNG of millimetres along the "
+                  "camera's view axis (0 where nothing is within the far plane)");
+  cmd->add_option("--segmentation", o->segmentation,
+                  "Also write the segmentation: a 16-bit greyscale PNG of the model geom id + 1 "
+                  "seen at each pixel (0: none); the geoms seen are listed");
   cmd->callback([o] {
     if (o->distance && !(std::isfinite(*o->distance) && *o->distance > 0)) {
       throw InputError(StrCat("--distance ", *o->distance, ": must be a finite number > 0 (m)"));
