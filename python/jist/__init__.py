@@ -51,6 +51,7 @@ __all__ = [
     "execute",
     "load_plan",
     "plan",
+    "render",
     "run",
     "tcp_pose",
 ]
@@ -120,6 +121,33 @@ def compose(robot: str, gripper: str, scene: Optional[str] = None, seed: int = 1
     xml = compose_xml(robot, gripper, scene, seed, arm, task, flange)
     # jist's libmujoco is mujoco's: the model it compiles is handed over without a copy.
     return mujoco.MjModel._from_model_ptr(_core.compile_model(xml))
+
+
+def render(robot: str, gripper: str, scene: Optional[str] = None, seed: int = 1,
+           camera: str = "view_main", width: int = 640, height: int = 480, depth: bool = False,
+           segmentation: bool = False, arm: Optional[str] = None, task: str = "pick",
+           flange: Optional[str] = None) -> dict:
+    """Off-screen images (OSMesa) of the composed world at its start state, from one of its
+    cameras: the scene's views ("view_main", "view_side", or the scene file's ``views``) or the
+    end effector's "wrist" camera, which looks along the approach.
+
+    Returns {"rgb": (height, width, 3) uint8} and, when asked, "depth": (height, width)
+    float32 metres along the camera's view axis (inf where nothing is within the far plane)
+    and "segmentation": (height, width) int32 model geom ids (-1: none), for the geoms of
+    ``compose(...)``'s model. Raises ValueError for an unknown camera (listing the model's) or
+    a size outside 1..4096."""
+    for name, v in (("width", width), ("height", height)):
+        if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
+            raise ValueError(f"{name} {v!r}: must be a whole number of pixels")
+    req = _request(robot, gripper, scene or "table", seed, arm, task, time=1.0, flange=flange)
+    rgb, z, seg = _core.render(_json.dumps(req), str(camera), int(width), int(height),
+                               bool(depth), bool(segmentation))
+    out = {"rgb": np.frombuffer(rgb, dtype=np.uint8).reshape(height, width, 3)}
+    if depth:
+        out["depth"] = np.frombuffer(z, dtype=np.float32).reshape(height, width)
+    if segmentation:
+        out["segmentation"] = np.frombuffer(seg, dtype=np.int32).reshape(height, width)
+    return out
 
 
 def tcp_pose(robot: str, gripper: str, q: Sequence[float], scene: Optional[str] = None,

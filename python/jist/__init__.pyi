@@ -16,6 +16,10 @@ def compose_xml(robot: str, gripper: str, scene: Optional[str] = ..., seed: int 
 def compose(robot: str, gripper: str, scene: Optional[str] = ..., seed: int = ...,
             arm: Optional[str] = ..., task: str = ...,
             flange: Optional[str] = ...) -> mujoco.MjModel: ...
+def render(robot: str, gripper: str, scene: Optional[str] = ..., seed: int = ...,
+           camera: str = ..., width: int = ..., height: int = ..., depth: bool = ...,
+           segmentation: bool = ..., arm: Optional[str] = ..., task: str = ...,
+           flange: Optional[str] = ...) -> dict[str, np.ndarray]: ...
 def tcp_pose(robot: str, gripper: str, q: Sequence[float], scene: Optional[str] = ...,
              seed: int = ..., arm: Optional[str] = ..., task: str = ...,
              flange: Optional[str] = ...) -> np.ndarray: ...

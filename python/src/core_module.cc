@@ -26,6 +26,7 @@
 #include "planning/plan_file.h"
 #include "kinematics/forward.h"
 #include "model/mujoco_load.h"
+#include "render/renderer.h"
 #include "testbed/request_json.h"
 #include "testbed/saved_plan.h"
 #include "testbed/trajectory_file.h"
@@ -181,6 +182,33 @@ std::string ComposeXml(const std::string& request_json) {
   return doc.dump();
 }
 
+// Images of the composed world at its start state from one of its cameras: RGB bytes, and
+// depth (float32 metres) and segmentation (int32 geom ids) bytes when asked (else empty).
+nb::tuple RenderCamera(const std::string& request_json, const std::string& camera, int width,
+                       int height, bool depth, bool segmentation) {
+  TrialRequest r = Request(request_json, nullptr);
+  Image rgb;
+  DepthImage z;
+  SegmentationImage seg;
+  {
+    nb::gil_scoped_release release;
+    const ManipulationProblem problem = PrepareTrial(r);
+    const mjModel* m = problem.robot->mj();
+    MjDataPtr d(mj_makeData(m));
+    mju_copy(d->qpos, problem.start_qpos.data(), m->nq);
+    mj_forward(m, d.get());
+    Renderer renderer(m, width, height);
+    renderer.SetCamera(CameraSpec{.model_camera = camera});
+    renderer.Render(d.get(), rgb);
+    if (depth) renderer.RenderDepth(d.get(), z);
+    if (segmentation) renderer.RenderSegmentation(d.get(), seg);
+  }
+  return nb::make_tuple(
+      nb::bytes(reinterpret_cast<const char*>(rgb.rgb.data()), rgb.rgb.size()),
+      nb::bytes(reinterpret_cast<const char*>(z.metres.data()), z.metres.size() * sizeof(float)),
+      nb::bytes(reinterpret_cast<const char*>(seg.geom.data()), seg.geom.size() * sizeof(int32_t)));
+}
+
 // The composed world compiled by this module's libmujoco, the one `import mujoco` runs on: the
 // address of an mjModel whose ownership passes to the caller (mujoco.MjModel._from_model_ptr
 // wraps it without a copy and frees it).
@@ -262,6 +290,9 @@ NB_MODULE(_core, m) {
   m.def("plan_trajectory", &PlanTrajectory, nb::arg("request_json"), nb::arg("path"),
         nb::arg("rate"),
         "The path time-parameterised as the executor follows it: jist-trajectory/1 JSON.");
+  m.def("render", &RenderCamera, nb::arg("request_json"), nb::arg("camera"), nb::arg("width"),
+        nb::arg("height"), nb::arg("depth"), nb::arg("segmentation"),
+        "RGB, depth and segmentation bytes of the composed world's start from a camera.");
   m.def("read_plan", &ReadPlan, nb::arg("path"), "Reads and checks a jist-plan/1 file.");
   m.def("cli", &Cli, nb::arg("argv"), nb::arg("raise_input_errors") = false,
         "Runs the jist command line; returns its exit status (bad input: ValueError when "

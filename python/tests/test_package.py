@@ -63,6 +63,34 @@ def test_the_trajectory_is_the_command_lines_and_starts_and_ends_on_the_path(
         p.trajectory(rate=0)
 
 
+@pytest.mark.parametrize("camera", ["view_main", "view_side", "wrist"])
+def test_render_gives_depth_and_segmentation_that_agree_with_the_model(camera):
+    images = jist.render("iiwa14", "parallel", "table", seed=1, camera=camera, width=320,
+                         height=240, depth=True, segmentation=True)
+    assert images["rgb"].shape == (240, 320, 3) and images["rgb"].dtype == np.uint8
+    depth, seg = images["depth"], images["segmentation"]
+    assert depth.shape == seg.shape == (240, 320)
+    model = jist.compose("iiwa14", "parallel", "table", seed=1)
+    assert seg.min() >= -1 and seg.max() < model.ngeom
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("start").id)
+    mujoco.mj_forward(model, data)
+    cam = model.camera(camera).id
+    eye, axis = data.cam_xpos[cam], -data.cam_xmat[cam].reshape(3, 3)[:, 2]
+    # Every pixel of a geom lies within that geom's bounding sphere, along the view axis.
+    seen = [g for g in np.unique(seg) if g >= 0]
+    assert len(seen) >= 3
+    for g in seen:
+        z = depth[seg == g]
+        centre = np.dot(data.geom_xpos[g] - eye, axis)
+        radius = model.geom_rbound[g]
+        if radius > 0:  # planes have none
+            assert np.all(z > centre - radius - 1e-3) and np.all(z < centre + radius + 1e-3), g
+    assert np.isfinite(depth[seg >= 0]).all()
+    with pytest.raises(ValueError, match="camera 'nope' is not in the model"):
+        jist.render("iiwa14", "parallel", "table", camera="nope")
+
+
 def test_the_composed_model_puts_the_tcp_where_jist_kinematics_does(cache_dir):
     p = jist.plan(**PICK, iterations=ITERATIONS, cache_dir=cache_dir)
     model = jist.compose(PICK["robot"], PICK["gripper"], PICK["scene"], seed=PICK["seed"])
