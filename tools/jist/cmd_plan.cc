@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +23,28 @@ void AddBenchSeedFlag(CLI::App* cmd, bool& flag, const std::string& replays) {
                 "kappa=20 for jist) " + replays);
 }
 
+namespace {
+
+// Each planner's description, then one line per setting: the settings' own declarations.
+std::string PlannersHelp() {
+  std::string help;
+  for (const PlannerInfo& p : Planners()) {
+    help += "\n    " + p.name + ": " + p.description;
+    size_t width = 0;
+    for (const SettingInfo& s : p.settings) {
+      width = std::max(width, s.name.size() + 1 + s.default_value.size());
+    }
+    for (const SettingInfo& s : p.settings) {
+      const std::string pair = s.name + "=" + s.default_value;
+      help += "\n      " + pair + std::string(width + 2 - pair.size(), ' ') + s.meaning + "; " +
+              s.Accepts();
+    }
+  }
+  return help;
+}
+
+}  // namespace
+
 void AddPlanningOptions(CLI::App* cmd, PlanningOptions& o) {
   cmd->add_option("--task", o.task, "pick (reach a pre-grasp) or place (reach a pre-placement "
                                     "with the object in hand)")->capture_default_str();
@@ -31,10 +54,12 @@ void AddPlanningOptions(CLI::App* cmd, PlanningOptions& o) {
       ->capture_default_str();
   cmd->add_flag("--first-solution", o.first_solution,
                 "Stop at the first solution instead of improving it until --time");
-  std::string names;
-  for (const PlannerInfo& p : Planners()) names += "\n    " + p.name + ": " + p.description;
-  cmd->add_option("--planner", o.planner, "Planner:" + names)->capture_default_str();
-  cmd->add_option("--set", o.settings, "Planner setting name=value (repeatable), e.g. kappa=20");
+  cmd->add_option("--planner", o.planner,
+                  "Planner, each with its --set settings (name=default, meaning; allowed values):" +
+                      PlannersHelp())
+      ->capture_default_str();
+  cmd->add_option("--set", o.settings,
+                  "Planner setting name=value (repeatable), e.g. kappa=20; --planner lists them");
   cmd->add_option("--roadmap-vertices", o.roadmap_vertices,
                   "Size of JIST's end-effector roadmap R_ee (built once, then cached)")
       ->capture_default_str();
