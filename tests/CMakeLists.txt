@@ -23,6 +23,7 @@ foreach(source ${test_sources})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE jist_test_support GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE JIST_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                                                JIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 JIST_TEST_MENAGERIE_ROOT="${JIST_TEST_MENAGERIE_ROOT}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()

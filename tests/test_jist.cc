@@ -846,29 +846,34 @@ TEST_F(Jist, SettingsRejectUnknownNamesAndBadValues) {
   EXPECT_THROW(ParseJistSettings({{"ik_goal_growth", "-1"}}), InputError);
 }
 
-// The planner's help names every setting the parser takes (the names listed by the error for
-// an unknown one), each with its default: a setting added to one and not the other fails here.
-TEST(JistSettingsHelp, NamesEverySettingWithItsDefault) {
-  std::string names;
-  try {
-    ParseJistSettings({{"no_such_setting", "1"}});
-    FAIL();
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    const size_t colon = what.find("its settings: ");
-    ASSERT_NE(colon, std::string::npos) << what;
-    names = what.substr(colon + std::string("its settings: ").size());
+// docs/jist.md's table of settings is the one jist_planner.cc declares: a setting added,
+// renamed, or given another default, range or meaning in one and not the other fails here,
+// which prints the table as the declarations give it.
+TEST(JistSettingsDocs, TheDocsTableIsTheDeclaredOne) {
+  auto markdown = [](const std::string& text) {
+    std::string out;
+    for (char c : text) {
+      if (c == '|' || c == '*') out += '\\';
+      out += c;
+    }
+    return out;
+  };
+  std::string table = "| name | default | range | meaning |\n|---|---|---|---|\n";
+  for (const SettingInfo& s : JistPlannerInfo().settings) {
+    const std::string range =
+        s.kind == SettingKind::kFlag
+            ? "flag"
+            : StrCat(s.kind == SettingKind::kInteger ? "integer " : "", FormatSettingValue(s.lo),
+                     "–", FormatSettingValue(s.hi));
+    table += StrCat("| `", s.name, "` | ", s.default_value, " | ", range, " | ",
+                    markdown(s.meaning), " |\n");
   }
-  const std::string help = JistPlannerInfo().description;
-  std::stringstream list(names);
-  std::string name;
-  int count = 0;
-  while (std::getline(list, name, ',')) {
-    name.erase(0, name.find_first_not_of(' '));
-    EXPECT_NE(help.find(name + "="), std::string::npos) << name << " is not in the help";
-    ++count;
-  }
-  EXPECT_GE(count, 27);
+  std::ifstream in(std::string(JIST_SOURCE_DIR) + "/docs/jist.md");
+  ASSERT_TRUE(in.good());
+  std::stringstream docs;
+  docs << in.rdbuf();
+  EXPECT_NE(docs.str().find(table), std::string::npos)
+      << "docs/jist.md's settings table should read:\n" << table;
 }
 
 TEST_F(Jist, PlanFilesRoundTrip) {

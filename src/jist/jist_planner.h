@@ -1,48 +1,12 @@
-// The Jacobian Informed Search Tree (Algorithm 1 of the paper).
+// JIST, the Jacobian Informed Search Tree (Kimmel et al. 2018, Algorithm 1), and its
+// extensions beyond the paper (the direct sweep, the goal forest, shortcuts, re-targeting,
+// refocusing):
 //
 //   result = SolveJist(problem, settings, termination, workspace, rng);
 //
-// A tree of arm configurations grows from the start. Each iteration selects a node (the one
-// just added when it improved on its parent's heuristic, otherwise a draw favouring low
-// cost-to-come plus heuristic), takes its best untried action and steers: greedy actions are
-// target end-effector poses traced along the MSMO A* closed list toward the goals (then goal
-// poses), reached by Jacobian pseudo-inverse steering; fallback actions are random joint
-// velocities for a random duration and C-space steering to an already found goal
-// configuration. A new node must beat the best solution's cost (branch and bound) and its
-// edge must be collision-free. Every goal configuration found is kept; the search goes on
-// after the first solution, recording each improvement (anytime).
-//
-// Beyond the paper (ik_goal_bias > 0): a fraction of iterations instead runs one step of
-// RRT-Connect between the tree and a forest in joint space rooted at goal configurations
-// found by IK from random starts or from tree nodes (ik_seed_tree). The tree's Jacobian
-// steering keeps the arm posture it starts with; where that posture cannot reach a goal (a joint at its limit, the elbow against
-// a shelf board), the forest brings the other postures, and a connection grafts the forest
-// branch onto the tree, which then optimises it like any other. The pool of IK roots keeps
-// growing slowly once full (ik_goal_growth): roots that all sit where the forest cannot leave
-// would otherwise hold the search for good. Once a search has stalled (stall_after
-// iterations without a solution), the forest takes more of the iterations
-// (stalled_ik_goal_bias) and half its steps steer a forest node's hand outward
-// along R_ee instead (the A*'s way in, walked backwards in the root's posture): random steps
-// from a root deep in a shelf mostly collide at once. A tree node whose edges toward the
-// forest keep colliding at once (pressed against the clutter) gives way to a neighbour as
-// their source (connect_tries). A solution ending in a grafted branch
-// is also re-targeted (RetargetPath: the goal pose steered to again from waypoints still in
-// the start's posture) and reported when that is cheaper.
-// The A* checks the free-flying hand only, so it may lead to goal poses the arm cannot take;
-// every refocus_after iterations without a solution, goals at which IK found no root in
-// refocus_tries tries, while others have roots, are left out of the heuristic (refocus).
-// Edges are checked at collision_resolution as they are grown (the forest's, straight
-// lines among the clutter near the goals, at solution_resolution: forest_fine), a solution
-// once more at the problem's finer solution_resolution before it counts. That verdict is kept
-// per edge (and per forest edge), so a path is checked only where it is new; the nodes below an edge that
-// fails are not drawn again, and a forest branch that fails is not grafted or grown again.
-// The sweep's first goals are tried before the A*, the rest in half of those iterations:
-// the goals once each, nearest (DISP from the start) first:
-// IK seeded at the start configuration, and the straight joint-space segment from the root
-// to it becomes an edge of the tree when it is collision-free and beats the best solution.
-// In open scenes this is the cheapest way to a goal, the one RRT* converges to; the tree's
-// Jacobian steering reaches the goal pose it aims for, not the goal that is cheapest to
-// reach in joint space.
+// An anytime tree of arm configurations grows from the start, guided by an MSMO A* over the
+// end-effector roadmap (problem.roadmap) and steered by the Jacobian toward the poses it leads
+// to. docs/jist.md describes the algorithm, each extension and every setting.
 #pragma once
 
 #include <vector>
@@ -61,6 +25,9 @@
 
 namespace jist {
 
+/// Everything one search is told: the parameters of the algorithm and of its extensions.
+/// `--set` reaches those declared in jist_planner.cc (`jist plan --help` lists them); the
+/// others are fixed here.
 struct JistSettings {
   int kappa = 0;                       ///< greedy target poses per node; 0: 2 ceil(log |V_ee|)
   double collision_resolution = 0.02;  ///< edge checks: largest joint change between checks (rad)
@@ -140,12 +107,8 @@ struct JistSettings {
   EeHeuristicSettings heuristic;
 };
 
-/// Parses `--set name=value` overrides (kappa, resolution, steer_steps, joint_step,
-/// selection_power, uniform_selection, failure_decay, limit_avoidance, truncate_after, bab,
-/// ik_goal_bias, ik_goal_pool, ik_goal_growth, forest_step, forest_roadmap, stall_after,
-/// stalled_ik_goal_bias, connect_tries, ik_seed_tree, forest_fine, direct_connect,
-/// direct_first, shortcut, retarget, refocus, refocus_tries, astar_stride);
-/// throws InputError for unknown names.
+/// The settings for `--set name=value` overrides: defaults where a name is absent. Throws
+/// InputError for a name that is not a setting and for a value outside its range.
 JistSettings ParseJistSettings(const PlannerOptions& options);
 
 /// What one JIST search keeps between iterations: the tree, its actions, the heuristic.
