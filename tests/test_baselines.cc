@@ -437,12 +437,13 @@ INSTANTIATE_TEST_SUITE_P(Planners, Baseline,
 
 class Registry : public ::testing::Test {};
 
-TEST_F(Registry, EveryBaselineIsRegisteredWithADescriptionOfItsSettings) {
+TEST_F(Registry, EveryBaselineIsRegisteredWithItsSettings) {
   for (const char* name : {"grasp-rrt", "ik-birrt", "rrtstar", "chomp"}) {
     const PlannerInfo& info = FindPlanner(name);
     EXPECT_EQ(info.name, name);
     EXPECT_FALSE(info.needs_roadmap);
-    EXPECT_NE(info.description.find("resolution=0.02"), std::string::npos) << info.description;
+    const std::string defaults = SettingsDefaults(info.settings);
+    EXPECT_NE(defaults.find("resolution=0.02"), std::string::npos) << defaults;
     EXPECT_TRUE(static_cast<bool>(info.solve));
   }
 }

@@ -295,24 +295,35 @@ PlanResult SolveChomp(const PlanningProblem& problem, const ChompSettings& setti
   return Chomp(problem, settings, termination, rng).Run();
 }
 
-ChompSettings ParseChompSettings(const PlannerOptions& options) {
-  ChompSettings s;
-  OptionReader r(options, "chomp");
-  s.waypoints = r.Integer("waypoints", s.waypoints, 2, 1000);
-  s.iterations = r.Integer("iterations", s.iterations, 1, 1000000);
-  s.learning_rate = r.Number("learning_rate", s.learning_rate, 1e-6, 10);
-  s.smoothness = r.Number("smoothness", s.smoothness, 0, 1e6);
-  s.obstacle = r.Number("obstacle", s.obstacle, 0, 1e6);
-  s.epsilon = r.Number("epsilon", s.epsilon, 1e-4, 1);
-  s.max_update = r.Number("max_update", s.max_update, 1e-4, 3);
-  s.perturbation = r.Number("perturbation", s.perturbation, 0, 10);
-  s.check_every = r.Integer("check_every", s.check_every, 1, 100000);
-  s.collision_resolution = r.Number("resolution", s.collision_resolution, 1e-4, 0.5);
-  s.ik.per_goal = r.Integer("ik_per_goal", s.ik.per_goal, 1, 100);
-  s.ik.attempts = r.Integer("ik_attempts", s.ik.attempts, 1, 10000);
-  r.Finish();
-  return s;
+namespace {
+
+using S = ChompSettings;
+
+const SettingsSchema<ChompSettings>& Schema() {
+  static const SettingsSchema<ChompSettings> schema("chomp", {
+      {"waypoints", &S::waypoints, 2, 1000, "interior configurations of the trajectory"},
+      {"iterations", &S::iterations, 1, 1e6, "gradient steps per restart at most"},
+      {"learning_rate", &S::learning_rate, 1e-6, 10, "step size (1/eta)"},
+      {"smoothness", &S::smoothness, 0, 1e6, "weight of the smoothness term"},
+      {"obstacle", &S::obstacle, 0, 1e6, "weight of the obstacle term"},
+      {"epsilon", &S::epsilon, 1e-4, 1, "clearance below which obstacles cost (m)"},
+      {"max_update", &S::max_update, 1e-4, 3, "largest joint change per step (rad)"},
+      {"perturbation", &S::perturbation, 0, 10, "size of the restarts' random perturbation (rad)"},
+      {"check_every", &S::check_every, 1, 100000,
+       "steps between collision checks of the trajectory"},
+      {"resolution", &S::collision_resolution, 1e-4, 0.5,
+       "largest joint change between checked configurations (rad)"},
+      {"ik_per_goal", Member(&S::ik, &GoalIkSettings::per_goal), 1, 100,
+       "goal configurations kept per goal pose"},
+      {"ik_attempts", Member(&S::ik, &GoalIkSettings::attempts), 1, 10000,
+       "IK descents per goal pose"},
+  });
+  return schema;
 }
+
+}  // namespace
+
+ChompSettings ParseChompSettings(const PlannerOptions& options) { return Schema().Parse(options); }
 
 PlannerInfo ChompPlannerInfo() {
   PlannerInfo info;
@@ -320,9 +331,8 @@ PlannerInfo ChompPlannerInfo() {
   info.description =
       "CHOMP-HMC (Ratliff et al. 2009): covariant trajectory optimisation (smoothness + "
       "signed-distance obstacle cost) toward IK goal configurations, randomised restarts; "
-      "anytime. Settings: waypoints=40, iterations=150, learning_rate=0.05, smoothness=1, "
-      "obstacle=20, epsilon=0.04, max_update=0.1, perturbation=0.4, check_every=5, "
-      "resolution=0.02, ik_per_goal=2, ik_attempts=8";
+      "anytime";
+  Schema().Describe(&info);
   info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
                   const Termination& termination, Rng& rng) {
     return SolveChomp(problem, ParseChompSettings(options), termination, rng);

@@ -39,11 +39,11 @@ struct ChompSettings {
   double perturbation = 0.4;           ///< rad: size of the random restarts' perturbation
   int check_every = 5;                 ///< steps between collision checks of the trajectory
   double collision_resolution = 0.02;  ///< rad: largest joint change between checked configurations
-  GoalIkSettings ik;                   ///< goal configurations: per_goal 2, attempts 8 per goal
+  GoalIkSettings ik;                   ///< the goal configurations
 };
 
-/// Settings from `--set`: waypoints, iterations, learning_rate, smoothness, obstacle, epsilon,
-/// max_update, perturbation, check_every, resolution, ik_per_goal, ik_attempts.
+/// The settings for `--set name=value` overrides (`jist plan --help` lists them): defaults
+/// where a name is absent; InputError for a name that is not a setting or a value out of range.
 ChompSettings ParseChompSettings(const PlannerOptions& options);
 
 /// Iterations: one per gradient step and one per IK attempt.

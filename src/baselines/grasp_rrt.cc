@@ -170,17 +170,30 @@ PlanResult SolveGraspRrt(const PlanningProblem& problem, const GraspRrtSettings&
   return GraspRrt(problem, settings, termination, rng).Run();
 }
 
+namespace {
+
+using S = GraspRrtSettings;
+
+const SettingsSchema<GraspRrtSettings>& Schema() {
+  static const SettingsSchema<GraspRrtSettings> schema("grasp-rrt", {
+      {"goal_bias", &S::goal_bias, 0, 1, "probability of a J+ step toward a goal pose"},
+      {"step", &S::step, 1e-3, 10, "largest C-space extension (rad, Euclidean)"},
+      {"resolution", &S::collision_resolution, 1e-4, 0.5,
+       "largest joint change between checked configurations (rad)"},
+      {"goal_neighbours", &S::goal_neighbours, 1, 1000,
+       "nearest nodes (DISP) considered per goal step"},
+      {"steer_steps", Member(&S::steering, &SteeringSettings::max_steps), 1, 10000,
+       "step limit of one J+ steering"},
+      {"joint_step", Member(&S::steering, &SteeringSettings::max_joint_step), 1e-4, 1,
+       "largest joint change per steering step (rad)"},
+  });
+  return schema;
+}
+
+}  // namespace
+
 GraspRrtSettings ParseGraspRrtSettings(const PlannerOptions& options) {
-  GraspRrtSettings s;
-  OptionReader r(options, "grasp-rrt");
-  s.goal_bias = r.Number("goal_bias", s.goal_bias, 0, 1);
-  s.step = r.Number("step", s.step, 1e-3, 10);
-  s.collision_resolution = r.Number("resolution", s.collision_resolution, 1e-4, 0.5);
-  s.goal_neighbours = r.Integer("goal_neighbours", s.goal_neighbours, 1, 1000);
-  s.steering.max_steps = r.Integer("steer_steps", s.steering.max_steps, 1, 10000);
-  s.steering.max_joint_step = r.Number("joint_step", s.steering.max_joint_step, 1e-4, 1.0);
-  r.Finish();
-  return s;
+  return Schema().Parse(options);
 }
 
 PlannerInfo GraspRrtPlannerInfo() {
@@ -188,8 +201,8 @@ PlannerInfo GraspRrtPlannerInfo() {
   info.name = "grasp-rrt";
   info.description =
       "Grasp-RRT (Vahrenkamp et al. 2012): RRT whose goal bias steers the DISP-nearest node "
-      "toward a goal pose with J+ steering; first solution. Settings: goal_bias=0.15, "
-      "step=0.3, resolution=0.02, goal_neighbours=8, steer_steps=60, joint_step=0.05";
+      "toward a goal pose with J+ steering; first solution";
+  Schema().Describe(&info);
   info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
                   const Termination& termination, Rng& rng) {
     return SolveGraspRrt(problem, ParseGraspRrtSettings(options), termination, rng);

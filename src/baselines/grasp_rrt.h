@@ -34,8 +34,8 @@ struct GraspRrtSettings {
                             .min_progress = 0.01};
 };
 
-/// Settings from `--set`: goal_bias, step, resolution, goal_neighbours, steer_steps,
-/// joint_step. Unknown names are an InputError listing these.
+/// The settings for `--set name=value` overrides (`jist plan --help` lists them): defaults
+/// where a name is absent; InputError for a name that is not a setting or a value out of range.
 GraspRrtSettings ParseGraspRrtSettings(const PlannerOptions& options);
 
 PlanResult SolveGraspRrt(const PlanningProblem& problem, const GraspRrtSettings& settings,

@@ -74,16 +74,28 @@ PlanResult SolveIkBiRrt(const PlanningProblem& problem, const IkBiRrtSettings& s
   return result;
 }
 
+namespace {
+
+using S = IkBiRrtSettings;
+
+const SettingsSchema<IkBiRrtSettings>& Schema() {
+  static const SettingsSchema<IkBiRrtSettings> schema("ik-birrt", {
+      {"range", &S::range, 0, 100, "RRTConnect's step (rad); 0: OMPL's default, 0.2 x extent"},
+      {"resolution", &S::collision_resolution, 1e-4, 0.5,
+       "largest joint change between checked configurations (rad)"},
+      {"simplify", &S::simplify, "shortcut the path (PathSimplifier, DISP)"},
+      {"ik_per_goal", Member(&S::ik, &GoalIkSettings::per_goal), 1, 100,
+       "goal-tree roots kept per goal pose"},
+      {"ik_attempts", Member(&S::ik, &GoalIkSettings::attempts), 1, 10000,
+       "IK descents per goal pose"},
+  });
+  return schema;
+}
+
+}  // namespace
+
 IkBiRrtSettings ParseIkBiRrtSettings(const PlannerOptions& options) {
-  IkBiRrtSettings s;
-  OptionReader r(options, "ik-birrt");
-  s.range = r.Number("range", s.range, 0, 100);
-  s.collision_resolution = r.Number("resolution", s.collision_resolution, 1e-4, 0.5);
-  s.simplify = r.Flag("simplify", s.simplify);
-  s.ik.per_goal = r.Integer("ik_per_goal", s.ik.per_goal, 1, 100);
-  s.ik.attempts = r.Integer("ik_attempts", s.ik.attempts, 1, 10000);
-  r.Finish();
-  return s;
+  return Schema().Parse(options);
 }
 
 PlannerInfo IkBiRrtPlannerInfo() {
@@ -91,8 +103,8 @@ PlannerInfo IkBiRrtPlannerInfo() {
   info.name = "ik-birrt";
   info.description =
       "IK-BiRRT: OMPL RRTConnect from the start to IK solutions at the goal poses, then "
-      "shortcut (PathSimplifier, DISP). Settings: range=0 (OMPL default), resolution=0.02, "
-      "simplify=true, ik_per_goal=2, ik_attempts=8";
+      "shortcut (PathSimplifier, DISP)";
+  Schema().Describe(&info);
   info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
                   const Termination& termination, Rng& rng) {
     return SolveIkBiRrt(problem, ParseIkBiRrtSettings(options), termination, rng);

@@ -17,10 +17,11 @@ struct IkBiRrtSettings {
   double range = 0;                    ///< rad: RRTConnect's step; 0 = OMPL's default (0.2 x extent)
   double collision_resolution = 0.02;  ///< rad: largest joint change between checked configurations
   bool simplify = true;                ///< shortcut the path (PathSimplifier::simplify)
-  GoalIkSettings ik;                   ///< goal-tree roots: per_goal 2, attempts 8 per goal
+  GoalIkSettings ik;                   ///< the goal tree's roots
 };
 
-/// Settings from `--set`: range, resolution, simplify, ik_per_goal, ik_attempts.
+/// The settings for `--set name=value` overrides (`jist plan --help` lists them): defaults
+/// where a name is absent; InputError for a name that is not a setting or a value out of range.
 IkBiRrtSettings ParseIkBiRrtSettings(const PlannerOptions& options);
 
 /// Iterations: one per IK attempt, one per RRTConnect iteration, one per simplifier round.

@@ -93,27 +93,40 @@ PlanResult SolveRrtStar(const PlanningProblem& problem, const RrtStarSettings& s
   return result;
 }
 
+namespace {
+
+using S = RrtStarSettings;
+
+const SettingsSchema<RrtStarSettings>& Schema() {
+  static const SettingsSchema<RrtStarSettings> schema("rrtstar", {
+      {"range", &S::range, 0, 100, "longest extension (rad); 0: OMPL's default, 0.2 x extent"},
+      {"goal_bias", &S::goal_bias, 0, 1, "probability of extending toward a goal state"},
+      {"rewire_factor", &S::rewire_factor, 0.1, 1000,
+       "k-nearest rewiring: k = factor e (1 + 1/d) log n"},
+      {"resolution", &S::collision_resolution, 1e-4, 0.5,
+       "largest joint change between checked configurations (rad)"},
+      {"cost_resolution", &S::cost_resolution, 0, 10,
+       "joint step of the DISP objective along a motion (rad); 0: end poses only"},
+      {"ik_per_goal", Member(&S::ik, &GoalIkSettings::per_goal), 1, 100,
+       "goal states kept per goal pose"},
+      {"ik_attempts", Member(&S::ik, &GoalIkSettings::attempts), 1, 10000,
+       "IK descents per goal pose"},
+  });
+  return schema;
+}
+
+}  // namespace
+
 RrtStarSettings ParseRrtStarSettings(const PlannerOptions& options) {
-  RrtStarSettings s;
-  OptionReader r(options, "rrtstar");
-  s.range = r.Number("range", s.range, 0, 100);
-  s.goal_bias = r.Number("goal_bias", s.goal_bias, 0, 1);
-  s.rewire_factor = r.Number("rewire_factor", s.rewire_factor, 0.1, 1000);
-  s.collision_resolution = r.Number("resolution", s.collision_resolution, 1e-4, 0.5);
-  s.cost_resolution = r.Number("cost_resolution", s.cost_resolution, 0, 10);
-  s.ik.per_goal = r.Integer("ik_per_goal", s.ik.per_goal, 1, 100);
-  s.ik.attempts = r.Integer("ik_attempts", s.ik.attempts, 1, 10000);
-  r.Finish();
-  return s;
+  return Schema().Parse(options);
 }
 
 PlannerInfo RrtStarPlannerInfo() {
   PlannerInfo info;
   info.name = "rrtstar";
   info.description =
-      "RRT* (OMPL) to IK solutions at the goal poses, minimising DISP; anytime. Settings: "
-      "range=1, goal_bias=0.05, rewire_factor=1.1, resolution=0.02, ik_per_goal=2, "
-      "ik_attempts=8";
+      "RRT* (OMPL) to IK solutions at the goal poses, minimising DISP; anytime";
+  Schema().Describe(&info);
   info.solve = [](const PlanningProblem& problem, const PlannerOptions& options,
                   const Termination& termination, Rng& rng) {
     return SolveRrtStar(problem, ParseRrtStarSettings(options), termination, rng);

@@ -24,11 +24,11 @@ struct RrtStarSettings {
   double collision_resolution = 0.02;  ///< rad: largest joint change between checked configurations
   /// rad: the DISP objective's discretisation of a motion (0: end poses only); see DispObjective
   double cost_resolution = 0.1;
-  GoalIkSettings ik;                   ///< goal states: per_goal 2, attempts 8 per goal
+  GoalIkSettings ik;                   ///< the goal states
 };
 
-/// Settings from `--set`: range, goal_bias, rewire_factor, resolution, cost_resolution,
-/// ik_per_goal, ik_attempts.
+/// The settings for `--set name=value` overrides (`jist plan --help` lists them): defaults
+/// where a name is absent; InputError for a name that is not a setting or a value out of range.
 RrtStarSettings ParseRrtStarSettings(const PlannerOptions& options);
 
 /// Iterations: one per IK attempt, one per RRT* iteration.
