@@ -637,11 +637,19 @@ TEST(BenchPlots, DrawsThePngsFromTheRecords) {
 
 // A planner of the test's own: "solves" after a seeded number of iterations with a seeded
 // cost, then improves once; throws for a bad option like real planners do.
+struct FakeSettings {
+  int first = 0;
+};
+
+const SettingsSchema<FakeSettings>& FakeSchema() {
+  static const SettingsSchema<FakeSettings> schema(
+      "fake", {{"first", &FakeSettings::first, 0, 1e6, "its first solution's iteration; 0: drawn"}});
+  return schema;
+}
+
 PlanResult FakeSolve(const PlanningProblem&, const PlannerOptions& options, const Termination& t,
                      Rng& rng) {
-  OptionReader reader(options, "fake");
-  const int first = reader.Integer("first", 0, 0, 1000000);
-  reader.Finish();
+  const int first = FakeSchema().Parse(options).first;
   PlanResult r;
   const uint64_t at = first > 0 ? uint64_t(first) : 1 + rng.UniformIndex(40);
   const double cost = rng.Uniform(1, 2);
@@ -669,6 +677,7 @@ void RegisterFakePlanner() {
   PlannerInfo info;
   info.name = "fake";
   info.description = "test planner";
+  FakeSchema().Describe(&info);
   info.solve = FakeSolve;
   RegisterPlanner(info);
 }

@@ -197,22 +197,4 @@ class SettingsSchema {
   std::vector<SettingInfo> list_;
 };
 
-/// Helpers for planners parsing their options: the value of `name` as a number, with the
-/// valid range in the error; every key must be consumed (Finish lists unknown ones).
-class OptionReader {
- public:
-  OptionReader(const PlannerOptions& options, std::string planner)
-      : options_(options), planner_(std::move(planner)) {}
-  double Number(const std::string& name, double fallback, double lo, double hi);
-  int Integer(const std::string& name, int fallback, int lo, int hi);
-  bool Flag(const std::string& name, bool fallback);
-  /// Throws InputError if an option was not read, listing the ones this planner has.
-  void Finish() const;
-
- private:
-  const PlannerOptions& options_;
-  std::string planner_;
-  std::vector<std::string> known_;
-};
-
 }  // namespace jist
