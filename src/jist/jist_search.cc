@@ -460,10 +460,12 @@ PlanResult Search::Run() {
   }
 
   // 2. The nearest goals' straight lines first: on an open table the first solution is there,
-  // found in a few milliseconds, before the heuristic's tens.
+  // found in a few milliseconds, before the heuristic's tens. Like the A* below, this is work
+  // before the first iteration, so a termination already done (cancelled, out of time, no
+  // iterations allowed) skips it.
   bool stopped_early = false;
-  for (int k = 0;
-       sweep && k < s_.direct_first && direct_next_ < direct_order_.size() && !stopped_early;
+  for (int k = 0; sweep && k < s_.direct_first && direct_next_ < direct_order_.size() &&
+                  !stopped_early && !term_.Done(0);
        ++k) {
     ConnectDirect(result, 0, &stopped_early);
   }
@@ -471,7 +473,7 @@ PlanResult Search::Run() {
   // 3. The heuristic: MSMO A* over R_ee from the goals toward the start; then the nodes the
   // sweep added get their selection weights.
   const auto t_astar = Clock::now();
-  if (!stopped_early) {
+  if (!stopped_early && !term_.Done(0)) {
     direct_known_ = direct_next_;
     direct_next_ = 0;
     ws_.heuristic.Compute(p_, ws_.collision, s_.heuristic);
@@ -592,10 +594,14 @@ PlanResult Search::Run() {
     result.status = PlanStatus::kIterationLimit;
   }
   if (!result.solved()) {
-    result.message = ws_.heuristic.reached_start()
-                         ? "no goal configuration reached in time"
-                         : "no goal configuration reached; the end effector's roadmap search "
-                           "found no way from the goals to the start";
+    if (!heuristic_ready_) {
+      result.message = "stopped before the search began";
+    } else if (ws_.heuristic.reached_start()) {
+      result.message = "no goal configuration reached in time";
+    } else {
+      result.message = "no goal configuration reached; the end effector's roadmap search "
+                       "found no way from the goals to the start";
+    }
   }
   return result;
 }
