@@ -79,6 +79,9 @@ TrialRequest MakeTrialRequest(const SceneRequest& scene, const PlanningOptions& 
     }
     r.planner_options[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
+  // A wrong planner or setting fails here, before the scene, its goals and a roadmap are built.
+  const PlannerInfo& planner = FindPlanner(r.planner);
+  if (planner.resolve_settings) planner.resolve_settings(r.planner_options);
   if (!(o.time > 0) && o.iterations == 0) {
     throw InputError(StrCat("--time ", o.time, ": give a positive time or --iterations"));
   }
