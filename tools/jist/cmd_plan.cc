@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -46,6 +47,28 @@ void WriteTrajectoryIfAsked(const TrajectoryOptions& o, const RobotModel& robot,
               doc["duration"].get<double>());
 }
 
+namespace {
+
+// Each planner's description, then one line per setting: the settings' own declarations.
+std::string PlannersHelp() {
+  std::string help;
+  for (const PlannerInfo& p : Planners()) {
+    help += "\n    " + p.name + ": " + p.description;
+    size_t width = 0;
+    for (const SettingInfo& s : p.settings) {
+      width = std::max(width, s.name.size() + 1 + s.default_value.size());
+    }
+    for (const SettingInfo& s : p.settings) {
+      const std::string pair = s.name + "=" + s.default_value;
+      help += "\n      " + pair + std::string(width + 2 - pair.size(), ' ') + s.meaning + "; " +
+              s.Accepts();
+    }
+  }
+  return help;
+}
+
+}  // namespace
+
 void AddPlanningOptions(CLI::App* cmd, PlanningOptions& o) {
   cmd->add_option("--task", o.task, "pick (reach a pre-grasp) or place (reach a pre-placement "
                                     "with the object in hand)")->capture_default_str();
@@ -55,10 +78,12 @@ void AddPlanningOptions(CLI::App* cmd, PlanningOptions& o) {
       ->capture_default_str();
   cmd->add_flag("--first-solution", o.first_solution,
                 "Stop at the first solution instead of improving it until --time");
-  std::string names;
-  for (const PlannerInfo& p : Planners()) names += "\n    " + p.name + ": " + p.description;
-  cmd->add_option("--planner", o.planner, "Planner:" + names)->capture_default_str();
-  cmd->add_option("--set", o.settings, "Planner setting name=value (repeatable), e.g. kappa=20");
+  cmd->add_option("--planner", o.planner,
+                  "Planner, each with its --set settings (name=default, meaning; allowed values):" +
+                      PlannersHelp())
+      ->capture_default_str();
+  cmd->add_option("--set", o.settings,
+                  "Planner setting name=value (repeatable), e.g. kappa=20; --planner lists them");
   cmd->add_option("--roadmap-vertices", o.roadmap_vertices,
                   "Size of JIST's end-effector roadmap R_ee (built once, then cached)")
       ->capture_default_str();
@@ -78,6 +103,9 @@ TrialRequest MakeTrialRequest(const SceneRequest& scene, const PlanningOptions& 
     }
     r.planner_options[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
+  // A wrong planner or setting fails here, before the scene, its goals and a roadmap are built.
+  const PlannerInfo& planner = FindPlanner(r.planner);
+  if (planner.resolve_settings) planner.resolve_settings(r.planner_options);
   if (!(o.time > 0) && o.iterations == 0) {
     throw InputError(StrCat("--time ", o.time, ": give a positive time or --iterations"));
   }
