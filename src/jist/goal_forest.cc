@@ -24,7 +24,15 @@ void GoalForest::RandomConfigurationInto(VecX& q) {
   for (int i = 0; i < ws_.n; ++i) q[i] = rng_.Uniform(c_.robot.lower()[i], c_.robot.upper()[i]);
 }
 
-void GoalForest::TryIkGoal() {
+int GoalForest::AddRoot(const Eigen::Ref<const VecX>& q) {
+  parent_.push_back(-1);
+  verdicts_.push_back(1);
+  blocked_.push_back(0);
+  ++roots_;
+  return nodes_.Insert(q.data());
+}
+
+int GoalForest::TryIkRoot() {
   const int goal = static_cast<int>(rng_.UniformIndex(p_.goals.size()));
   if (s_.ik_seed_tree > 0 && rng_.Bernoulli(s_.ik_seed_tree)) {
     // A node drawn as the tree draws the ones it expands: a root found from it is in the
@@ -39,19 +47,15 @@ void GoalForest::TryIkGoal() {
   ++tries_at_goal_[goal];
   if (SteerToPose(c_.robot, ws_.collision.kin, p_.goals[goal], s_.ik.steering, ws_.q_c).status !=
       SteerStatus::kReached) {
-    return;
+    return -1;
   }
   if (!ConfigurationFree(*p_.collision, ws_.collision, ws_.q_c) ||
       !FollowUpAt(p_, ws_.collision, ws_.q_c, goal)) {
-    return;
+    return -1;
   }
   ++roots_at_goal_[goal];
-  nodes_.Insert(ws_.q_c.data());
-  parent_.push_back(-1);
-  verdicts_.push_back(1);
-  blocked_.push_back(0);
-  ++roots_;
   ++counters.ik_goals;
+  return AddRoot(ws_.q_c);
 }
 
 int GoalForest::ConnectionSource(const Eigen::Ref<const VecX>& q) {
@@ -153,7 +157,7 @@ int GoalForest::Step(bool stalled, bool* stop) {
   const uint64_t pool = static_cast<uint64_t>(s_.ik_goal_pool) +
                         (s_.ik_goal_growth > 0 ? steps_ / s_.ik_goal_growth : 0);
   ++steps_;
-  if (static_cast<uint64_t>(roots_) < pool) TryIkGoal();
+  if (static_cast<uint64_t>(roots_) < pool) TryIkRoot();
   if (parent_.empty()) return -1;
   // RRT-Connect: the forest extends, then the tree's nearest node tries to reach the new
   // forest node in a straight line; on success the forest branch is grafted onto the tree.

@@ -24,24 +24,21 @@ class GoalForest {
   // *stop when the search should end.
   int Step(bool stalled, bool* stop);
 
-  // The forest's IK roots found, and IK tries made, at goal g (refocusing reads them).
-  int roots_at(int goal) const { return roots_at_goal_[goal]; }
-  int tries_at(int goal) const { return tries_at_goal_[goal]; }
-
- private:
+  // The parts of a step.
+  //
   // One try of IK at a random goal pose from a random configuration, or from a tree node
-  // (ik_seed_tree); a collision-free result whose follow-up is free becomes a root.
-  void TryIkGoal();
+  // (ik_seed_tree); a collision-free result whose follow-up is free becomes a root, whose
+  // index is returned (else -1).
+  int TryIkRoot();
+  // Adds a root at q, a goal configuration; returns its index.
+  int AddRoot(const Eigen::Ref<const VecX>& q);
   // Extends the forest's nearest node toward a random configuration by up to forest_step, as
   // far as the motion is free; the new forest node or -1.
   int GrowTowardRandom();
   // Steers a random forest node's hand to a neighbour of its nearest R_ee vertex that lies
   // farther from the goals (the A*'s way to the goals, walked backwards), and extends the
-  // node toward the configuration reached; the new forest node or -1.
+  // node toward the configuration reached; the new forest node or -1. Needs the heuristic.
   int GrowAlongRoadmap();
-  // The forest's edge from node `from` toward ws.q_c: the straight line as far as it is free
-  // (at least two of the tree's coarse steps); the new forest node or -1.
-  int Extend(int from);
   // Whether the way from forest node f to its root has an edge known to collide: such a
   // branch is neither grafted nor grown again.
   bool Blocked(int f);
@@ -49,11 +46,23 @@ class GoalForest {
   // unless connect_tries edges from it collided at once; then the nearest of the 16 nearest
   // that has not, else the one of them with the fewest such failures.
   int ConnectionSource(const Eigen::Ref<const VecX>& q);
+
+  int size() const { return static_cast<int>(parent_.size()); }
+  int parent(int f) const { return parent_[f]; }  // -1 for a root
+  Eigen::Map<const VecX> configuration(int f) const { return {nodes_.point(f), ws_.n}; }
+  // The forest's IK roots found, and IK tries made, per goal (refocusing reads them).
+  const std::vector<int>& roots_at_goal() const { return roots_at_goal_; }
+  const std::vector<int>& tries_at_goal() const { return tries_at_goal_; }
+
+ private:
+  // The forest's edge from node `from` toward ws.q_c: the straight line as far as it is free
+  // (at least two of the tree's coarse steps); the new forest node or -1.
+  int Extend(int from);
   // The forest's edges are checked at the fine resolution of solutions (forest_fine): grown
   // near the goals, among the clutter, they are the edges that graze something.
   double Resolution() const;
   void RandomConfigurationInto(VecX& q);
-  Eigen::Map<const VecX> Q(int f) const { return {nodes_.point(f), ws_.n}; }
+  Eigen::Map<const VecX> Q(int f) const { return configuration(f); }
 
   SearchContext& c_;
   const PlanningProblem& p_;

@@ -15,6 +15,18 @@ Search::Search(const PlanningProblem& problem, const JistSettings& settings,
     : c_(problem, settings, termination, ws, rng), tree_(c_, forest_verdicts_), sweep_(c_, tree_),
       forest_(c_, tree_, forest_verdicts_), focus_(problem.goals.size(), 1) {}
 
+std::vector<char> FocusedGoals(const std::vector<int>& roots_at_goal,
+                               const std::vector<int>& tries_at_goal, int refocus_tries) {
+  std::vector<char> focus(roots_at_goal.size(), 0);
+  bool some = false;
+  for (size_t g = 0; g < focus.size(); ++g) {
+    some = some || roots_at_goal[g] > 0;
+    focus[g] = roots_at_goal[g] > 0 || tries_at_goal[g] < refocus_tries;
+  }
+  if (!some) focus.clear();
+  return focus;
+}
+
 void Search::Refocus() {
   // The A* checks the free-flying hand only, so it also leads to goal poses that the arm
   // cannot take (a top grasp under a shelf board): the tree then crowds the hand just short of
@@ -22,15 +34,10 @@ void Search::Refocus() {
   // get roots. A goal is left out only after refocus_tries tries without one: with many goals
   // and a small pool of roots, most goals have had no try at all.
   const JistSettings& s = c_.settings;
-  std::vector<char> focus(c_.problem.goals.size(), 0);
-  bool some = false, all = true;
-  for (size_t g = 0; g < focus.size(); ++g) {
-    const int roots = forest_.roots_at(static_cast<int>(g));
-    some = some || roots > 0;
-    focus[g] = roots > 0 || forest_.tries_at(static_cast<int>(g)) < s.refocus_tries;
-    all = all && focus[g];
-  }
-  if (!some || focus == focus_) return;
+  const std::vector<char> focus =
+      FocusedGoals(forest_.roots_at_goal(), forest_.tries_at_goal(), s.refocus_tries);
+  if (focus.empty() || focus == focus_) return;
+  const bool all = std::all_of(focus.begin(), focus.end(), [](char kept) { return kept != 0; });
   const auto t0 = std::chrono::steady_clock::now();
   c_.ws.heuristic.Compute(c_.problem, c_.ws.collision, s.heuristic, all ? nullptr : &focus);
   ++c_.result.counters.refocuses;

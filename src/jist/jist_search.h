@@ -18,6 +18,12 @@
 
 namespace jist::detail {
 
+// The goals a refocused heuristic leads to (1 per goal kept): those at which the goal forest's
+// IK found roots, and those it tried fewer than `refocus_tries` times. Empty while no goal has
+// a root: nothing tells the goals the arm can take apart from the others yet.
+std::vector<char> FocusedGoals(const std::vector<int>& roots_at_goal,
+                               const std::vector<int>& tries_at_goal, int refocus_tries);
+
 class Search {
  public:
   Search(const PlanningProblem& problem, const JistSettings& settings,
