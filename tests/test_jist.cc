@@ -21,67 +21,19 @@
 #include "kinematics/forward.h"
 #include "kinematics/steering.h"
 #include "manipulation/problem.h"
+#include "support/jist_setup.h"
 #include "support/test_support.h"
 
 namespace jist {
 namespace {
 
-constexpr int kRoadmapVertices = 2500;
-
-CompositionRequest RobotAlone(const std::string& robot, const std::string& gripper) {
-  CompositionRequest r;
-  r.robot = robot;
-  r.gripper = gripper;
-  return r;
-}
-
-// Roadmaps for the tests, cached in one directory per test program run.
-EeRoadmapPtr Roadmap(const std::string& robot, const std::string& gripper) {
-  // Shared by the test processes of this build (ctest runs each test in its own process);
-  // a roadmap is written atomically, so concurrent builders are harmless.
-  static const std::string dir = std::string(JIST_BINARY_DIR) + "/test-cache";
-  EeRoadmapSettings settings;
-  settings.vertices = kRoadmapVertices;
-  return LoadOrBuildRoadmap(RobotAlone(robot, gripper), settings, dir, false);
-}
-
-struct TestProblem {
-  ManipulationProblem manipulation;
-  PlanningProblem planning;
-};
-
-TestProblem MakeSetup(const std::string& robot, const std::string& gripper, const std::string& scene,
-                uint64_t seed, Task task = Task::kPick, const ProblemSettings& settings = {}) {
-  SceneRequest r;
-  r.robot = robot;
-  r.gripper = gripper;
-  r.scene = scene;
-  r.seed = seed;
-  TestProblem s;
-  s.manipulation = MakeProblem(r, task, settings);
-  s.planning = MakePlanningProblem(s.manipulation);
-  s.planning.roadmap = Roadmap(robot, gripper);
-  return s;
-}
-
-// The SDA10F + vacuum table with the paper's goal test (the pre-grasp pose, no follow-up).
-TestProblem MakeSda10fVacuumTablePaperGoals(uint64_t seed, Task task) {
-  ProblemSettings paper_goal_test;
-  paper_goal_test.check_follow_up = false;
-  paper_goal_test.seed = seed;
-  return MakeSetup("sda10f", "vacuum", "table", seed, task, paper_goal_test);
-}
-
-// A solution as every planner must return it: from the start to the goal it names, costing
-// what PathCost says (within cost_tolerance), valid under MuJoCo's own contacts at 5 mrad.
-void ExpectValidSolution(const TestProblem& s, const PlanResult& r, double cost_tolerance) {
-  EXPECT_EQ((r.path.front() - s.planning.q_start).norm(), 0.0);
-  Workspace kin(*s.planning.robot);
-  EXPECT_EQ(ReachedGoal(s.planning, kin, r.path.back()), r.goal_index);
-  EXPECT_NEAR(r.cost, PathCost(s.planning, kin, r.path), cost_tolerance);
-  const PathValidation v = ValidatePathWithMujoco(s.planning, r.path);
-  EXPECT_TRUE(v.valid) << v.reason;
-}
+using testing::ExpectValidSolution;
+using testing::kRoadmapVertices;
+using testing::MakeSda10fVacuumTablePaperGoals;
+using testing::MakeSetup;
+using testing::Roadmap;
+using testing::RobotAlone;
+using testing::TestProblem;
 
 // JIST under an iteration cap, stopping at its first solution.
 PlanResult SolveToFirstSolution(const TestProblem& s, const JistSettings& settings,
