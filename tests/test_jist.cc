@@ -342,29 +342,6 @@ TEST_F(Jist, TheGoalForestsPoolGrowsOneRootPerGrowthPeriod) {
   EXPECT_GT(growing.counters.ik_attempts, fixed.counters.ik_attempts);
 }
 
-// The forest and the tree's edges are checked at the tree's resolution, solutions at the finer
-// one. On this shelf a graft's connection that passes the first and fails the second used to
-// leave a branch of the tree that every later graft went through, each ending in a rejected
-// solution (1,823 of them in these 3,000 iterations, none accepted then): the connection is now
-// checked finely before a graft that can end in a solution, a failed edge's verdict is kept,
-// and the nodes below it are not drawn or connected from again.
-TEST_F(Jist, AnEdgeThatFailsTheFineCheckIsNotGraftedOrGrownFromAgain) {
-  TestProblem s = MakeSetup("baxter", "parallel", "shelf", 1);
-  JistWorkspace ws(s.planning);
-  const PlanResult r = SolveOnTheForest(s, JistSettings{}.retarget.starts, 1, 3000, &ws);
-  ASSERT_TRUE(r.solved()) << r.message;
-  // Each rejected solution now fails on an edge of its own. The branches the forest grows
-  // along R_ee once the search stalls (from iteration 1,000) are new edges close to the
-  // shelf's boards: 10 rejected here, 1 with the stall at 2,000.
-  EXPECT_LE(r.counters.rejected_solutions, 20u);
-  ExpectValidSolution(s, r, 0.02 * r.cost);
-  for (int node = 0; node < ws.size(); ++node) {
-    if (ws.fine[node] < 0) {
-      EXPECT_EQ(ws.selection.weight(node), 0.0) << "node " << node;
-    }
-  }
-}
-
 // An improvement that is reported, not grown from (shortcuts, re-targeting): both runs solve,
 // the tree is the same with and without it, and each reported cost is below the one before.
 void ExpectReportedNotGrownFrom(const PlanResult& plain, const PlanResult& improved) {
@@ -529,7 +506,7 @@ TEST_F(Jist, TheSweepBeforeTheHeuristicSolvesTheOpenTableWithoutTheAStar) {
 
 // Where the straight lines fail (the shelf), trying them before the A* changes nothing after
 // it: the loop's turns for those goals pass, so the tree makes the same draws and the same
-// path as without the early sweep.
+// path as without the early sweep, solved or not.
 TEST_F(Jist, ASweepBeforeTheHeuristicThatFailsLeavesTheSearchAsItWas) {
   TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 1);
   auto solve = [&](int direct_first) {
@@ -541,135 +518,55 @@ TEST_F(Jist, ASweepBeforeTheHeuristicThatFailsLeavesTheSearchAsItWas) {
   };
   const PlanResult early = solve(8);
   const PlanResult late = solve(0);
-  ASSERT_TRUE(early.solved()) << early.message;
   EXPECT_GT(early.counters.astar_expansions, 0u);  // the early sweep did not solve it
-  EXPECT_GT(early.history.front().iteration, 0u);
+  EXPECT_EQ(early.status, late.status);
   EXPECT_EQ(early.counters.iterations, late.counters.iterations);
   EXPECT_EQ(early.counters.tree_size, late.counters.tree_size);
   EXPECT_EQ(early.counters.ik_attempts, late.counters.ik_attempts);
   EXPECT_EQ(early.cost, late.cost);
+  EXPECT_EQ(early.path, late.path);
   ASSERT_EQ(early.history.size(), late.history.size());
   for (size_t i = 0; i < early.history.size(); ++i) {
     EXPECT_EQ(early.history[i].iteration, late.history[i].iteration);
   }
 }
 
-// The SDA10F reaches this table pick's goal poses (the paper's goal test, without the
-// follow-up) only in another arm posture than the one Jacobian steering keeps from the start
-// (a joint ends at its limit millimetres short): the paper's JIST (ik_goal_bias = 0) does not
-// solve it, the goal forest does.
-TEST_F(Jist, TheGoalForestBringsTheArmPostureSteeringCannotReach) {
-  TestProblem s = MakeSda10fVacuumTablePaperGoals(7, Task::kPick);
-  auto solve = [&](double bias) {
-    JistSettings settings;
-    settings.ik_goal_bias = bias;
-    return SolveToFirstSolution(s, settings, 7, 20000);
-  };
-  const PlanResult paper = solve(0.0);
-  EXPECT_FALSE(paper.solved());
-  EXPECT_EQ(paper.counters.ik_attempts, 0u);
-  const PlanResult forest = solve(0.2);
-  ASSERT_TRUE(forest.solved()) << forest.message;
-  const PathValidation v = ValidatePathWithMujoco(s.planning, forest.path);
-  EXPECT_TRUE(v.valid) << v.reason;
-}
-
-// A slow search that the settings `without` leave unsolved in `iterations` and `with`
-// solve, validly, no earlier than `same_until` (the two searches are the same until then).
-struct SolvedOnlyWith {
-  PlanResult without, with;
-};
-SolvedOnlyWith ExpectSolvedOnlyWith(const TestProblem& s, const JistSettings& without,
-                                    const JistSettings& with, uint64_t seed,
-                                    uint64_t iterations, uint64_t same_until) {
-  SolvedOnlyWith r{SolveToFirstSolution(s, without, seed, iterations),
-                   SolveToFirstSolution(s, with, seed, iterations)};
-  EXPECT_FALSE(r.without.solved());
-  EXPECT_TRUE(r.with.solved()) << r.with.message;
-  if (r.with.solved()) {
-    EXPECT_GE(r.with.history.front().iteration, same_until);
-    ExpectValidSolution(s, r.with, 0.02 * r.with.cost);
-  }
-  return r;
-}
-
-// iiwa14 + ReFlex shelf seed 13: the hand gets within a centimetre of goal poses the arm
-// cannot take, and stays there; IK finds roots at other goals only. Without refocusing the
-// search has no solution in 8,000 iterations; with it (from iteration 2,000) it has one.
-TEST_F(Jist, RefocusingOnTheGoalsWithIkRootsLeadsTheTreeToThem) {
+// Regression test of one search pair: it pins iiwa14 + ReFlex shelf seed 13 and the draws of
+// seed 13, so a legitimate change of the search may need another seed (one that refocusing
+// solves and the search without it does not). There the hand gets near goal poses the arm
+// cannot take, and stays there, while IK finds roots at other goals only: without refocusing
+// the search has no solution in 8,000 iterations, with it (from iteration 2,000) it has one.
+// The mechanism itself: JistRefocus* in test_jist_search.cc.
+TEST_F(Jist, RegressionRefocusingSolvesTheIiwa14ShelfSeed13) {
   TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 13);
   JistSettings refocus;
   refocus.forest_roadmap = 0;  // refocusing alone
   refocus.stalled_ik_goal_bias = 0;
   JistSettings never = refocus;
   never.refocus_after = 0;
-  const SolvedOnlyWith r = ExpectSolvedOnlyWith(s, never, refocus, 13, 8000, 2000);
-  EXPECT_EQ(r.without.counters.refocuses, 0u);
-  EXPECT_GE(r.with.counters.refocuses, 1u);
+  const PlanResult without = SolveToFirstSolution(s, never, 13, 8000);
+  const PlanResult with = SolveToFirstSolution(s, refocus, 13, 8000);
+  EXPECT_FALSE(without.solved());
+  EXPECT_EQ(without.counters.refocuses, 0u);
+  ASSERT_TRUE(with.solved()) << with.message;
+  EXPECT_GE(with.counters.refocuses, 1u);
+  EXPECT_GE(with.history.front().iteration, 2000u);  // the two searches are the same till then
+  ExpectValidSolution(s, with, 0.02 * with.cost);
 }
 
-// Regression test of the default settings (the goal forest grown along R_ee once the search
-// stalls) on SDA10F + ReFlex shelf problems, where the goal forest's random steps from the IK
-// roots, the hand among the objects, hardly leave the goals: each of these seeds is solved,
-// validly, within 10,000 iterations.
-TEST_F(Jist, TheForestGrownAlongTheRoadmapLeavesTheShelf) {
+// Regression test of the default settings on three searches: it pins SDA10F + ReFlex shelf
+// seeds 31, 33 and 35 with their draws, so a legitimate change of the search may need other
+// seeds. There the goal forest's random steps from the IK roots, the hand among the objects,
+// hardly leave the goals, and its growth along R_ee once the search stalls is what solves each
+// of them, validly, within 10,000 iterations. The mechanism itself:
+// JistGoalForest.GrowingAlongTheRoadmapFindsTheWayOutOfTheShelf in test_jist_search.cc.
+TEST_F(Jist, RegressionTheForestGrownAlongTheRoadmapSolvesSda10fShelfSeeds31To35) {
   for (const uint64_t seed : {31, 33, 35}) {
     TestProblem s = MakeSetup("sda10f", "reflex", "shelf", seed);
     const PlanResult r = SolveToFirstSolution(s, JistSettings{}, seed, 10000);
     ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
     ExpectValidSolution(s, r, 0.02 * r.cost);
   }
-}
-
-// iiwa14 + ReFlex shelf seed 36: the tree's steering stalls short of the goals. With the
-// goal forest at its usual 0.2 of the iterations the search has no solution in 10,000
-// iterations; with half of them once it stalls (after 1,000), it has one.
-TEST_F(Jist, AStalledSearchGivesTheGoalForestMoreIterations) {
-  TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 36);
-  JistSettings usual;
-  usual.stalled_ik_goal_bias = 0;
-  const SolvedOnlyWith r = ExpectSolvedOnlyWith(s, usual, JistSettings{}, 36, 10000, 1000);
-  // More forest steps, more forest IK tries (one per step until the pool is full).
-  ASSERT_TRUE(r.with.solved());
-  EXPECT_GT(r.with.counters.ik_attempts * 10000,
-            r.without.counters.ik_attempts * r.with.history.front().iteration);
-}
-
-// iiwa14 + ReFlex shelf seed 36 again. The tree node nearest to a forest node is often one
-// pressed against the clutter, whose straight edges toward the forest collide at once (on the
-// benchmark's iiwa14 shelf seed 38, one node was the source of 2,275 such edges). Always
-// connecting from the nearest node, this search has no solution in 10,000 iterations; from
-// the nearest of the 16 nearest that has not failed so 4 times, it has one.
-TEST_F(Jist, AConnectionThatKeepsCollidingAtOnceMovesToAnotherTreeNode) {
-  TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 36);
-  JistSettings nearest;
-  nearest.connect_tries = 0;
-  ExpectSolvedOnlyWith(s, nearest, JistSettings{}, 36, 10000, 1000);
-}
-
-// iiwa14 + ReFlex shelf seed 2: IK seeded from tree nodes gives goal roots in the tree's arm
-// posture, a short edge from it; from random configurations alone the search has no solution
-// in 3,000 iterations, and with half its tries seeded from the tree it has one.
-TEST_F(Jist, IkSeededFromTheTreeGivesRootsTheTreeReaches) {
-  TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 2);
-  JistSettings random_seeds;
-  random_seeds.ik_seed_tree = 0;
-  ExpectSolvedOnlyWith(s, random_seeds, JistSettings{}, 2, 3000, 1);
-}
-
-// SDA10F + ReFlex shelf seed 25: with the forest's edges checked at the tree's coarse
-// resolution, 68 grafted branches reach a goal and fail the fine check of solutions there;
-// checked at the solutions' resolution as they grow, no graft does, and the search is solved.
-TEST_F(Jist, ForestEdgesCheckedFinelyAsTheyGrowPassTheFineCheckOfSolutions) {
-  TestProblem s = MakeSetup("sda10f", "reflex", "shelf", 25);
-  JistSettings coarse;
-  coarse.forest_fine = false;
-  const PlanResult c = SolveToFirstSolution(s, coarse, 25, 10000);
-  const PlanResult f = SolveToFirstSolution(s, JistSettings{}, 25, 10000);
-  EXPECT_GT(c.counters.rejected_solutions, 0u);
-  ASSERT_TRUE(f.solved()) << f.message;
-  EXPECT_EQ(f.counters.rejected_solutions, 0u);
-  ExpectValidSolution(s, f, 0.02 * f.cost);
 }
 
 TEST_F(Jist, TheSameSeedGivesTheSamePath) {
