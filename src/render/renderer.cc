@@ -244,7 +244,9 @@ void Renderer::Render(mjData* d, Image& out) {
 }
 
 void Renderer::RenderDepth(mjData* d, DepthImage& out) {
-  DrawScene(d, false);
+  // Drawn as RenderSegmentation draws, so each pixel's depth is that of the geom segmentation
+  // names there, edges included.
+  DrawScene(d, true);
   const mjrRect viewport = {0, 0, width_, height_};
   const size_t n = static_cast<size_t>(width_) * height_;
   std::vector<float> buffer(n);
