@@ -37,6 +37,8 @@ jist_library(planners DEPS jist_jist jist_baselines)
 jist_library(render DEPS jist_model PkgConfig::OSMESA PNG::PNG Threads::Threads)
 jist_library(sim DEPS jist_manipulation jist_render)
 jist_library(testbed DEPS jist_planners jist_sim jist_render)
+include(${PROJECT_SOURCE_DIR}/cmake/ReplayPage.cmake)
+jist_replay_page(jist_testbed)
 jist_library(benchmark DEPS jist_testbed nlohmann_json::nlohmann_json)
 
 # Everything, for the command-line program, tests, benchmarks and users (jist::jist).

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages the project needs and the pinned Python packages of
-# requirements.txt (MuJoCo among them) into .venv.
+# Installs the Debian 12 packages the project needs, the pinned Python packages of
+# requirements.txt (MuJoCo among them) into .venv, and the pinned npm packages of
+# replay/package-lock.json (three.js and esbuild, which the build bundles into the replay page
+# of `jist run --replay`) into replay/node_modules.
 #
 #   tools/install-deps.sh              build jist, plan, execute, render, video, plots (the demo)
-#   tools/install-deps.sh --tests      also GoogleTest, Google Benchmark and a one-node Slurm
-#                                      cluster for the test suite (tools/test.sh)
+#   tools/install-deps.sh --tests      also GoogleTest, Google Benchmark, a one-node Slurm
+#                                      cluster, Chromium and playwright-core for the test suite
+#                                      (tools/test.sh)
 #   tools/install-deps.sh --cluster    also Slurm and munge, for `jist bench` on a cluster
 #
 # Idempotent: what is already present is skipped, so it is cheap to run before every build.
@@ -26,18 +29,25 @@ packages=(
   python3 python3-venv     # .venv for MuJoCo from PyPI and the Python package
   python3-matplotlib       # benchmark plots
 )
+# Node.js and npm build the replay page (esbuild bundles three.js into it); a Node.js from
+# elsewhere that brings its own npm is used as it is.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  packages+=(nodejs npm)
+fi
 cluster=(slurm-wlm munge)  # jist bench on a cluster (tools/slurm)
 tests=(
   googletest libgtest-dev libgmock-dev  # the C++ tests
   libbenchmark-dev         # micro-benchmarks
   "${cluster[@]}"          # tests/slurm_bench_test.sh runs a one-node cluster
+  chromium                 # tests/replay_test.sh opens the replay page headless
 )
+with_tests=0
 
 for arg in "$@"; do
   case "$arg" in
-    --tests) packages+=("${tests[@]}") ;;
+    --tests) packages+=("${tests[@]}"); with_tests=1 ;;
     --cluster) packages+=("${cluster[@]}") ;;
-    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "install-deps: unknown option '$arg' (allowed: --tests, --cluster)" >&2; exit 2 ;;
   esac
 done
@@ -69,4 +79,18 @@ if ! cmp -s requirements.txt "$stamp"; then
   echo "install-deps: installing requirements.txt into .venv" >&2
   .venv/bin/python -m pip install -q --disable-pip-version-check -r requirements.txt
   cp requirements.txt "$stamp"
+fi
+
+# three.js and esbuild (and, for the tests, playwright-core), exactly as the lockfile pins them;
+# a full install (the tests') serves a build too.
+npm_mode=$([ "$with_tests" = 1 ] && echo all || echo build)
+npm_lock=$(sha256sum < replay/package-lock.json)
+npm_stamp=replay/node_modules/.jist-lock
+npm_have=$(cat "$npm_stamp" 2>/dev/null || true)
+if [ "$npm_have" != "$npm_mode $npm_lock" ] && [ "$npm_have" != "all $npm_lock" ]; then
+  echo "install-deps: installing replay/package-lock.json into replay/node_modules ($npm_mode)" >&2
+  npm_args=(ci --no-audit --no-fund)
+  if [ "$npm_mode" = build ]; then npm_args+=(--omit=dev); fi
+  (cd replay && npm "${npm_args[@]}" >&2)
+  echo "$npm_mode $npm_lock" > "$npm_stamp"
 fi
