@@ -87,6 +87,10 @@ def _budget(time, iterations):
     return out
 
 
+def _path(path):
+    return None if path is None else _os.fspath(path)
+
+
 def _progress(callback: Optional[Progress]):
     if callback is None:
         return None
@@ -287,7 +291,8 @@ class RunResult:
     figures: every figure of ``jist run --json`` (format jist-trial/1): the request, the plan,
         the execution report (tracking errors, lift, slip, placement errors, clutter pushed,
         phases) and the timings.
-    key_frames: PNG files written (frames_dir); video: the MP4 written, if any.
+    key_frames: PNG files written (frames_dir); video: the MP4 written, if any; replay: the
+        HTML replay page written, if any.
     """
 
     success: bool
@@ -296,6 +301,7 @@ class RunResult:
     figures: dict
     key_frames: list = field(default_factory=list)
     video: Optional[str] = None
+    replay: Optional[str] = None
 
     @property
     def execution(self) -> dict:
@@ -309,7 +315,7 @@ def _run(req: dict, plan_path: str, progress):
                                    doc["scene"]["notes"], doc["scene"]["xml"])
     return RunResult(success=bool(trial["success"]), reason=trial["summary"], plan=plan_result,
                      figures=trial, key_frames=list(doc["key_frames"]),
-                     video=req.get("video") or None)
+                     video=req.get("video") or None, replay=req.get("replay") or None)
 
 
 def run(robot: str, gripper: str, scene: str, task: str = "pick", seed: int = 1,
@@ -319,25 +325,28 @@ def run(robot: str, gripper: str, scene: str, task: str = "pick", seed: int = 1,
         clearance: Optional[float] = None, video: Optional[str] = None,
         frames_dir: Optional[str] = None, size: Sequence[int] = (640, 480),
         cache_dir: Optional[str] = None, progress: Optional[Progress] = None,
-        flange: Optional[str] = None) -> RunResult:
+        flange: Optional[str] = None, replay: Optional[str] = None) -> RunResult:
     """Plans (as plan()) and executes in MuJoCo physics, as ``jist run``: approach, close, lift
     10 cm and hold (a pick), or lower, release and retreat (a place); the verdict says whether
-    the object was really picked or placed. video: an MP4 path; frames_dir: key-frame PNGs.
+    the object was really picked or placed. video: an MP4 path; frames_dir: key-frame PNGs;
+    replay: an HTML path, one self-contained page that plays the run in 3-D in a browser
+    (offline: the motion, the phases, the planned TCP path, the goals, the verdict).
     flange: an imported robot's flange site or body, as for compose_xml()."""
     req = _request(robot, gripper, scene, seed, arm, task, objects, clearance, planner=planner,
                    settings=settings or None, first_solution=first_solution, cache_dir=cache_dir,
-                   flange=flange, video=video, frames_dir=frames_dir, width=int(size[0]), height=int(size[1]),
-                   **_budget(time, iterations))
+                   flange=flange, video=video, frames_dir=frames_dir, replay=_path(replay),
+                   width=int(size[0]), height=int(size[1]), **_budget(time, iterations))
     return _run(req, "", progress)
 
 
 def execute(plan: PlanResult | str | _os.PathLike, objects: Optional[int] = None,
             clearance: Optional[float] = None, video: Optional[str] = None,
             frames_dir: Optional[str] = None, size: Sequence[int] = (640, 480),
-            progress: Optional[Progress] = None) -> RunResult:
+            progress: Optional[Progress] = None, replay: Optional[str] = None) -> RunResult:
     """Executes a given plan (a PlanResult or a jist-plan/1 file) in MuJoCo physics, as
     ``jist run --plan``: its scene is composed again from the plan's robot, gripper, arm,
-    flange, scene, seed and task (objects and clearance as it was planned with)."""
+    flange, scene, seed and task (objects and clearance as it was planned with). video,
+    frames_dir and replay as for run()."""
     with _tempfile.TemporaryDirectory() as tmp:
         if isinstance(plan, PlanResult):
             path = _pathlib.Path(tmp) / "plan.json"
@@ -347,8 +356,8 @@ def execute(plan: PlanResult | str | _os.PathLike, objects: Optional[int] = None
         doc = _json.loads(_core.read_plan(str(path)))
         req = _request(doc["robot"], doc["gripper"], doc["scene_name"], doc["seed"], doc["arm"],
                        doc["task"], objects, clearance, planner=doc["planner"],
-                       flange=doc.get("flange"), video=video,
-                       frames_dir=frames_dir, width=int(size[0]), height=int(size[1]), time=1.0)
+                       flange=doc.get("flange"), video=video, frames_dir=frames_dir,
+                       replay=_path(replay), width=int(size[0]), height=int(size[1]), time=1.0)
         return _run(req, str(path), progress)
 
 

@@ -49,6 +49,7 @@ class RunResult:
     figures: dict
     key_frames: list[str]
     video: Optional[str]
+    replay: Optional[str]
     @property
     def execution(self) -> dict: ...
 
@@ -65,11 +66,12 @@ def run(robot: str, gripper: str, scene: str, task: str = ..., seed: int = ...,
         objects: Optional[int] = ..., clearance: Optional[float] = ...,
         video: Optional[str] = ..., frames_dir: Optional[str] = ..., size: Sequence[int] = ...,
         cache_dir: Optional[str] = ..., progress: Optional[Progress] = ...,
-        flange: Optional[str] = ...) -> RunResult: ...
+        flange: Optional[str] = ..., replay: Optional[str | os.PathLike] = ...) -> RunResult: ...
 def execute(plan: PlanResult | str | os.PathLike, objects: Optional[int] = ...,
             clearance: Optional[float] = ..., video: Optional[str] = ...,
             frames_dir: Optional[str] = ..., size: Sequence[int] = ...,
-            progress: Optional[Progress] = ...) -> RunResult: ...
+            progress: Optional[Progress] = ...,
+            replay: Optional[str | os.PathLike] = ...) -> RunResult: ...
 def bench(suite: str, planners: Sequence[str] = ..., trials: int = ...,
           time: Optional[float] = ..., out: Optional[str] = ...,
           args: Sequence[str] = ...) -> list[dict]: ...

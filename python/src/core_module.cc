@@ -22,6 +22,7 @@
 
 #include "commands.h"
 #include "common/check.h"
+#include "common/files.h"
 #include "common/version.h"
 #include "planning/plan_file.h"
 #include "kinematics/forward.h"
@@ -141,6 +142,8 @@ std::string Run(const std::string& request_json, const std::string& plan_path,
       [&](WorkState& state) {
         TrialResult result;
         result.request = Request(request_json, &state);
+        // Before planning: a bad output path fails at once.
+        if (!result.request.replay.empty()) CheckOutputPath(result.request.replay, "replay");
         const auto t0 = std::chrono::steady_clock::now();
         result.problem = PrepareTrial(result.request);
         result.timings.scene =

@@ -20,7 +20,7 @@ const std::vector<std::string>& FieldNames() {
       "task",           "objects",    "clearance",    "planner",    "settings",
       "time",           "iterations", "first_solution", "paper_goal_test",
       "roadmap_vertices", "cache_dir", "execute",     "video",      "frames_dir",
-      "width",          "height",     "verbose"};
+      "replay",         "width",      "height",       "verbose"};
   return names;
 }
 
@@ -147,6 +147,7 @@ TrialRequest TrialRequestFromJson(const std::string& text) {
   r.execute = Bool(doc, "execute", true);
   r.video = String(doc, "video", "");
   r.frames_dir = String(doc, "frames_dir", "");
+  r.replay = String(doc, "replay", "");
   r.width = Int(doc, "width", r.width, 640, 7680);
   r.height = Int(doc, "height", r.height, 480, 4320);
   r.verbose = Bool(doc, "verbose", false);

@@ -12,6 +12,7 @@
 #include "planners/solve.h"
 #include "planning/plan_file.h"
 #include "testbed/recorder.h"
+#include "testbed/replay.h"
 
 namespace jist {
 namespace {
@@ -204,6 +205,8 @@ void ExecuteTrial(TrialResult& result) {
                             result.plan.message.empty() ? "no path" : result.plan.message);
     return;
   }
+  if (!request.replay.empty()) CheckOutputPath(request.replay, "the replay");
+  const CameraSpec camera = request.camera ? *request.camera : SceneCameraSpec(result.problem);
   std::unique_ptr<Recorder> recorder;
   if (!request.video.empty() || !request.frames_dir.empty()) {
     RecorderSettings rs;
@@ -212,7 +215,7 @@ void ExecuteTrial(TrialResult& result) {
     rs.width = request.width;
     rs.height = request.height;
     rs.fps = request.fps;
-    rs.camera = request.camera ? *request.camera : SceneCameraSpec(result.problem);
+    rs.camera = camera;
     const RobotModel& robot = *result.problem.robot;
     rs.overlay = {
         {"robot", StrCat(robot.robot_id(), " + ", robot.gripper_id())},
@@ -224,7 +227,19 @@ void ExecuteTrial(TrialResult& result) {
     };
     recorder = std::make_unique<Recorder>(robot.mj(), rs);
   }
-  ObserverList observers({recorder.get(), request.observer});
+  std::unique_ptr<ReplayRecorder> replay;
+  if (!request.replay.empty()) {
+    const RobotModel& robot = *result.problem.robot;
+    ReplaySettings settings;
+    settings.fps = request.fps;  // the video's frame times, when there is a video too
+    settings.camera = camera;
+    settings.title = StrCat(robot.robot_id(), " + ", robot.gripper_id(), " at the ",
+                            result.problem.scene.spec.id, ", seed ", request.seed, ", ",
+                            TaskName(result.problem.task), ", planned by ", request.planner);
+    replay = std::make_unique<ReplayRecorder>(result.problem, result.plan.path,
+                                              result.plan.goal_index, settings);
+  }
+  ObserverList observers({recorder.get(), replay.get(), request.observer});
   result.execution = Execute(result.problem, result.plan.path, result.plan.goal_index,
                              request.execution, &observers);
   if (recorder) {
@@ -239,6 +254,7 @@ void ExecuteTrial(TrialResult& result) {
                        : StrCat("failure (", FailureName(result.execution.failure), ", ",
                                 PhaseName(result.execution.failed_phase),
                                 "): ", result.execution.reason);
+  if (replay) result.replay_bytes = replay->Write(request.replay, TrialJson(result));
   result.timings.execution = Since(t0);
 }
 
@@ -353,7 +369,7 @@ json TrialJson(const TrialResult& r) {
     doc["execution"] = x;
   }
   doc["renders"] = {{"video", q.video}, {"video_frames", r.video_frames},
-                    {"key_frames", r.key_frames}};
+                    {"key_frames", r.key_frames}, {"replay", q.replay}};
   doc["timings"] = {{"scene", r.timings.scene},
                     {"roadmap", r.timings.roadmap},
                     {"planning", r.timings.planning},

@@ -71,6 +71,9 @@ struct TrialRequest {
   // Renders: nothing is rendered (no OpenGL context is created) unless one of these is set.
   std::string video;               ///< MP4 path (H.264, 30 fps)
   std::string frames_dir;          ///< key-frame PNGs: start, pregrasp/preplace, grasp/placed, lift/release, end
+  /// One self-contained HTML page that plays the run in 3-D in a browser (testbed/replay.h);
+  /// it needs no OpenGL context.
+  std::string replay;
   std::optional<CameraSpec> camera;///< default: the scene's camera
   int width = 640, height = 480;
   double fps = 30;
@@ -98,6 +101,7 @@ struct TrialResult {
   TrialTimings timings;
   std::vector<std::string> key_frames;  ///< PNG files written
   int video_frames = 0;                 ///< frames in the MP4 (0: none)
+  size_t replay_bytes = 0;              ///< size of the replay page written (0: none)
 };
 
 /// The scene fields of a request as a SceneRequest, and back (the other fields unchanged).

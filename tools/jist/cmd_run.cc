@@ -96,6 +96,10 @@ void PrintTrialSummary(const TrialResult& r) {
   if (r.video_frames > 0) {
     std::printf("  wrote %s (%d frames)\n", r.request.video.c_str(), r.video_frames);
   }
+  if (r.replay_bytes > 0) {
+    std::printf("  wrote %s (%.1f MB; open it in a browser)\n", r.request.replay.c_str(),
+                r.replay_bytes / 1e6);
+  }
   std::printf("%s\n", r.summary.c_str());
 }
 
@@ -114,6 +118,7 @@ void RegisterRun(CLI::App& app) {
   auto video = std::make_shared<std::string>();
   auto frames = std::make_shared<std::string>();
   auto json_path = std::make_shared<std::string>();
+  auto replay = std::make_shared<std::string>();
   auto camera = std::make_shared<std::string>();
   auto size = std::make_shared<std::vector<int>>(std::vector<int>{640, 480});
   auto bench_seed = std::make_shared<bool>(false);
@@ -126,6 +131,10 @@ void RegisterRun(CLI::App& app) {
   cmd->add_option("--frames", *frames, "Write key-frame PNGs (start, pre-grasp, grasp, lift / "
                                        "release, end) into this directory");
   cmd->add_option("--json", *json_path, "Write every figure of the run as JSON");
+  cmd->add_option("--replay", *replay,
+                  "Write the run as one self-contained HTML page that plays it in 3-D in a "
+                  "browser (offline): the motion, the phases, the planned TCP path, the goals "
+                  "and the verdict");
   auto plan_path = std::make_shared<std::string>();
   cmd->add_option("--plan", *plan_path,
                   "Execute this saved plan (jist-plan/1, from `jist plan` or Python) instead of "
@@ -141,6 +150,7 @@ void RegisterRun(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     if (!json_path->empty()) CheckOutputPath(*json_path, "--json");
     if (!video->empty()) CheckOutputPath(*video, "--render");
+    if (!replay->empty()) CheckOutputPath(*replay, "--replay");
     if (!trajectory->file.empty()) CheckOutputPath(trajectory->file, "--trajectory");
     PlanFile saved;
     if (!plan_path->empty()) {
@@ -158,6 +168,7 @@ void RegisterRun(CLI::App& app) {
     r.verbose = true;
     r.video = *video;
     r.frames_dir = *frames;
+    r.replay = *replay;
     r.width = (*size)[0];
     r.height = (*size)[1];
     if (r.width < 640 || r.height < 480) {
@@ -169,6 +180,10 @@ void RegisterRun(CLI::App& app) {
     result.timings.scene = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!camera->empty()) {
       result.request.camera = ParseCamera(*camera, SceneCameraSpec(result.problem));
+      if (!replay->empty() && !result.request.camera->model_camera.empty()) {
+        throw InputError(StrCat("--camera ", *camera, " with --replay: the replay page starts "
+                                "from a free camera; give AZ,EL[,DIST[,X,Y,Z]]"));
+      }
     }
     if (plan_path->empty()) {
       Rng rng(*bench_seed ? bench::PlannerSeed(r.seed, r.planner) : r.seed);
