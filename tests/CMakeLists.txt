@@ -31,6 +31,17 @@ foreach(source ${test_sources})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
 
+# `jist run --replay` and its page in headless Chromium (playwright-core): offline, the slider
+# moves the robot, and the grasp matches MuJoCo's own render of the robot at that moment
+# (replay_robot_mask renders it with MuJoCo's segmentation).
+add_executable(replay_robot_mask ${CMAKE_CURRENT_SOURCE_DIR}/replay/robot_mask.cc)
+target_link_libraries(replay_robot_mask PRIVATE jist_all)
+add_test(NAME replay_page
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.sh $<TARGET_FILE:jist>
+                 $<TARGET_FILE:replay_robot_mask> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/replay_page ${PROJECT_BINARY_DIR}/test_cache/replay_page)
+set_tests_properties(replay_page PROPERTIES TIMEOUT 900)
+
 # `jist bench` on a real single-node Slurm cluster (munge + slurmctld + slurmd on localhost):
 # a 3-shard array through tools/slurm/submit.sh, merged, must equal the unsharded run.
 add_test(NAME slurm_bench
