@@ -54,8 +54,12 @@ function setMujocoCamera(c) {
 }
 setMujocoCamera(cam);
 
+// Colours as MuJoCo's OpenGL renderer uses them: lit as they are and written as they come
+// out, with no conversion between colour spaces (three.js would light them in linear space).
+THREE.ColorManagement.enabled = false;
+renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
 function srgb(rgb) {
-  return new THREE.Color().setRGB(rgb[0], rgb[1], rgb[2], THREE.SRGBColorSpace);
+  return new THREE.Color(rgb[0], rgb[1], rgb[2]);
 }
 
 // --- lights as the model gives them: MuJoCo's headlight rides with the camera ---
@@ -144,7 +148,6 @@ function planeTexture(t, size) {
     pixels.set([t.rgb[3 * i], t.rgb[3 * i + 1], t.rgb[3 * i + 2], 255], 4 * i);
   }
   const tex = new THREE.DataTexture(pixels, t.width, t.height);
-  tex.colorSpace = THREE.SRGBColorSpace;
   tex.magFilter = THREE.NearestFilter;
   tex.minFilter = THREE.LinearMipmapLinearFilter;
   tex.generateMipmaps = true;
@@ -206,8 +209,10 @@ function geomMaterial(geom) {
   const transparent = geom.rgba[3] < 1;
   const material = new THREE.MeshPhongMaterial({
     color: srgb(geom.rgba),
-    specular: new THREE.Color(geom.specular, geom.specular, geom.specular),
-    shininess: 2 + 100 * geom.shininess,
+    // MuJoCo's specular term is OpenGL's pow(n.h, 128 shininess) with the lights' specular
+    // colour (0.3 by default); three.js's Blinn-Phong is normalised by (shininess / 2 + 1).
+    specular: new THREE.Color().setScalar((0.3 * geom.specular) / (64 * geom.shininess + 1)),
+    shininess: 128 * geom.shininess,
     transparent,
     opacity: geom.rgba[3],
     depthWrite: !transparent,
