@@ -199,14 +199,34 @@ void ExecuteTrial(TrialResult& result) {
   const TrialRequest& request = result.request;
   const auto t0 = Clock::now();
   result.executed = false;
+  if (!request.replay.empty()) CheckOutputPath(request.replay, "the replay");
+  const CameraSpec camera = request.camera ? *request.camera : SceneCameraSpec(result.problem);
+  const auto replay_settings = [&] {
+    const RobotModel& robot = *result.problem.robot;
+    ReplaySettings settings;
+    settings.fps = request.fps;  // the video's frame times, when there is a video too
+    settings.camera = camera;
+    settings.title = StrCat(robot.robot_id(), " + ", robot.gripper_id(), " at the ",
+                            result.problem.scene.spec.id, ", seed ", request.seed, ", ",
+                            TaskName(result.problem.task), ", planned by ", request.planner);
+    return settings;
+  };
   if (!result.plan.solved()) {
     result.success = false;
     result.summary = StrCat("failure (plan ", PlanStatusName(result.plan.status), "): ",
                             result.plan.message.empty() ? "no path" : result.plan.message);
+    if (!request.replay.empty()) {
+      // Nothing moves: the page shows the start, the goals the planner looked for, and why.
+      ReplayRecorder replay(result.problem, {}, -1, replay_settings());
+      const mjModel* m = result.problem.robot->mj();
+      MjDataPtr d(mj_makeData(m));
+      mju_copy(d->qpos, result.problem.start_qpos.data(), m->nq);
+      mj_kinematics(m, d.get());
+      replay.OnFrame(m, d.get(), 0, Phase::kSettle);
+      result.replay_bytes = replay.Write(request.replay, TrialJson(result));
+    }
     return;
   }
-  if (!request.replay.empty()) CheckOutputPath(request.replay, "the replay");
-  const CameraSpec camera = request.camera ? *request.camera : SceneCameraSpec(result.problem);
   std::unique_ptr<Recorder> recorder;
   if (!request.video.empty() || !request.frames_dir.empty()) {
     RecorderSettings rs;
@@ -229,15 +249,8 @@ void ExecuteTrial(TrialResult& result) {
   }
   std::unique_ptr<ReplayRecorder> replay;
   if (!request.replay.empty()) {
-    const RobotModel& robot = *result.problem.robot;
-    ReplaySettings settings;
-    settings.fps = request.fps;  // the video's frame times, when there is a video too
-    settings.camera = camera;
-    settings.title = StrCat(robot.robot_id(), " + ", robot.gripper_id(), " at the ",
-                            result.problem.scene.spec.id, ", seed ", request.seed, ", ",
-                            TaskName(result.problem.task), ", planned by ", request.planner);
     replay = std::make_unique<ReplayRecorder>(result.problem, result.plan.path,
-                                              result.plan.goal_index, settings);
+                                              result.plan.goal_index, replay_settings());
   }
   ObserverList observers({recorder.get(), replay.get(), request.observer});
   result.execution = Execute(result.problem, result.plan.path, result.plan.goal_index,
