@@ -198,7 +198,7 @@ ReplayRecorder::ReplayRecorder(const ManipulationProblem& problem, const std::ve
       const char* name = mj_id2name(m, mjOBJ_BODY, b);
       bodies.push_back({{"name", name ? name : StrCat("body", b)},
                         {"role", ReplayBodyRole(problem, b)}});
-      // Welded to the world (and not a mocap body): its pose never changes.
+      // A body welded to the world that is not a mocap body never moves: one pose will do.
       if (m->body_weldid[b] != 0 || m->body_mocapid[b] >= 0) {
         moving_.push_back(index_of[b]);
         moving_model_.push_back(b);
@@ -268,17 +268,16 @@ ReplayRecorder::ReplayRecorder(const ManipulationProblem& problem, const std::ve
 
   // The planned path's TCP curve: each straight joint-space segment in steps of at most
   // 0.02 rad per joint, so the drawn polyline follows the curve the arm's TCP takes.
-  for (size_t i = 0; i < path.size(); ++i) {
-    const int steps =
-        i == 0 ? 1
-               : std::max(1, static_cast<int>(std::ceil(
-                                 (path[i] - path[i - 1]).cwiseAbs().maxCoeff() / 0.02)));
-    for (int s = i == 0 ? 0 : 1; s <= (i == 0 ? 0 : steps); ++s) {
-      const VecX q = i == 0 ? path[0] : VecX(path[i - 1] + (path[i] - path[i - 1]) * (double(s) / steps));
-      robot.SetArmConfiguration(q, d->qpos);
-      mj_kinematics(m, d.get());
-      for (int c = 0; c < 3; ++c) tcp_path_.push_back(d->site_xpos[3 * tcp_site_ + c]);
-    }
+  const auto add_tcp = [&](const VecX& q) {
+    robot.SetArmConfiguration(q, d->qpos);
+    mj_kinematics(m, d.get());
+    for (int c = 0; c < 3; ++c) tcp_path_.push_back(d->site_xpos[3 * tcp_site_ + c]);
+  };
+  if (!path.empty()) add_tcp(path.front());
+  for (size_t i = 1; i < path.size(); ++i) {
+    const VecX step = path[i] - path[i - 1];
+    const int n = std::max(1, static_cast<int>(std::ceil(step.cwiseAbs().maxCoeff() / 0.02)));
+    for (int k = 1; k <= n; ++k) add_tcp(path[i - 1] + step * (static_cast<double>(k) / n));
   }
   goals_ = json::array();
   for (const GoalPose& goal : problem.goals) goals_.push_back(PoseArray(goal.X_WG));
