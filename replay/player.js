@@ -9,10 +9,14 @@
 //   mask=robot    the robot flat white, everything else black (what hides the robot hides
 //                 it here too), no paths, goals or panels: MuJoCo's segmentation of the robot
 //   static=1      no animation loop: draw only when something changes (for screenshots)
-//   ui=0          hide the panels and the controls
+//   ui=0, ui=1    hide or show the panels and the controls (a mask hides them unless ui=1)
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { toCreasedNormals } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
+
+// Colours as MuJoCo's OpenGL renderer uses them: lit as they are and written as they come
+// out, with no conversion between colour spaces (three.js would light them in linear space).
+THREE.ColorManagement.enabled = false;
 
 const data = JSON.parse(document.getElementById('jist-replay-data').textContent);
 
@@ -31,6 +35,7 @@ const showUi = params.get('ui') === '1' || (params.get('ui') !== '0' && !maskRol
 const canvas = document.getElementById('view');
 const renderer = new THREE.WebGLRenderer({ canvas, antialias: !maskRole, preserveDrawingBuffer: true });
 renderer.setPixelRatio(maskRole ? 1 : window.devicePixelRatio);
+renderer.outputColorSpace = THREE.LinearSRGBColorSpace;  // see ColorManagement above
 const scene = new THREE.Scene();
 THREE.Object3D.DEFAULT_UP.set(0, 0, 1);  // MuJoCo's world is z-up
 
@@ -54,11 +59,7 @@ function setMujocoCamera(c) {
 }
 setMujocoCamera(cam);
 
-// Colours as MuJoCo's OpenGL renderer uses them: lit as they are and written as they come
-// out, with no conversion between colour spaces (three.js would light them in linear space).
-THREE.ColorManagement.enabled = false;
-renderer.outputColorSpace = THREE.LinearSRGBColorSpace;
-function srgb(rgb) {
+function color(rgb) {
   return new THREE.Color(rgb[0], rgb[1], rgb[2]);
 }
 
@@ -78,11 +79,11 @@ if (!maskRole) {
   renderer.shadowMap.enabled = data.lights.some((l) => l.castshadow);
   renderer.shadowMap.type = THREE.PCFShadowMap;
   for (const l of data.lights) {
-    const color = new THREE.Color(...l.diffuse);
+    const lightColor = color(l.diffuse);
     let light;
     if (l.directional) {
       // Along `dir` onto the model's centre, from far enough out to light all of it.
-      light = new THREE.DirectionalLight(color, Math.PI);
+      light = new THREE.DirectionalLight(lightColor, Math.PI);
       const dir = new THREE.Vector3(...l.dir).normalize();
       light.position.copy(center).addScaledVector(dir, -2 * data.extent);
       light.target.position.copy(center);
@@ -95,7 +96,7 @@ if (!maskRole) {
         s.far = 4 * data.extent;
       }
     } else {
-      light = new THREE.PointLight(color, Math.PI, 0, 0);
+      light = new THREE.PointLight(lightColor, Math.PI, 0, 0);
       light.position.set(...l.pos);
     }
     if (l.castshadow) {
@@ -117,7 +118,7 @@ if (maskRole) {
 } else {
   const g = new THREE.SphereGeometry(0.5 * cam.zfar, 32, 16);
   g.rotateX(Math.PI / 2);  // poles on z
-  const up = srgb(data.sky[0]), down = srgb(data.sky[1]);
+  const up = color(data.sky[0]), down = color(data.sky[1]);
   const position = g.getAttribute('position');
   const colors = [];
   const c = new THREE.Color();
@@ -208,7 +209,7 @@ function geomMaterial(geom) {
   if (maskRole) return data.bodies[geom.body].role === maskRole ? whiteMaterial : blackMaterial;
   const transparent = geom.rgba[3] < 1;
   const material = new THREE.MeshPhongMaterial({
-    color: srgb(geom.rgba),
+    color: color(geom.rgba),
     // MuJoCo's specular term is OpenGL's pow(n.h, 128 shininess) with the lights' specular
     // colour (0.3 by default); three.js's Blinn-Phong is normalised by (shininess / 2 + 1).
     specular: new THREE.Color().setScalar((0.3 * geom.specular) / (64 * geom.shininess + 1)),

@@ -164,8 +164,8 @@ try {
     const duration = await page.evaluate(() => window.jistReplay.duration);
     check(duration > 1, `the replay lasts ${duration.toFixed(2)} s of simulated time`);
     await page.screenshot({ path: join(outDir, 'page.png') });
-    // Software WebGL on a busy machine may take a second a frame: the test waits for the
-    // time to move rather than for a fixed while.
+    // Software WebGL draws slowly on a busy machine: the test waits for the time to move
+    // rather than for a fixed while.
     await page.keyboard.press('Space');
     const played = await page.waitForFunction(() => window.jistReplay.time > 0.3, null, { timeout: 60000 })
       .then(() => true, () => false);
