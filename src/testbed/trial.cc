@@ -200,7 +200,12 @@ void ExecuteTrial(TrialResult& result) {
   const auto t0 = Clock::now();
   result.executed = false;
   if (!request.replay.empty()) CheckOutputPath(request.replay, "the replay");
-  const CameraSpec camera = request.camera ? *request.camera : SceneCameraSpec(result.problem);
+  // The renders' view, worked out only when something is rendered or replayed.
+  const bool renders =
+      !request.video.empty() || !request.frames_dir.empty() || !request.replay.empty();
+  const CameraSpec camera = request.camera ? *request.camera
+                            : renders      ? SceneCameraSpec(result.problem)
+                                           : CameraSpec{};
   const auto replay_settings = [&] {
     const RobotModel& robot = *result.problem.robot;
     ReplaySettings settings;
