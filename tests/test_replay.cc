@@ -163,15 +163,43 @@ TEST_F(Replay, WritesTheFileAndRefusesBadSettings) {
   EXPECT_EQ(std::filesystem::file_size(path), bytes);
   EXPECT_NE(testing::InputErrorMessage([&] { replay.Write(testing::TempDir(), json::object()); }),
             "");
-  ReplaySettings fixed = Settings();
-  fixed.camera.model_camera = "overhead";
-  EXPECT_NE(testing::InputErrorMessage([&] { ReplayRecorder(problem_, {}, -1, fixed); })
-                .find("free camera"),
+  ReplaySettings missing = Settings();
+  missing.camera.model_camera = "overhead";
+  EXPECT_NE(testing::InputErrorMessage([&] { ReplayRecorder(problem_, {}, -1, missing); })
+                .find("view_main"),
             std::string::npos);
   ReplaySettings fast = Settings();
   fast.fps = 0;
   EXPECT_NE(testing::InputErrorMessage([&] { ReplayRecorder(problem_, {}, -1, fast); }).find("fps"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace jist
+
+namespace jist {
+namespace {
+
+// The scene's view_main camera is its preset free camera as a fixed one: the page starts from
+// the same view either way.
+TEST_F(Replay, StartsFromAModelCameraAsFromTheFreeCameraItWasMadeFrom) {
+  ReplaySettings fixed = Settings();
+  fixed.camera = CameraSpec{};
+  fixed.camera.model_camera = "view_main";
+  ReplayRecorder replay(problem_, {problem_.q_start}, -1, fixed);
+  const json doc = Recorded(replay);
+  const json& c = doc["camera"];
+  const CameraSpec preset = ScenePresetCameraSpec(problem_);
+  EXPECT_NEAR(std::remainder(c["azimuth"].get<double>() - preset.azimuth, 360.0), 0, 1e-3);
+  EXPECT_NEAR(c["elevation"].get<double>(), preset.elevation, 1e-3);
+  // The same line of sight: the look-at point lies on the preset's.
+  const double az = preset.azimuth * M_PI / 180, el = preset.elevation * M_PI / 180;
+  const Vec3 forward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  const Vec3 eye = preset.lookat - preset.distance * forward;
+  const Vec3 lookat(c["lookat"][0].get<double>(), c["lookat"][1].get<double>(),
+                    c["lookat"][2].get<double>());
+  EXPECT_LT(((lookat - eye) - (lookat - eye).dot(forward) * forward).norm(), 1e-3);
+  EXPECT_NEAR(c["fovy"].get<double>(), m_->cam_fovy[mj_name2id(m_, mjOBJ_CAMERA, "view_main")], 1e-3);
 }
 
 }  // namespace

@@ -176,11 +176,6 @@ ReplayRecorder::ReplayRecorder(const ManipulationProblem& problem, const std::ve
   if (!(settings_.fps > 0 && settings_.fps <= 240)) {
     throw InputError(StrCat("replay: fps ", settings_.fps, ": must be in (0, 240]"));
   }
-  if (!settings_.camera.model_camera.empty()) {
-    throw InputError(StrCat("replay: camera '", settings_.camera.model_camera,
-                            "': the replay page needs a free camera (azimuth, elevation, "
-                            "distance, look-at point)"));
-  }
   const RobotModel& robot = *problem.robot;
   const mjModel* m = robot.mj();
   tcp_site_ = robot.tcp_site();
@@ -241,7 +236,7 @@ ReplayRecorder::ReplayRecorder(const ManipulationProblem& problem, const std::ve
   mju_copy(d->qpos, problem.start_qpos.data(), m->nq);
   mj_kinematics(m, d.get());
   mj_comPos(m, d.get());
-  mj_camlight(m, d.get());  // the lights' world poses
+  mj_camlight(m, d.get());  // the lights' and cameras' world poses
   for (int l = 0; l < m->nlight; ++l) {
     if (!m->light_active[l]) continue;
     lights.push_back({{"directional", m->light_type[l] == mjLIGHT_DIRECTIONAL},
@@ -250,6 +245,35 @@ ReplayRecorder::ReplayRecorder(const ManipulationProblem& problem, const std::ve
                       {"dir", Rounded(d->light_xdir + 3 * l, 3)},
                       {"ambient", Rounded(m->light_ambient + 3 * l, 3)},
                       {"diffuse", Rounded(m->light_diffuse + 3 * l, 3)}});
+  }
+  // A camera of the model becomes the free camera that sees what it sees at the start: its
+  // position and viewing direction (-z), turned level (the scene's views are), looking at the
+  // point along its view nearest the model's centre, with its own field of view.
+  double fovy = m->vis.global.fovy;
+  if (!settings_.camera.model_camera.empty()) {
+    const int id = mj_name2id(m, mjOBJ_CAMERA, settings_.camera.model_camera.c_str());
+    if (id < 0) {
+      std::vector<std::string> names;
+      for (int c = 0; c < m->ncam; ++c) {
+        const char* name = mj_id2name(m, mjOBJ_CAMERA, c);
+        names.push_back(name ? name : StrCat("#", c));
+      }
+      throw InputError(StrCat("replay: camera '", settings_.camera.model_camera,
+                              "' is not in the model; it has ",
+                              names.empty() ? "no cameras" : JoinNames(names)));
+    }
+    const Vec3 eye(d->cam_xpos + 3 * id);
+    const double* R = d->cam_xmat + 9 * id;  // row-major: column 2 is the camera's z
+    const Vec3 forward = -Vec3(R[2], R[5], R[8]);
+    const Vec3 to_center = Vec3(m->stat.center) - eye;
+    const double distance = std::max(to_center.dot(forward), 0.1 * m->stat.extent);
+    CameraSpec free;
+    free.lookat = eye + distance * forward;
+    free.distance = distance;
+    free.azimuth = std::atan2(forward.y(), forward.x()) * 180 / M_PI;
+    free.elevation = std::asin(std::clamp(forward.z(), -1.0, 1.0)) * 180 / M_PI;
+    settings_.camera = free;
+    fovy = m->cam_fovy[id];
   }
   const auto& hl = m->vis.headlight;
   geometry_ = {{"bodies", bodies},
@@ -262,7 +286,7 @@ ReplayRecorder::ReplayRecorder(const ManipulationProblem& problem, const std::ve
                {"sky", SkyColors(m)},
                {"center", Rounded(m->stat.center, 3)},
                {"extent", Round(m->stat.extent)},
-               {"fovy", Round(m->vis.global.fovy)},
+               {"fovy", Round(fovy)},
                {"znear", Round(m->vis.map.znear * m->stat.extent)},
                {"zfar", Round(m->vis.map.zfar * m->stat.extent)}};
 

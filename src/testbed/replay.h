@@ -23,7 +23,9 @@ namespace jist {
 
 struct ReplaySettings {
   double fps = 30;      ///< poses recorded per second of simulated time
-  CameraSpec camera;    ///< the page's initial view (a free camera; the renders' view)
+  /// The page's first view (the renders' view): a free camera, or a camera of the model, taken
+  /// at its start pose and turned level (the orbiting page keeps the world's z up).
+  CameraSpec camera;
   std::string title;    ///< first line of the page's panel
 };
 
@@ -36,7 +38,7 @@ class ReplayRecorder : public ExecutionObserver {
  public:
   /// Takes the geometry from the problem's model and the planned TCP path from the path (a
   /// joint-space polyline, drawn through its forward kinematics). Throws InputError for an fps
-  /// outside (0, 240] or a model camera (the page needs a free camera).
+  /// outside (0, 240] or a camera the model does not have.
   ReplayRecorder(const ManipulationProblem& problem, const std::vector<VecX>& path,
                  int goal_index, ReplaySettings settings);
 

@@ -180,10 +180,6 @@ void RegisterRun(CLI::App& app) {
     result.timings.scene = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!camera->empty()) {
       result.request.camera = ParseCamera(*camera, SceneCameraSpec(result.problem));
-      if (!replay->empty() && !result.request.camera->model_camera.empty()) {
-        throw InputError(StrCat("--camera ", *camera, " with --replay: the replay page starts "
-                                "from a free camera; give AZ,EL[,DIST[,X,Y,Z]]"));
-      }
     }
     if (plan_path->empty()) {
       Rng rng(*bench_seed ? bench::PlannerSeed(r.seed, r.planner) : r.seed);
