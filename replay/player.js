@@ -417,7 +417,9 @@ window.addEventListener('keydown', (e) => {
 });
 for (const id of ['show-path', 'show-goals']) {
   document.getElementById(id).addEventListener('change', () => {
-    if (pathLine) pathLine.visible = document.getElementById('show-path').checked;
+    const paths = document.getElementById('show-path').checked;
+    if (pathLine) pathLine.visible = paths;
+    if (traceLine) traceLine.visible = paths;
     goals.visible = document.getElementById('show-goals').checked;
     needsDraw = true;
     if (staticMode) draw();
