@@ -12,6 +12,7 @@
 #include "planners/solve.h"
 #include "planning/plan_file.h"
 #include "testbed/recorder.h"
+#include "testbed/replay.h"
 
 namespace jist {
 namespace {
@@ -198,10 +199,37 @@ void ExecuteTrial(TrialResult& result) {
   const TrialRequest& request = result.request;
   const auto t0 = Clock::now();
   result.executed = false;
+  if (!request.replay.empty()) CheckOutputPath(request.replay, "the replay");
+  // The renders' view, worked out only when something is rendered or replayed.
+  const bool renders =
+      !request.video.empty() || !request.frames_dir.empty() || !request.replay.empty();
+  const CameraSpec camera = request.camera ? *request.camera
+                            : renders      ? SceneCameraSpec(result.problem)
+                                           : CameraSpec{};
+  const auto replay_settings = [&] {
+    const RobotModel& robot = *result.problem.robot;
+    ReplaySettings settings;
+    settings.fps = request.fps;  // the video's frame times, when there is a video too
+    settings.camera = camera;
+    settings.title = StrCat(robot.robot_id(), " + ", robot.gripper_id(), " at the ",
+                            result.problem.scene.spec.id, ", seed ", request.seed, ", ",
+                            TaskName(result.problem.task), ", planned by ", request.planner);
+    return settings;
+  };
   if (!result.plan.solved()) {
     result.success = false;
     result.summary = StrCat("failure (plan ", PlanStatusName(result.plan.status), "): ",
                             result.plan.message.empty() ? "no path" : result.plan.message);
+    if (!request.replay.empty()) {
+      // Nothing moves: the page shows the start, the goals the planner looked for, and why.
+      ReplayRecorder replay(result.problem, {}, -1, replay_settings());
+      const mjModel* m = result.problem.robot->mj();
+      MjDataPtr d(mj_makeData(m));
+      mju_copy(d->qpos, result.problem.start_qpos.data(), m->nq);
+      mj_kinematics(m, d.get());
+      replay.OnFrame(m, d.get(), 0, Phase::kSettle);
+      result.replay_bytes = replay.Write(request.replay, TrialJson(result));
+    }
     return;
   }
   std::unique_ptr<Recorder> recorder;
@@ -212,7 +240,7 @@ void ExecuteTrial(TrialResult& result) {
     rs.width = request.width;
     rs.height = request.height;
     rs.fps = request.fps;
-    rs.camera = request.camera ? *request.camera : SceneCameraSpec(result.problem);
+    rs.camera = camera;
     const RobotModel& robot = *result.problem.robot;
     rs.overlay = {
         {"robot", StrCat(robot.robot_id(), " + ", robot.gripper_id())},
@@ -224,7 +252,12 @@ void ExecuteTrial(TrialResult& result) {
     };
     recorder = std::make_unique<Recorder>(robot.mj(), rs);
   }
-  ObserverList observers({recorder.get(), request.observer});
+  std::unique_ptr<ReplayRecorder> replay;
+  if (!request.replay.empty()) {
+    replay = std::make_unique<ReplayRecorder>(result.problem, result.plan.path,
+                                              result.plan.goal_index, replay_settings());
+  }
+  ObserverList observers({recorder.get(), replay.get(), request.observer});
   result.execution = Execute(result.problem, result.plan.path, result.plan.goal_index,
                              request.execution, &observers);
   if (recorder) {
@@ -239,6 +272,7 @@ void ExecuteTrial(TrialResult& result) {
                        : StrCat("failure (", FailureName(result.execution.failure), ", ",
                                 PhaseName(result.execution.failed_phase),
                                 "): ", result.execution.reason);
+  if (replay) result.replay_bytes = replay->Write(request.replay, TrialJson(result));
   result.timings.execution = Since(t0);
 }
 
@@ -353,7 +387,7 @@ json TrialJson(const TrialResult& r) {
     doc["execution"] = x;
   }
   doc["renders"] = {{"video", q.video}, {"video_frames", r.video_frames},
-                    {"key_frames", r.key_frames}};
+                    {"key_frames", r.key_frames}, {"replay", q.replay}};
   doc["timings"] = {{"scene", r.timings.scene},
                     {"roadmap", r.timings.roadmap},
                     {"planning", r.timings.planning},
