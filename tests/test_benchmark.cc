@@ -114,6 +114,9 @@ TrialRecord SyntheticRecord(const BenchSuite& s, int setup, int trial, int plann
     r.clearance = 0.01;
     r.valid = true;
     r.execution = "success";
+    r.execution_reason = "picked \"as planned\"";  // a quote for the CSV quoting
+    r.image_check = (setup + trial + planner) % 2 == 0 ? "success" : "not_visible";
+    r.image_reason = "seen";
     if (r.task == "pick") {
       r.hold_slip = 0.001 * (trial + 1);
       r.hold_turn = 0.01 * (trial + 1);
@@ -375,6 +378,46 @@ TEST(BenchRecords, RecordsWithoutExecutionMarginsStillRead) {
   EXPECT_EQ(r.records[0].execution, "success");
 }
 
+TEST(BenchRecords, TheImageCheckIsRecordedAndCheckedWhenRead) {
+  const BenchRecords b = SyntheticRecords(CheckpointAxis::kIterations);
+  const std::string dir = testing::TempDir() + "/image_records";
+  std::filesystem::create_directories(dir);
+  WriteRecords(b, dir);
+  const BenchRecords r = ReadRecords(dir);
+  ASSERT_EQ(r.records[0].image_check, b.records[0].image_check);
+  EXPECT_EQ(r.records[0].image_reason, "seen");
+  EXPECT_EQ(r.records[0].execution_reason, b.records[0].execution_reason);
+  // Agreement in the summary: a not_visible check agrees with nothing.
+  int executed = 0, agree = 0;
+  for (const TrialRecord& t : b.records) {
+    if (t.image_check.empty()) continue;
+    ++executed;
+    agree += t.image_check != "not_visible" && (t.image_check == "success") ==
+                                                   (t.execution == "success");
+  }
+  ASSERT_GT(executed, agree);  // the synthetic set has both kinds
+  const nlohmann::ordered_json summary = Summarize(b);
+  int seen_executed = 0;
+  double weighted = 0;
+  for (const auto& setup : summary["setups"]) {
+    for (const auto& [planner, g] : setup["planners"].items()) {
+      if (!g.contains("image_agreement")) continue;
+      int n = 0;
+      for (const auto& [verdict, count] : g["image_checks"].items()) n += count.get<int>();
+      seen_executed += n;
+      weighted += n * g["image_agreement"].get<double>();
+    }
+  }
+  EXPECT_EQ(seen_executed, executed);
+  EXPECT_NEAR(weighted, agree, 1e-9);
+  // An unknown verdict is refused, naming the field.
+  nlohmann::json j;
+  std::ifstream(dir + "/records.json") >> j;
+  j["records"][0]["image_check"] = "probably";
+  std::ofstream(dir + "/records.json") << j.dump();
+  ExpectInputError([&] { ReadRecords(dir); }, {"image_check", "probably", "not_visible"});
+}
+
 TEST(BenchRecords, ReadingBadFilesNamesTheFileAndField) {
   const std::string dir = testing::TempDir();
   ExpectInputError([&] { ReadRecords(dir + "/nothing"); }, {"nothing", "records.json"});
@@ -450,6 +493,8 @@ TEST(BenchCsv, OneRowPerRecordWithEmptyMissingValues) {
   // Found in iteration 3, so there after 4 iterations: the 5-iteration checkpoint has it.
   EXPECT_EQ(std::stod(fields[column("cost_at_5it")]), 2.0);
   EXPECT_EQ(std::stod(fields[column("cost_at_300it")]), 1.5);
+  EXPECT_EQ(fields[column("execution_reason")], "\"picked \"\"as planned\"\"\"");
+  EXPECT_EQ(fields[column("image_check")], b.records[0].image_check);
   EXPECT_EQ(std::stod(fields[column("hold_slip")]), b.records[0].hold_slip);
   EXPECT_EQ(fields[column("place_error")], "");  // a pick has no placement
   EXPECT_EQ(Split(lines[2], ",")[column("hold_slip")], "");  // not executed
@@ -723,7 +768,8 @@ TEST(BenchRun, FakePlannerTrialsFollowTheirSeedsAndChecks) {
   RunOptions o;
   o.threads = 2;
   o.progress = false;
-  o.execute = [](const ManipulationProblem&, const PlanningProblem&, const PlanResult&) {
+  o.execute = [](const ManipulationProblem&, const PlanningProblem&, const PlanResult&,
+                 const TrialRecord&) {
     ExecutionOutcome outcome;
     outcome.verdict = "fake-verdict";
     outcome.hold_slip = 0.004;

@@ -318,9 +318,10 @@ class RunResult:
     plan: the PlanResult executed.
     figures: every figure of ``jist run --json`` (format jist-trial/1): the request, the plan,
         the execution report (tracking errors, lift, slip, placement errors, clutter pushed,
-        phases) and the timings.
+        phases), the image check and the timings.
     key_frames: PNG files written (frames_dir); video: the MP4 written, if any; replay: the
-        HTML replay page written, if any.
+        HTML replay page written, if any; image_sheet: the image check's contact sheet PNG, if
+        any.
     """
 
     success: bool
@@ -330,10 +331,21 @@ class RunResult:
     key_frames: list = field(default_factory=list)
     video: Optional[str] = None
     replay: Optional[str] = None
+    image_sheet: Optional[str] = None
 
     @property
     def execution(self) -> dict:
+        """The physics verdict and its figures (``figures["execution"]``)."""
         return self.figures.get("execution", {})
+
+    @property
+    def image_check(self) -> Optional[dict]:
+        """The verdict from images alone (``figures["image_check"]``), None when not checked:
+        verdict ("success", "failure", "not_visible"), success, agrees (with the physics
+        verdict), reason, and the evidence: pixel counts, centroids and heights per camera
+        image, the rise (pick) or the placement error, tilt and gripper distance (place), and
+        which clutter the cameras saw move."""
+        return self.figures.get("image_check")
 
 
 def _run(req: dict, plan_path: str, progress):
@@ -343,7 +355,8 @@ def _run(req: dict, plan_path: str, progress):
                                    doc["scene"]["notes"], doc["scene"]["xml"])
     return RunResult(success=bool(trial["success"]), reason=trial["summary"], plan=plan_result,
                      figures=trial, key_frames=list(doc["key_frames"]),
-                     video=req.get("video") or None, replay=req.get("replay") or None)
+                     video=req.get("video") or None, replay=req.get("replay") or None,
+                     image_sheet=req.get("image_sheet") or None)
 
 
 def run(robot: str, gripper: str, scene: str, task: str = "pick", seed: int = 1,
@@ -353,16 +366,21 @@ def run(robot: str, gripper: str, scene: str, task: str = "pick", seed: int = 1,
         clearance: Optional[float] = None, video: Optional[str] = None,
         frames_dir: Optional[str] = None, size: Sequence[int] = (640, 480),
         cache_dir: Optional[str] = None, progress: Optional[Progress] = None,
-        flange: Optional[str] = None, replay: Optional[str] = None) -> RunResult:
+        flange: Optional[str] = None, replay: Optional[str] = None, image_check: bool = True,
+        image_sheet: Optional[str] = None) -> RunResult:
     """Plans (as plan()) and executes in MuJoCo physics, as ``jist run``: approach, close, lift
     10 cm and hold (a pick), or lower, release and retreat (a place); the verdict says whether
     the object was really picked or placed. video: an MP4 path; frames_dir: key-frame PNGs;
     replay: an HTML path, one self-contained page that plays the run in 3-D in a browser
     (offline: the motion, the phases, the planned TCP path, the goals, the verdict).
+    image_check: also judge from images alone (the scene's views and the wrist camera,
+    rendered off-screen after the hold or the rest; RunResult.image_check); image_sheet: a PNG
+    contact sheet of those images (RGB, depth, mask).
     flange: an imported robot's flange site or body, as for compose_xml()."""
     req = _request(robot, gripper, scene, seed, arm, task, objects, clearance, planner=planner,
                    settings=settings or None, first_solution=first_solution, cache_dir=cache_dir,
                    flange=flange, video=video, frames_dir=frames_dir, replay=_path(replay),
+                   image_check=bool(image_check), image_sheet=_path(image_sheet),
                    width=int(size[0]), height=int(size[1]), **_budget(time, iterations))
     return _run(req, "", progress)
 
@@ -370,11 +388,12 @@ def run(robot: str, gripper: str, scene: str, task: str = "pick", seed: int = 1,
 def execute(plan: PlanResult | str | _os.PathLike, objects: Optional[int] = None,
             clearance: Optional[float] = None, video: Optional[str] = None,
             frames_dir: Optional[str] = None, size: Sequence[int] = (640, 480),
-            progress: Optional[Progress] = None, replay: Optional[str] = None) -> RunResult:
+            progress: Optional[Progress] = None, replay: Optional[str] = None,
+            image_check: bool = True, image_sheet: Optional[str] = None) -> RunResult:
     """Executes a given plan (a PlanResult or a jist-plan/1 file) in MuJoCo physics, as
     ``jist run --plan``: its scene is composed again from the plan's robot, gripper, arm,
     flange, scene, seed and task (objects and clearance as it was planned with). video,
-    frames_dir and replay as for run()."""
+    frames_dir, replay, image_check and image_sheet as for run()."""
     with _tempfile.TemporaryDirectory() as tmp:
         if isinstance(plan, PlanResult):
             path = _pathlib.Path(tmp) / "plan.json"
@@ -385,7 +404,9 @@ def execute(plan: PlanResult | str | _os.PathLike, objects: Optional[int] = None
         req = _request(doc["robot"], doc["gripper"], doc["scene_name"], doc["seed"], doc["arm"],
                        doc["task"], objects, clearance, planner=doc["planner"],
                        flange=doc.get("flange"), video=video, frames_dir=frames_dir,
-                       replay=_path(replay), width=int(size[0]), height=int(size[1]), time=1.0)
+                       replay=_path(replay), image_check=bool(image_check),
+                       image_sheet=_path(image_sheet), width=int(size[0]), height=int(size[1]),
+                       time=1.0)
         return _run(req, str(path), progress)
 
 

@@ -54,8 +54,11 @@ class RunResult:
     key_frames: list[str]
     video: Optional[str]
     replay: Optional[str]
+    image_sheet: Optional[str]
     @property
     def execution(self) -> dict: ...
+    @property
+    def image_check(self) -> Optional[dict]: ...
 
 def load_plan(path: str | os.PathLike) -> PlanResult: ...
 def plan(robot: str, gripper: str, scene: str, task: str = ..., seed: int = ...,
@@ -70,12 +73,15 @@ def run(robot: str, gripper: str, scene: str, task: str = ..., seed: int = ...,
         objects: Optional[int] = ..., clearance: Optional[float] = ...,
         video: Optional[str] = ..., frames_dir: Optional[str] = ..., size: Sequence[int] = ...,
         cache_dir: Optional[str] = ..., progress: Optional[Progress] = ...,
-        flange: Optional[str] = ..., replay: Optional[str | os.PathLike] = ...) -> RunResult: ...
+        flange: Optional[str] = ..., replay: Optional[str | os.PathLike] = ...,
+        image_check: bool = ...,
+        image_sheet: Optional[str | os.PathLike] = ...) -> RunResult: ...
 def execute(plan: PlanResult | str | os.PathLike, objects: Optional[int] = ...,
             clearance: Optional[float] = ..., video: Optional[str] = ...,
             frames_dir: Optional[str] = ..., size: Sequence[int] = ...,
             progress: Optional[Progress] = ...,
-            replay: Optional[str | os.PathLike] = ...) -> RunResult: ...
+            replay: Optional[str | os.PathLike] = ..., image_check: bool = ...,
+            image_sheet: Optional[str | os.PathLike] = ...) -> RunResult: ...
 def bench(suite: str, planners: Sequence[str] = ..., trials: int = ...,
           time: Optional[float] = ..., out: Optional[str] = ...,
           args: Sequence[str] = ...) -> list[dict]: ...

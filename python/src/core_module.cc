@@ -145,6 +145,9 @@ std::string Run(const std::string& request_json, const std::string& plan_path,
         result.request = Request(request_json, &state);
         // Before planning: a bad output path fails at once.
         if (!result.request.replay.empty()) CheckOutputPath(result.request.replay, "replay");
+        if (!result.request.image_sheet.empty()) {
+          CheckOutputPath(result.request.image_sheet, "image_sheet");
+        }
         const auto t0 = std::chrono::steady_clock::now();
         result.problem = PrepareTrial(result.request);
         result.timings.scene =

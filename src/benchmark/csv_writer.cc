@@ -39,7 +39,8 @@ std::vector<std::string> CsvColumns(const BenchSuite& suite) {
   for (const char* name :
        {"first_iteration", "iterations", "configuration_checks", "gripper_checks",
         "motion_checks", "tree_size", "astar_expansions", "waypoints", "clearance", "valid",
-        "execution", "hold_slip", "hold_turn", "place_error", "place_turn", "time_to_first",
+        "execution", "hold_slip", "hold_turn", "place_error", "place_turn", "execution_reason",
+        "image_check", "image_reason", "time_to_first",
         "time_astar", "time_tree", "time_total", "time_problem", "time_validation", "message",
         "validation"}) {
     c.push_back(name);
@@ -70,6 +71,9 @@ std::string CsvText(const BenchRecords& b) {
     for (double v : {r.hold_slip, r.hold_turn, r.place_error, r.place_turn}) {
       f.push_back(FormatNumber(v));
     }
+    f.push_back(Quote(r.execution_reason));
+    f.push_back(r.image_check);
+    f.push_back(Quote(r.image_reason));
     f.push_back(r.time_to_first >= 0 ? FormatNumber(r.time_to_first) : "");
     f.push_back(FormatNumber(c.time_astar));
     f.push_back(FormatNumber(c.time_tree));

@@ -57,6 +57,10 @@ struct Reader {
   double OptionalReal(const char* key, double missing) const {
     return j.is_object() && j.contains(key) ? Real(key, missing) : missing;
   }
+  /// As Str, and `missing` when the field is absent.
+  std::string OptionalStr(const char* key, const std::string& missing) const {
+    return j.is_object() && j.contains(key) ? Str(key) : missing;
+  }
   int64_t Int(const char* key) const {
     const json& v = At(key);
     if (!v.is_number_integer()) Bad(key, "an integer");
@@ -156,6 +160,8 @@ std::string DeterministicDigest(const std::vector<TrialRecord>& records) {
     s += r.execution;
     s.push_back('|');
     for (double v : {r.hold_slip, r.hold_turn, r.place_error, r.place_turn}) AppendNumber(s, v);
+    s += r.image_check;
+    s.push_back('|');
     h = Fnv1a(s, h);
   }
   return Hex16(h);
@@ -279,10 +285,13 @@ ordered_json RecordToJson(const TrialRecord& r) {
   j["valid"] = r.valid;
   j["validation"] = r.validation;
   j["execution"] = r.execution;
+  j["execution_reason"] = r.execution_reason;
   j["hold_slip"] = Num(r.hold_slip);
   j["hold_turn"] = Num(r.hold_turn);
   j["place_error"] = Num(r.place_error);
   j["place_turn"] = Num(r.place_turn);
+  j["image_check"] = r.image_check;
+  j["image_reason"] = r.image_reason;
   ordered_json history = ordered_json::array();
   for (const Improvement& imp : r.history) {
     history.push_back({{"time", imp.time}, {"cost", imp.cost}, {"iteration", imp.iteration}});
@@ -334,12 +343,19 @@ TrialRecord RecordFromJson(const json& j, const std::string& where) {
   r.valid = x.Bool("valid");
   r.validation = x.Str("validation");
   r.execution = x.Str("execution");
+  r.execution_reason = x.OptionalStr("execution_reason", "");
   // Optional: a record of this format may lack the margins; they then read as not measured.
   const double nan = std::numeric_limits<double>::quiet_NaN();
   r.hold_slip = x.OptionalReal("hold_slip", nan);
   r.hold_turn = x.OptionalReal("hold_turn", nan);
   r.place_error = x.OptionalReal("place_error", nan);
   r.place_turn = x.OptionalReal("place_turn", nan);
+  r.image_check = x.OptionalStr("image_check", "");
+  if (r.image_check != "" && r.image_check != "success" && r.image_check != "failure" &&
+      r.image_check != "not_visible") {
+    x.Bad("image_check", "\"success\", \"failure\", \"not_visible\" or \"\"");
+  }
+  r.image_reason = x.OptionalStr("image_reason", "");
   const json& history = x.Array("history");
   for (size_t i = 0; i < history.size(); ++i) {
     const Reader h{history[i], StrCat(where, ".history[", i, "]")};

@@ -51,11 +51,16 @@ struct TrialRecord {
   bool valid = false;     ///< ValidatePathWithMujoco (solved trials)
   std::string validation; ///< its reason when not valid
   std::string execution;  ///< the executor's verdict; empty when not executed
+  std::string execution_reason;  ///< the executor's sentence on it
   /// The executor's margins (ExecutionOutcome): NaN when not executed or not reached.
   double hold_slip = std::numeric_limits<double>::quiet_NaN();   ///< m
   double hold_turn = std::numeric_limits<double>::quiet_NaN();   ///< rad
   double place_error = std::numeric_limits<double>::quiet_NaN(); ///< m
   double place_turn = std::numeric_limits<double>::quiet_NaN();  ///< rad
+  /// The image check's verdict ("success", "failure", "not_visible"; empty when not executed)
+  /// and its reason.
+  std::string image_check;
+  std::string image_reason;
   std::vector<Improvement> history;  ///< improvements (times are measurements)
 
   // --- measurements (wall clock, seconds)

@@ -42,7 +42,8 @@ ordered_json Group(const BenchSuite& suite, const std::vector<const TrialRecord*
   std::vector<std::vector<double>> cost_at(k);
   std::vector<double> cost, iterations, config_checks, motion_checks, tree, clearance;
   std::vector<double> t_first, t_astar, t_tree, t_tree_first, t_total;
-  std::map<std::string, int> statuses, executions;
+  std::map<std::string, int> statuses, executions, image_checks;
+  int image_agree = 0;
   // The executor's margins, where it measured them (see ExecutionOutcome).
   std::vector<double> hold_slip, hold_turn, place_error, place_turn;
   auto margin = [](std::vector<double>& v, double x) {
@@ -53,6 +54,14 @@ ordered_json Group(const BenchSuite& suite, const std::vector<const TrialRecord*
     ++statuses[r->status];
     if (r->status == kProblemErrorStatus) ++problem_errors;
     if (!r->execution.empty()) ++executions[r->execution];
+    if (!r->image_check.empty()) {
+      ++image_checks[r->image_check];
+      // A verdict that could not see agrees with nothing.
+      if (r->image_check != "not_visible" &&
+          (r->image_check == "success") == (r->execution == "success")) {
+        ++image_agree;
+      }
+    }
     margin(hold_slip, r->hold_slip);
     margin(hold_turn, r->hold_turn);
     margin(place_error, r->place_error);
@@ -102,6 +111,12 @@ ordered_json Group(const BenchSuite& suite, const std::vector<const TrialRecord*
   g["mean_tree_size"] = Mean(tree);
   g["clearance"] = {{"mean", Mean(clearance)}, {"min", Min(clearance)}};
   if (!executions.empty()) g["executions"] = executions;
+  if (!image_checks.empty()) {
+    int checked = 0;
+    for (const auto& [verdict, count] : image_checks) checked += count;
+    g["image_checks"] = image_checks;
+    g["image_agreement"] = static_cast<double>(image_agree) / checked;
+  }
   const std::pair<const char*, const std::vector<double>*> margins[] = {
       {"hold_slip", &hold_slip}, {"hold_turn", &hold_turn},
       {"place_error", &place_error}, {"place_turn", &place_turn}};

@@ -141,12 +141,15 @@ TrialRecord RunBenchTrial(const TrialContext& context, const TrialProblem& trial
     r.validation = "the planner returned no waypoints";
   }
   if (result.solved() && context.execute) {
-    const ExecutionOutcome outcome = context.execute(problem, planning, result);
+    const ExecutionOutcome outcome = context.execute(problem, planning, result, r);
     r.execution = outcome.verdict;
+    r.execution_reason = outcome.reason;
     r.hold_slip = outcome.hold_slip;
     r.hold_turn = outcome.hold_turn;
     r.place_error = outcome.place_error;
     r.place_turn = outcome.place_turn;
+    r.image_check = outcome.image_check;
+    r.image_reason = outcome.image_reason;
   }
   return r;
 }

@@ -29,6 +29,7 @@ namespace jist::bench {
 /// margins (how close a success came to failing).
 struct ExecutionOutcome {
   std::string verdict;  ///< "success" or the failure's name ("dropped", "fingers_blocked", ...)
+  std::string reason;   ///< the executor's one sentence on it
   /// Pick, when the hold decided the verdict: how far the grasp point slid from the TCP (m)
   /// and how far the object turned in the gripper (rad) during the hold. NaN otherwise.
   double hold_slip = std::numeric_limits<double>::quiet_NaN();
@@ -37,11 +38,18 @@ struct ExecutionOutcome {
   /// tilt) from the placement. NaN otherwise.
   double place_error = std::numeric_limits<double>::quiet_NaN();
   double place_turn = std::numeric_limits<double>::quiet_NaN();
+  /// The image check's verdict beside the physics verdict ("success", "failure",
+  /// "not_visible"; empty when not checked) and its one-sentence reason.
+  std::string image_check;
+  std::string image_reason;
 };
 
-/// Executes a solved plan; optional.
+struct TrialRecord;
+
+/// Executes a solved plan; optional. The record names the trial (setup, seed, planner).
 using Executor = std::function<ExecutionOutcome(const ManipulationProblem&,
-                                                const PlanningProblem&, const PlanResult&)>;
+                                                const PlanningProblem&, const PlanResult&,
+                                                const TrialRecord&)>;
 
 /// What every trial of a run shares (immutable while trials run).
 struct TrialContext {

@@ -214,10 +214,38 @@ Image Renderer::Render(mjData* d) {
   return image;
 }
 
+void Renderer::SetBodyFilter(std::vector<int> bodies) {
+  body_shown_.clear();
+  if (bodies.empty()) return;
+  body_shown_.assign(m_->nbody, false);
+  for (int b : bodies) {
+    JIST_DEMAND(b >= 0 && b < m_->nbody, "body id ", b, " out of range");
+    body_shown_[b] = true;
+  }
+}
+
+void Renderer::FilterGeoms(bool segmentation) {
+  if (body_shown_.empty() && !segmentation) return;
+  int kept = 0;
+  for (int i = 0; i < scene_.ngeom; ++i) {
+    const mjvGeom& g = scene_.geoms[i];
+    if (!body_shown_.empty() &&
+        !(g.objtype == mjOBJ_GEOM && body_shown_[m_->geom_bodyid[g.objid]])) {
+      continue;
+    }
+    // MuJoCo draws translucent geoms without writing depth; segmentation would draw them
+    // opaque, hiding what the colour image shows through them.
+    if (segmentation && g.rgba[3] < 1) continue;
+    scene_.geoms[kept++] = g;
+  }
+  scene_.ngeom = kept;
+}
+
 void Renderer::DrawScene(mjData* d, bool segmentation) {
   gl_->MakeCurrent();
   mjv_updateScene(m_, d, &option_, nullptr, &mjcamera_, mjCAT_ALL, &scene_);
-  AddGhostGeoms(d);
+  FilterGeoms(segmentation);
+  if (!segmentation) AddGhostGeoms(d);  // translucent decoration: seen through, as above
   scene_.flags[mjRND_SEGMENT] = segmentation;
   scene_.flags[mjRND_IDCOLOR] = segmentation;
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
@@ -225,6 +253,22 @@ void Renderer::DrawScene(mjData* d, bool segmentation) {
   mjr_render(viewport, &scene_, &context_);
   scene_.flags[mjRND_SEGMENT] = 0;
   scene_.flags[mjRND_IDCOLOR] = 0;
+  // The camera as drawn: the mean of the two eyes (they coincide without stereo), the
+  // horizontal extent set from the viewport's aspect as mjr_render sets it.
+  mjvGLCamera c = mjv_averageCamera(&scene_.camera[0], &scene_.camera[1]);
+  view_.width = width_;
+  view_.height = height_;
+  view_.position = Vec3(c.pos[0], c.pos[1], c.pos[2]);
+  view_.forward = Vec3(c.forward[0], c.forward[1], c.forward[2]).normalized();
+  view_.up = Vec3(c.up[0], c.up[1], c.up[2]).normalized();
+  view_.right = view_.forward.cross(view_.up).normalized();
+  const double half_width = 0.5 * (c.frustum_top - c.frustum_bottom) * width_ / height_;
+  view_.left = c.frustum_center - half_width;
+  view_.right_edge = c.frustum_center + half_width;
+  view_.bottom = c.frustum_bottom;
+  view_.top = c.frustum_top;
+  view_.near = c.frustum_near;
+  view_.orthographic = c.orthographic != 0;
 }
 
 void Renderer::Render(mjData* d, Image& out) {
@@ -247,6 +291,23 @@ void Renderer::RenderDepth(mjData* d, DepthImage& out) {
   // Drawn as RenderSegmentation draws, so each pixel's depth is that of the geom segmentation
   // names there, edges included.
   DrawScene(d, true);
+  ReadDepth(out);
+}
+
+void Renderer::RenderSegmentation(mjData* d, SegmentationImage& out) {
+  // Multisampling would blend the id colours of neighbouring geoms at their edges.
+  DrawScene(d, true);
+  ReadSegmentation(out);
+}
+
+void Renderer::RenderDepthAndSegmentation(mjData* d, DepthImage& depth,
+                                          SegmentationImage& segmentation) {
+  DrawScene(d, true);
+  ReadDepth(depth);
+  ReadSegmentation(segmentation);
+}
+
+void Renderer::ReadDepth(DepthImage& out) {
   const mjrRect viewport = {0, 0, width_, height_};
   const size_t n = static_cast<size_t>(width_) * height_;
   std::vector<float> buffer(n);
@@ -277,19 +338,20 @@ void Renderer::RenderDepth(mjData* d, DepthImage& out) {
   }
 }
 
-void Renderer::RenderSegmentation(mjData* d, SegmentationImage& out) {
-  // Multisampling would blend the id colours of neighbouring geoms at their edges.
-  DrawScene(d, true);
+void Renderer::ReadSegmentation(SegmentationImage& out) {
   const mjrRect viewport = {0, 0, width_, height_};
   const size_t n = static_cast<size_t>(width_) * height_;
   std::vector<uint8_t> rgb(3 * n);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   mjr_readPixels(rgb.data(), nullptr, viewport, &context_);
   // Colour k + 1 is the scene geom whose segid is k; 0 is the background.
-  std::vector<int32_t> geom_of(static_cast<size_t>(scene_.ngeom) + 1, -1);
+  // (A body filter leaves segids above the remaining geom count.)
+  int max_segid = 0;
+  for (int i = 0; i < scene_.ngeom; ++i) max_segid = std::max(max_segid, scene_.geoms[i].segid);
+  std::vector<int32_t> geom_of(static_cast<size_t>(max_segid) + 2, -1);
   for (int i = 0; i < scene_.ngeom; ++i) {
     const mjvGeom& g = scene_.geoms[i];
-    if (g.segid >= 0 && g.segid < scene_.ngeom && g.objtype == mjOBJ_GEOM) {
+    if (g.segid >= 0 && g.objtype == mjOBJ_GEOM) {
       geom_of[static_cast<size_t>(g.segid) + 1] = g.objid;
     }
   }

@@ -24,6 +24,7 @@
 #include "common/pose.h"
 #include "render/camera.h"
 #include "render/image.h"
+#include "render/view_geometry.h"
 
 namespace jist {
 
@@ -113,15 +114,29 @@ class Renderer {
   /// The same, into an existing image (reuses its buffer, for video frames).
   void Render(mjData* d, Image& out);
   /// Depth of the state d from the current camera (no overlay). The near and far planes are
-  /// the model's <visual><map znear zfar> times its extent.
+  /// the model's <visual><map znear zfar> times its extent. Translucent geoms (alpha < 1) are
+  /// seen through, as in the colour image, here and in the segmentation.
   void RenderDepth(mjData* d, DepthImage& out);
   /// Which model geom each pixel shows, from the current camera: MuJoCo's segmentation
   /// rendering, without lighting or multisampling, so every pixel is one geom's id colour.
   void RenderSegmentation(mjData* d, SegmentationImage& out);
+  /// Both from one drawing of the state (half the cost of the two calls).
+  void RenderDepthAndSegmentation(mjData* d, DepthImage& depth, SegmentationImage& segmentation);
+
+  /// Where the last render looked from, to back-project its pixels (the camera MuJoCo drew
+  /// with: a model camera's pose at that state, or the orbit camera).
+  const ViewGeometry& view() const { return view_; }
+
+  /// Draws only the model geoms of these bodies in the following renders (a mask of what a
+  /// scene would show of them with nothing in front); empty: every body.
+  void SetBodyFilter(std::vector<int> bodies);
 
  private:
   void EnsureSceneCapacity();
   void DrawScene(mjData* d, bool segmentation);
+  void ReadDepth(DepthImage& out);
+  void ReadSegmentation(SegmentationImage& out);
+  void FilterGeoms(bool segmentation);
   void AddGhostGeoms(const mjData* d);
 
   const mjModel* m_;
@@ -134,6 +149,8 @@ class Renderer {
   CameraSpec camera_;
   std::string overlay_left_, overlay_right_;
   std::vector<GhostSet> ghosts_;
+  std::vector<bool> body_shown_;  // empty: all
+  ViewGeometry view_;
 };
 
 }  // namespace jist

@@ -20,7 +20,8 @@ const std::vector<std::string>& FieldNames() {
       "task",           "objects",    "clearance",    "planner",    "settings",
       "time",           "iterations", "first_solution", "paper_goal_test",
       "roadmap_vertices", "cache_dir", "execute",     "video",      "frames_dir",
-      "replay",         "width",      "height",       "verbose"};
+      "replay",         "image_check", "image_sheet", "width",      "height",
+      "verbose"};
   return names;
 }
 
@@ -148,6 +149,8 @@ TrialRequest TrialRequestFromJson(const std::string& text) {
   r.video = String(doc, "video", "");
   r.frames_dir = String(doc, "frames_dir", "");
   r.replay = String(doc, "replay", "");
+  r.image_check = Bool(doc, "image_check", false);
+  r.image_sheet = String(doc, "image_sheet", "");
   r.width = Int(doc, "width", r.width, 640, 7680);
   r.height = Int(doc, "height", r.height, 480, 4320);
   r.verbose = Bool(doc, "verbose", false);

@@ -200,6 +200,7 @@ void ExecuteTrial(TrialResult& result) {
   const auto t0 = Clock::now();
   result.executed = false;
   if (!request.replay.empty()) CheckOutputPath(request.replay, "the replay");
+  if (!request.image_sheet.empty()) CheckOutputPath(request.image_sheet, "the contact sheet");
   // The renders' view, worked out only when something is rendered or replayed.
   const bool renders =
       !request.video.empty() || !request.frames_dir.empty() || !request.replay.empty();
@@ -257,13 +258,22 @@ void ExecuteTrial(TrialResult& result) {
     replay = std::make_unique<ReplayRecorder>(result.problem, result.plan.path,
                                               result.plan.goal_index, replay_settings());
   }
-  ObserverList observers({recorder.get(), replay.get(), request.observer});
+  std::unique_ptr<ImageChecker> checker;
+  if (request.image_check || !request.image_sheet.empty()) {
+    checker = std::make_unique<ImageChecker>(result.problem, result.plan.goal_index,
+                                             ImageCheckSettingsFor(request.execution));
+  }
+  ObserverList observers({recorder.get(), replay.get(), checker.get(), request.observer});
   result.execution = Execute(result.problem, result.plan.path, result.plan.goal_index,
                              request.execution, &observers);
   if (recorder) {
     recorder->Close();
     result.key_frames = recorder->key_frames();
     result.video_frames = recorder->video_frames();
+  }
+  if (checker) {
+    result.image_check = checker->check();
+    if (!request.image_sheet.empty()) checker->WriteContactSheet(request.image_sheet);
   }
   result.executed = true;
   result.success = result.execution.success;
@@ -385,6 +395,7 @@ json TrialJson(const TrialResult& r) {
       x["object_speed"] = e.object_speed;
     }
     doc["execution"] = x;
+    if (r.image_check.checked) doc["image_check"] = ImageCheckJson(r.image_check);
   }
   doc["renders"] = {{"video", q.video}, {"video_frames", r.video_frames},
                     {"key_frames", r.key_frames}, {"replay", q.replay}};

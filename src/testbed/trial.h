@@ -32,6 +32,7 @@
 #include "manipulation/problem.h"
 #include "render/camera.h"
 #include "sim/executor.h"
+#include "testbed/image_check.h"
 
 namespace jist {
 
@@ -75,6 +76,12 @@ struct TrialRequest {
   /// it needs no OpenGL context.
   std::string replay;
   std::optional<CameraSpec> camera;///< default: the scene's camera
+  /// A verdict from images alone beside the physics verdict (testbed/image_check.h): the
+  /// scene's views and the wrist camera rendered after the hold or the rest.
+  bool image_check = false;
+  /// A PNG contact sheet of the image check's camera images (RGB, depth, mask); implies
+  /// image_check.
+  std::string image_sheet;
   int width = 640, height = 480;
   double fps = 30;
 };
@@ -102,6 +109,7 @@ struct TrialResult {
   std::vector<std::string> key_frames;  ///< PNG files written
   int video_frames = 0;                 ///< frames in the MP4 (0: none)
   size_t replay_bytes = 0;              ///< size of the replay page written (0: none)
+  ImageCheck image_check;               ///< checked when the request asked for it
 };
 
 /// The scene fields of a request as a SceneRequest, and back (the other fields unchanged).
@@ -127,7 +135,8 @@ TrialResult RunTrial(const TrialRequest& request);
 
 /// Every figure of the result as JSON (format "jist-trial/1"): the request, the plan's
 /// figures (status, cost, times, history, counters, validation), the execution report (verdict,
-/// failure, tracking errors, lift, slip, placement errors, clutter pushed, phases), timings.
+/// failure, tracking errors, lift, slip, placement errors, clutter pushed, phases), the image
+/// check when there is one ("image_check", ImageCheckJson), timings.
 nlohmann::json TrialJson(const TrialResult& result);
 /// Writes TrialJson; throws InputError when the file cannot be written.
 void WriteTrialJson(const TrialResult& result, const std::string& path);

@@ -37,6 +37,7 @@ struct BenchOptions {
   std::string out;
   bool no_plots = false;
   bool execute = false;
+  std::string image_sheets;
   bool follow_up = false;
   bool quiet = false;
   bool list = false;
@@ -128,8 +129,12 @@ std::string ExecutionColumn(const nlohmann::ordered_json& g) {
   } else if (g.contains("place_error")) {
     std::snprintf(margin, sizeof(margin), "off %.1f mm", 1e3 * g["place_error"]["max"].get<double>());
   }
-  char column[64];
-  std::snprintf(column, sizeof(column), "   %4d/%-4d  %s", succeeded, done, margin);
+  char images[32] = "";
+  if (g.contains("image_agreement")) {
+    std::snprintf(images, sizeof(images), "   %5.1f%%", 100 * g["image_agreement"].get<double>());
+  }
+  char column[96];
+  std::snprintf(column, sizeof(column), "   %4d/%-4d  %-14s%s", succeeded, done, margin, images);
   return column;
 }
 
@@ -142,7 +147,7 @@ void PrintTable(const bench::BenchRecords& records) {
     for (const auto& [planner, g] : setup["planners"].items()) executed |= g.contains("executions");
   }
   std::printf("%-30s %-10s %9s %10s %12s%s\n", "setup", "planner", "success", "mean cost",
-              "first (s)", executed ? "   executed  largest margin" : "");
+              "first (s)", executed ? "   executed  largest margin   images agree" : "");
   for (const auto& setup : summary["setups"]) {
     for (const auto& [planner, g] : setup["planners"].items()) {
       const auto num = [](const nlohmann::ordered_json& v) {
@@ -223,7 +228,12 @@ void RegisterBench(CLI::App& app) {
                 "Execute every solved path on MuJoCo physics and record the verdict and its "
                 "margins: a pick's slip and turn in the hand during the hold (hold_slip m, "
                 "hold_turn rad), a place's distance and rotation from the placement "
-                "(place_error m, place_turn rad)");
+                "(place_error m, place_turn rad); and the image check's verdict beside it "
+                "(image_check: what the scene's views and the wrist camera show)");
+  cmd->add_option("--image-sheets", o->image_sheets,
+                  "With --execute: a contact sheet (PNG of the camera images: RGB, depth, mask) "
+                  "in this folder for every trial whose image verdict differs from the physics "
+                  "verdict");
   cmd->add_flag("--follow-up", o->follow_up,
                 "Goal test of the executor: a goal configuration counts only when the approach "
                 "and the lift from it are collision-free (default: the paper's, the pre-grasp "
@@ -251,7 +261,10 @@ void RegisterBench(CLI::App& app) {
       return;
     }
     if (o->out.empty()) throw InputError("--out: give the output folder");
-    if (o->execute) run.execute = bench::SimulatedExecution();
+    if (!o->image_sheets.empty() && !o->execute) {
+      throw InputError("--image-sheets needs --execute: the sheets show executions");
+    }
+    if (o->execute) run.execute = bench::SimulatedExecution(o->image_sheets);
     const bench::BenchRecords records = bench::RunBenchmark(suite, run);
     const bool sharded = run.shard.count > 1;
     const bool plots = !o->no_plots && !sharded;

@@ -92,6 +92,22 @@ void PrintTrialSummary(const TrialResult& r) {
     }
     std::printf("\n");
   }
+  if (r.image_check.checked) {
+    std::printf("  image check: %s\n", r.image_check.Summary().c_str());
+    std::vector<std::string> moved, unseen;
+    for (const ClutterSeen& c : r.image_check.clutter) {
+      if (c.moved) moved.push_back(c.name);
+      if (!c.visible) unseen.push_back(c.name);
+    }
+    if (!moved.empty() || !unseen.empty()) {
+      std::printf("  the cameras see clutter moved: %s; not visible: %s\n",
+                  moved.empty() ? "none" : JoinNames(moved).c_str(),
+                  unseen.empty() ? "none" : JoinNames(unseen).c_str());
+    }
+  }
+  if (!r.request.image_sheet.empty() && r.image_check.checked) {
+    std::printf("  wrote %s\n", r.request.image_sheet.c_str());
+  }
   for (const std::string& f : r.key_frames) std::printf("  wrote %s\n", f.c_str());
   if (r.video_frames > 0) {
     std::printf("  wrote %s (%d frames)\n", r.request.video.c_str(), r.video_frames);
@@ -135,6 +151,16 @@ void RegisterRun(CLI::App& app) {
                   "Write the run as one self-contained HTML page that plays it in 3-D in a "
                   "browser (offline): the motion, the phases, the planned TCP path, the goals "
                   "and the verdict");
+  auto no_image_check = std::make_shared<bool>(false);
+  auto image_sheet = std::make_shared<std::string>();
+  cmd->add_flag("--no-image-check", *no_image_check,
+                "Skip the image verdict (by default the scene's views and the wrist camera are "
+                "rendered after the hold or the rest, and the images alone judge the pick or "
+                "place beside the physics)");
+  cmd->add_option("--image-sheet", *image_sheet,
+                  "Write a PNG contact sheet of the image check's camera images: one row per "
+                  "image, RGB, depth and mask (target red, gripper blue, robot grey, clutter "
+                  "yellow)");
   auto plan_path = std::make_shared<std::string>();
   cmd->add_option("--plan", *plan_path,
                   "Execute this saved plan (jist-plan/1, from `jist plan` or Python) instead of "
@@ -152,6 +178,13 @@ void RegisterRun(CLI::App& app) {
     if (!video->empty()) CheckOutputPath(*video, "--render");
     if (!replay->empty()) CheckOutputPath(*replay, "--replay");
     if (!trajectory->file.empty()) CheckOutputPath(trajectory->file, "--trajectory");
+    if (!image_sheet->empty()) {
+      if (*no_image_check) {
+        throw InputError("--image-sheet shows the image check's images: it cannot go with "
+                         "--no-image-check");
+      }
+      CheckOutputPath(*image_sheet, "--image-sheet");
+    }
     PlanFile saved;
     if (!plan_path->empty()) {
       saved = ReadPlanFile(*plan_path);
@@ -169,6 +202,8 @@ void RegisterRun(CLI::App& app) {
     r.video = *video;
     r.frames_dir = *frames;
     r.replay = *replay;
+    r.image_check = !*no_image_check;
+    r.image_sheet = *image_sheet;
     r.width = (*size)[0];
     r.height = (*size)[1];
     if (r.width < 640 || r.height < 480) {
