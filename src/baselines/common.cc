@@ -73,6 +73,16 @@ void SolveGoalIk(GoalIkSolver& solver, Rng& rng, const Termination& termination,
   }
 }
 
+bool SolveGoalStates(const PlanningProblem& problem, GoalIkSolver& solver, Rng& rng,
+                     const Termination& termination, CollisionWorkspace& ws,
+                     uint64_t* iterations, PlanResult* result) {
+  SolveGoalIk(solver, rng, termination, iterations);
+  if (!solver.solutions().empty()) return true;
+  FinishResult(problem, termination, *iterations, ws,
+               "no collision-free IK solution at any goal pose in time", result);
+  return false;
+}
+
 void RecordImprovement(PlanResult* result, double time, double cost, uint64_t iteration) {
   if (!result->history.empty() && !(cost < result->history.back().cost)) return;
   result->history.push_back({time, cost, iteration});

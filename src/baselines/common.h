@@ -71,6 +71,13 @@ class GoalIkSolver {
 void SolveGoalIk(GoalIkSolver& solver, Rng& rng, const Termination& termination,
                  uint64_t* iterations);
 
+/// The goal states of a planner that plans to IK solutions at the goal poses: SolveGoalIk,
+/// then, when no goal pose has a collision-free solution, FinishResult with that reason.
+/// Returns whether there are goal states to plan to.
+bool SolveGoalStates(const PlanningProblem& problem, GoalIkSolver& solver, Rng& rng,
+                     const Termination& termination, CollisionWorkspace& ws,
+                     uint64_t* iterations, PlanResult* result);
+
 /// Fills the parts of a result every planner sets the same way: counters from the collision
 /// workspace, the total time, and, for a run that found no path, the status from the
 /// termination (cancelled, timeout, else iteration limit) with `why` as the message. For a

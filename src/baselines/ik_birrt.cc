@@ -19,12 +19,7 @@ PlanResult SolveIkBiRrt(const PlanningProblem& problem, const IkBiRrtSettings& s
 
   // 1. Goal-tree roots: collision-free IK solutions at the goal poses.
   GoalIkSolver ik(problem, ws, settings.ik, rng);
-  SolveGoalIk(ik, rng, termination, &iterations);
-  if (ik.solutions().empty()) {
-    FinishResult(problem, termination, iterations, ws,
-                 "no collision-free IK solution at any goal pose in time", &result);
-    return result;
-  }
+  if (!SolveGoalStates(problem, ik, rng, termination, ws, &iterations, &result)) return result;
 
   // 2. RRTConnect from the start to the goal states.
   OmplSpace space(problem, &ws, settings.collision_resolution, rng);

@@ -40,12 +40,7 @@ PlanResult SolveRrtStar(const PlanningProblem& problem, const RrtStarSettings& s
 
   // 1. Goal states: collision-free IK solutions at the goal poses.
   GoalIkSolver ik(problem, ws, settings.ik, rng);
-  SolveGoalIk(ik, rng, termination, &iterations);
-  if (ik.solutions().empty()) {
-    FinishResult(problem, termination, iterations, ws,
-                 "no collision-free IK solution at any goal pose in time", &result);
-    return result;
-  }
+  if (!SolveGoalStates(problem, ik, rng, termination, ws, &iterations, &result)) return result;
 
   // 2. RRT* on the DISP objective. Each new best solution RRT* reports is costed exactly
   // (PathCost); the best of them is the answer and each improvement enters the history.
