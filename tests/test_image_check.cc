@@ -202,15 +202,16 @@ TEST_F(ImageCheckContactSheet, HasARowPerCameraImageWithTheTargetInItsMask) {
   const ImageCheckSettings s;
   const int rows = static_cast<int>(result.image_check.cameras.size());
   ASSERT_GE(rows, 5);  // two views at the start; views and wrist at the end; expected images
-  EXPECT_EQ(sheet.width, 3 * s.width + 4 * 4);
-  EXPECT_EQ(sheet.height, rows * s.height + (rows + 1) * 4);
-  // The target's red in the mask column of the last "end" row that saw it.
+  const int w = s.width / 2, h = s.height / 2;  // half size
+  EXPECT_EQ(sheet.width, 3 * w + 4 * 4);
+  EXPECT_EQ(sheet.height, rows * h + (rows + 1) * 4);
+  // The target's red in the mask column of the rows that saw it.
   int red = 0;
   for (int row = 0; row < rows; ++row) {
     if (result.image_check.cameras[row].target_pixels == 0) continue;
-    const int x0 = 4 + 2 * (s.width + 4), y0 = 4 + row * (s.height + 4);
-    for (int y = y0; y < y0 + s.height; ++y) {
-      for (int x = x0; x < x0 + s.width; ++x) {
+    const int x0 = 4 + 2 * (w + 4), y0 = 4 + row * (h + 4);
+    for (int y = y0; y < y0 + h; ++y) {
+      for (int x = x0; x < x0 + w; ++x) {
         const uint8_t* p = sheet.pixel(x, y);
         red += p[0] == 230 && p[1] == 40 && p[2] == 40;
       }

@@ -31,8 +31,8 @@ def test_a_run_carries_the_image_verdict_and_its_evidence(cache_dir, tmp_path):
     assert {("wrist", "grasp"), ("wrist", "end"), ("view_main", "start"),
             ("view_main", "end")} <= moments
     assert [o["name"] for o in c["clutter"]] == [o["name"] for o in r.execution["clutter"]]
-    # A row of three 640 x 480 images per camera image, 4-pixel gaps.
-    assert _png_size(sheet) == (3 * 640 + 16, len(c["cameras"]) * 484 + 4)
+    # A row of three half-size (320 x 240) images per camera image, 4-pixel gaps.
+    assert _png_size(sheet) == (3 * 320 + 16, len(c["cameras"]) * 244 + 4)
     assert r.image_sheet == str(sheet)
     # The figures are those of `jist run --json`.
     assert json.loads(json.dumps(r.figures))["image_check"]["verdict"] == "success"
@@ -52,3 +52,22 @@ def test_a_contact_sheet_that_would_replace_a_folder_is_refused(cache_dir, tmp_p
     with pytest.raises(ValueError, match="image_sheet"):
         jist.run(**PICK, iterations=ITERATIONS, cache_dir=cache_dir, image_sheet=folder)
     assert folder.is_dir()
+
+
+def test_the_cli_prints_and_writes_the_image_verdict(run_cli, tmp_path):
+    out = tmp_path / "run.json"
+    r = run_cli("run", "--robot", "iiwa14", "--gripper", "parallel", "--scene", "table",
+                "--seed", "2", "--iterations", str(ITERATIONS), "--json", str(out))
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "image check: success (agrees with the physics verdict)" in r.stdout
+    assert json.loads(out.read_text())["image_check"]["agrees"] is True
+    # Off, there is none; a contact sheet of a check that does not run is refused.
+    r = run_cli("run", "--robot", "iiwa14", "--gripper", "parallel", "--scene", "table",
+                "--seed", "2", "--iterations", str(ITERATIONS), "--no-image-check",
+                "--json", str(out))
+    assert r.returncode == 0 and "image check" not in r.stdout
+    assert "image_check" not in json.loads(out.read_text())
+    r = run_cli("run", "--robot", "iiwa14", "--gripper", "parallel", "--scene", "table",
+                "--iterations", str(ITERATIONS), "--no-image-check",
+                "--image-sheet", str(tmp_path / "s.png"))
+    assert r.returncode == 2 and "--image-sheet" in r.stderr, r.stderr

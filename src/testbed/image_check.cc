@@ -30,6 +30,9 @@ enum Role { kStatic = 0, kTarget, kGripper, kRobot, kClutter };
 using json = nlohmann::json;
 using Capture = ImageChecker::Capture;
 
+// A contact sheet's images are shrunk by this factor: a run has a dozen of them.
+constexpr int kSheetScale = 2;
+
 json Number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 std::string Fixed(double v, int digits) {
   char buffer[64];
@@ -637,7 +640,7 @@ void ImageChecker::WriteContactSheet(const std::string& path) const {
     renderer_->SetOverlay({{c.camera, c.moment}});
     const int target = mj_name2id(m, mjOBJ_BODY, "target");
     if (c.moment == "expected") renderer_->SetBodyFilter({target});
-    tiles.push_back(renderer_->Render(d.get()));
+    tiles.push_back(Downscale(renderer_->Render(d.get()), kSheetScale));
     renderer_->SetBodyFilter({});
     renderer_->SetOverlay({});
     // Depth: near bright, far dark, nothing black, scaled to the depths of the robot and the
@@ -675,8 +678,8 @@ void ImageChecker::WriteContactSheet(const std::string& path) const {
         }
       }
     }
-    tiles.push_back(std::move(depth));
-    tiles.push_back(std::move(mask));
+    tiles.push_back(Downscale(depth, kSheetScale));
+    tiles.push_back(Downscale(mask, kSheetScale));
   }
   WritePng(Tile(tiles, 3), path);
 }

@@ -135,9 +135,9 @@ class ImageChecker : public ExecutionObserver {
 
   const ImageCheck& check() const { return check_; }
 
-  /// A PNG of every camera image the check used, one row each (moment and camera written on
-  /// the RGB): RGB, depth (near bright, nothing black) and a mask (target red, gripper blue,
-  /// the rest of the robot grey, clutter yellow, the static scene dark). Throws InputError
+  /// A PNG of every camera image the check used, one row each at half size (moment and camera
+  /// written on the RGB): RGB, depth (near bright, nothing black) and a mask (target red,
+  /// gripper blue, the rest of the robot grey, clutter yellow, the static scene dark). Throws InputError
   /// when nothing was rendered or the file cannot be written.
   void WriteContactSheet(const std::string& path) const;
 

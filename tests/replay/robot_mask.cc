@@ -74,6 +74,7 @@ int Main(int argc, char** argv) {
   r.cache_dir = argv[2];
   r.frames_dir = (out / "frames").string();
   r.replay = (out / "run.html").string();
+  r.image_check = true;  // as `jist run` checks by default: its verdict is on the page
   result.problem = PrepareTrial(r);
   Rng rng(r.seed);
   result.plan = PlanTrial(result.problem, r, rng, &result.timings, &result.validation);

@@ -88,6 +88,7 @@ void RegisterDemo(CLI::App& app) {
     r.verbose = true;
     r.video = o->out_dir + "/demo.mp4";
     r.frames_dir = o->out_dir + "/demo";
+    r.image_sheet = o->out_dir + "/demo_images.png";  // and the image check
     const TrialResult result = RunTrial(r);
     PrintTrialSummary(result);
     WriteTrialJson(result, o->out_dir + "/demo.json");
