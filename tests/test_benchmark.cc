@@ -216,6 +216,17 @@ TEST(BenchSuite, BadInputNamesTheFieldAndTheValue) {
   ExpectInputError(with([](BenchSuite& s) { s.time_limit = 0, s.iteration_limit = 0; }),
                    {"--time"});
   ExpectInputError(with([](BenchSuite& s) { s.time_limit = std::nan(""); }), {"--time"});
+  // Planner settings are checked before any trial runs: name, value, and planner run.
+  ExpectInputError(with([](BenchSuite& s) { s.planner_settings["jist"]["kapa"] = "20"; }),
+                   {"kapa", "kappa"});
+  ExpectInputError(with([](BenchSuite& s) { s.planner_settings["jist"]["kappa"] = "-3"; }),
+                   {"kappa", "-3"});
+  ExpectInputError(with([](BenchSuite& s) {
+                     s.planners = {"jist"};
+                     s.planner_settings["rrtstar"]["range"] = "0.1";
+                   }),
+                   {"--set", "rrtstar", "jist"});
+  EXPECT_NO_THROW(with([](BenchSuite& s) { s.planner_settings["jist"]["kappa"] = "20"; })());
 }
 
 TEST(BenchSuite, SelectSetupsKeepsTheSuiteOrder) {

@@ -174,6 +174,15 @@ void ValidateSuite(const BenchSuite& s) {
       throw InputError(StrCat("--planners: planner '", p, "' is listed twice"));
     }
   }
+  // Settings are checked here, before any trial runs, as each trial's planner would check them.
+  for (const auto& [planner, options] : s.planner_settings) {
+    if (names.count(planner) == 0) {
+      throw InputError(StrCat("--set ", planner, ":...: the suite does not run planner '",
+                              planner, "' (its planners: ", JoinNames(s.planners), ")"));
+    }
+    const PlannerInfo& info = FindPlanner(planner);
+    if (info.resolve_settings) info.resolve_settings(options);
+  }
 }
 
 Shard ParseShard(const std::string& text) {
