@@ -67,6 +67,7 @@ class Push : public ExecutionObserver {
 
 class ImageCheckOfADrop : public testing::MujocoTest {};
 class ImageCheckOfAPlace : public testing::MujocoTest {};
+class ImageCheckOfASlip : public testing::MujocoTest {};
 class ImageCheckOfClutter : public testing::MujocoTest {};
 class ImageCheckWithCamerasThatSeeNothing : public testing::MujocoTest {};
 class ImageCheckContactSheet : public testing::MujocoTest {};
@@ -84,11 +85,15 @@ TEST_P(PickSeen, AHeldTargetIsSeenInTheHandRisenAsFarAsThePhysicsSays) {
   EXPECT_LE(c.hand_distance, ImageCheckSettings{}.hand_distance);
   // The same rise as the target's body, within a centimetre.
   EXPECT_NEAR(c.rise, result.execution.lift, 0.01) << c.reason;
+  // Held still: the target barely moved in the wrist camera during the hold, as the physics'
+  // slip says.
+  EXPECT_LE(c.hand_shift, ImageCheckSettings{}.max_slip);
+  EXPECT_NEAR(c.hand_shift, result.execution.slip, 0.005);
   // Every camera image is in the evidence: the scene views at the start and the end, the wrist
-  // camera at the grasp and the end.
+  // camera at the grasp, the lift and the end.
   int wrist = 0, views = 0;
   for (const CameraEvidence& e : c.cameras) (e.camera == "wrist" ? wrist : views) += 1;
-  EXPECT_EQ(wrist, 2);
+  EXPECT_EQ(wrist, 3);
   EXPECT_EQ(views, 4);
 }
 
@@ -108,6 +113,23 @@ TEST_F(ImageCheckOfADrop, IsAFailureThatAgrees) {
   if (std::isfinite(c.rise)) {
     EXPECT_LT(c.rise, ImageCheckSettings{}.min_lift) << c.reason;
   }
+}
+
+TEST_F(ImageCheckOfASlip, SeesTheTargetMoveInTheHand) {
+  TrialResult result = testing::PlannedTrial(Request("iiwa14", "parallel", Task::kPick));
+  ASSERT_TRUE(result.plan.solved());
+  // Pulled down through the jaws early in the hold (a little more than they hold by friction):
+  // it slides a few centimetres but stays between them.
+  Push push(result.problem.robot->mj(), "target", Phase::kHold, Vec3(0, 0, -65), 0.25);
+  result.request.observer = &push;
+  ExecuteTrial(result);
+  ASSERT_TRUE(push.pushed_);
+  ASSERT_EQ(result.execution.failure, Failure::kSlipped) << result.summary;
+  const ImageCheck& c = result.image_check;
+  EXPECT_EQ(c.verdict, ImageVerdict::kFailure) << c.reason;
+  EXPECT_TRUE(c.agrees);
+  EXPECT_GT(c.hand_shift, ImageCheckSettings{}.max_slip) << c.reason;
+  EXPECT_NEAR(c.hand_shift, result.execution.slip, 0.005) << c.reason;
 }
 
 TEST_F(ImageCheckOfAPlace, SeesTheObjectAtThePlacementAndApartFromTheGripper) {

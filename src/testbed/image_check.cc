@@ -207,6 +207,7 @@ std::string Names(const std::vector<std::string>& names) {
 ImageCheckSettings ImageCheckSettingsFor(const ExecutionSettings& execution) {
   ImageCheckSettings s;
   s.min_lift = execution.min_lift;
+  s.max_slip = execution.max_slip;
   s.place_position_tolerance = execution.place_position_tolerance;
   s.place_rotation_tolerance = execution.place_rotation_tolerance;
   return s;
@@ -336,7 +337,7 @@ void ImageChecker::CaptureAll(const mjModel* m, mjData* d, const char* moment, b
 void ImageChecker::OnKeyFrame(const char* name, const mjModel* m, mjData* d) {
   const std::string key = name;
   if (key == "start") CaptureAll(m, d, "start", true, false);
-  if (key == "grasp") CaptureAll(m, d, "grasp", false, true);
+  if (key == "grasp" || key == "lift") CaptureAll(m, d, name, false, true);
 }
 
 void ImageChecker::OnFinish(const ExecutionReport& report, const mjModel* m, mjData* d) {
@@ -365,6 +366,7 @@ void ImageChecker::JudgePick(mjData* d) {
   // In the hand: the wrist camera sees the target near the TCP after the hold.
   const Capture* wrist = Find(captures_, "wrist", "end");
   const Capture* wrist_grasp = Find(captures_, "wrist", "grasp");
+  const Capture* wrist_lift = Find(captures_, "wrist", "lift");
   const int tcp = problem_.robot->tcp_site();
   const Vec3 p_tcp(d->site_xpos[3 * tcp], d->site_xpos[3 * tcp + 1], d->site_xpos[3 * tcp + 2]);
   bool in_hand = false;
@@ -380,15 +382,20 @@ void ImageChecker::JudgePick(mjData* d) {
   // shows it the same side both times, so the centroids of its points compare like with like.
   if (held.size() >= s.min_pixels && grasped.size() >= s.min_pixels) {
     c.rise_wrist = held.Centroid().z() - grasped.Centroid().z();
-    // In the camera's frame, which moves with the hand.
+  }
+  // Stays in the hand: during the hold, the target's centroid in the wrist camera's frame
+  // (which moves with the hand) stays put.
+  const Cloud lifted = wrist_lift != nullptr ? CloudOf(*wrist_lift, role_, kTarget) : Cloud{};
+  if (held.size() >= s.min_pixels && lifted.size() >= s.min_pixels) {
     const auto in_camera = [](const ViewGeometry& v, const Vec3& p) {
       const Vec3 r = p - v.position;
       return Vec3(r.dot(v.right), r.dot(v.up), r.dot(v.forward));
     };
     c.hand_shift = (in_camera(wrist->view, held.Centroid()) -
-                    in_camera(wrist_grasp->view, grasped.Centroid()))
+                    in_camera(wrist_lift->view, lifted.Centroid()))
                        .norm();
   }
+  const bool stayed = !(c.hand_shift > s.max_slip);  // not measured: nothing seen against it
   // The rise seen by the scene views, from before the arm moved to the end of the hold: of
   // the target's lowest and highest visible points, each where both images show the object's
   // own edge there (a centroid would sink as the fingers cover the top of a held object).
@@ -418,10 +425,17 @@ void ImageChecker::JudgePick(mjData* d) {
   const std::string by =
       from_wrist ? "the wrist camera sees" : StrCat(c.rise_views, " scene views see");
   if (std::isfinite(c.rise)) {
-    if (in_hand && c.rise >= s.min_lift) {
+    if (in_hand && c.rise >= s.min_lift && stayed) {
       c.verdict = ImageVerdict::kSuccess;
       c.reason = StrCat("the wrist camera sees the target ", Cm(c.hand_distance),
-                        " from the TCP, and ", by, " it rise ", Cm(c.rise));
+                        " from the TCP, and ", by, " it rise ", Cm(c.rise),
+                        std::isfinite(c.hand_shift)
+                            ? StrCat("; it moved ", Mm(c.hand_shift), " in the hand while held")
+                            : std::string());
+    } else if (in_hand && c.rise >= s.min_lift) {
+      c.verdict = ImageVerdict::kFailure;
+      c.reason = StrCat("the wrist camera sees the target move ", Mm(c.hand_shift),
+                        " in the hand while held (at most ", Mm(s.max_slip), ")");
     } else {
       c.verdict = ImageVerdict::kFailure;
       c.reason = in_hand ? StrCat("the target is in the hand but ", by, " it rise only ",

@@ -7,7 +7,8 @@
 //   const ImageCheck& check = checker.check();   // check.verdict, check.agrees, evidence
 //
 // Pick: the target is seen by the wrist camera within `hand_distance` of the TCP (between the
-// fingers, or on the cup), and it rose at least `min_lift`. The rise is that of its points'
+// fingers, or on the cup), it stayed in the hand (its centroid moved at most `max_slip` in the
+// wrist camera's frame during the hold), and it rose at least `min_lift`. The rise is that of its points'
 // centroid in the wrist camera from the grasp to the end of the hold (a held object shows the
 // camera the same side both times); when the wrist camera did not see it both times, that of
 // its lowest and highest points in the scene views from before the arm moved to the end, each
@@ -46,6 +47,9 @@ struct ImageCheckSettings {
   /// Pick: the target's nearest point to the TCP (m), at most; half the lift threshold, so a
   /// target left where it stood while the hand rose is farther.
   double hand_distance = 0.04;
+  /// Pick: how far the target's centroid may move in the wrist camera's frame during the hold
+  /// (m).
+  double max_slip = 0.01;
   double place_position_tolerance = 0.01;           ///< place (m)
   double place_rotation_tolerance = 5 * M_PI / 180; ///< place: tilt (rad)
   double gripper_clearance = 0.01;  ///< place: target points to gripper points (m), at least
@@ -55,7 +59,8 @@ struct ImageCheckSettings {
   double moved_iou = 0.8;  ///< clutter: pixel overlap below this counts as moved
 };
 
-/// The image check's thresholds from the physics verdict's (min_lift, place tolerances).
+/// The image check's thresholds from the physics verdict's (min_lift, max_slip, place
+/// tolerances).
 ImageCheckSettings ImageCheckSettingsFor(const ExecutionSettings& execution);
 
 enum class ImageVerdict { kSuccess, kFailure, kNotVisible };
@@ -65,9 +70,9 @@ const char* ImageVerdictName(ImageVerdict verdict);
 constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
 
 /// What one camera image showed of the target. Moments: "start" (the scene views; pick: after
-/// the scene settled; place: with the object secured in the hand), "grasp" (pick: the wrist
-/// camera once the gripper closed), "end" (after the hold or the rest), "expected" (place: the
-/// target alone at the placement).
+/// the scene settled; place: with the object secured in the hand), "grasp" and "lift" (pick:
+/// the wrist camera once the gripper closed and at the end of the lift), "end" (after the hold
+/// or the rest), "expected" (place: the target alone at the placement).
 struct CameraEvidence {
   std::string camera;
   std::string moment;
@@ -96,8 +101,8 @@ struct ImageCheck {
   // Pick.
   int wrist_pixels = 0;                ///< target pixels in the wrist camera after the hold
   double hand_distance = kNotMeasured; ///< m: nearest target point to the TCP
-  /// m: how far the target's centroid moved in the wrist camera's frame from the grasp to the
-  /// end of the hold
+  /// m: how far the target's centroid moved in the wrist camera's frame during the hold (from
+  /// the end of the lift to the end of the hold)
   double hand_shift = kNotMeasured;
   /// m: the rise judged: the wrist camera's when it saw the target at the grasp and at the
   /// end, else the scene views'
