@@ -221,11 +221,6 @@ TEST(BenchSuite, BadInputNamesTheFieldAndTheValue) {
                    {"kapa", "kappa"});
   ExpectInputError(with([](BenchSuite& s) { s.planner_settings["jist"]["kappa"] = "-3"; }),
                    {"kappa", "-3"});
-  ExpectInputError(with([](BenchSuite& s) {
-                     s.planners = {"jist"};
-                     s.planner_settings["rrtstar"]["range"] = "0.1";
-                   }),
-                   {"--set", "rrtstar", "jist"});
   EXPECT_NO_THROW(with([](BenchSuite& s) { s.planner_settings["jist"]["kappa"] = "20"; })());
 }
 

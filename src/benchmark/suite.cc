@@ -174,12 +174,10 @@ void ValidateSuite(const BenchSuite& s) {
       throw InputError(StrCat("--planners: planner '", p, "' is listed twice"));
     }
   }
-  // Settings are checked here, before any trial runs, as each trial's planner would check them.
+  // The settings of the planners that run are checked here, before any trial runs, as each
+  // trial's planner would check them (a suite's settings for a planner left out are unused).
   for (const auto& [planner, options] : s.planner_settings) {
-    if (names.count(planner) == 0) {
-      throw InputError(StrCat("--set ", planner, ":...: the suite does not run planner '",
-                              planner, "' (its planners: ", JoinNames(s.planners), ")"));
-    }
+    if (names.count(planner) == 0) continue;
     const PlannerInfo& info = FindPlanner(planner);
     if (info.resolve_settings) info.resolve_settings(options);
   }

@@ -1,6 +1,7 @@
 // jist bench: the planning benchmark (suites x seeds x planners), and jist bench-merge: the
 // outputs of a run that was split into shards (e.g. a Slurm array, tools/slurm/).
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -81,6 +82,10 @@ bench::BenchSuite MakeSuite(const BenchOptions& o, const CLI::App& cmd) {
     }
     const std::string planner = kv.substr(0, colon);
     FindPlanner(planner);  // a misspelt name fails here, listing the planners
+    if (std::find(s.planners.begin(), s.planners.end(), planner) == s.planners.end()) {
+      throw InputError(StrCat("--set '", kv, "': the run does not include planner '", planner,
+                              "' (its planners: ", JoinNames(s.planners), ")"));
+    }
     s.planner_settings[planner][kv.substr(colon + 1, eq - colon - 1)] = kv.substr(eq + 1);
   }
   bench::ValidateSuite(s);
