@@ -1,11 +1,13 @@
 // Scenes: deterministic, standalone, collision-free at the start, physically stable clutter at
 // the requested density, and clear errors for broken scene files.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "common/check.h"
 #include "common/data_dir.h"
@@ -181,6 +183,52 @@ TEST_F(SceneFiles, AMalformedFieldNamesFieldAndValue) {
   });
   const std::string error = ErrorOf(path);
   EXPECT_NE(error.find("target.centre must be an array of 2 numbers"), std::string::npos) << error;
+}
+
+// A count that is not a whole number or would take the generator very long, and a clearance
+// that is negative or beyond any clutter region, from the file or from the request.
+TEST_F(SceneFiles, ClutterCountsAndClearancesOutOfRangeAreNamed) {
+  std::ifstream in(DataDir() / "scenes" / "table.json");
+  const nlohmann::json table = nlohmann::json::parse(in);
+  const std::string count = StrCat("\"count\": ", table["clutter"]["count"].dump());
+  const std::string clearance = StrCat("\"clearance\": ", table["clutter"]["clearance"].dump());
+  for (const char* bad : {"1.7", "-1", "65", "2e9", "1e10"}) {
+    const std::string path = EditedTable([&](std::string& t) {
+      Replace(t, count, StrCat("\"count\": ", bad));
+    });
+    const std::string error = ErrorOf(path);
+    EXPECT_NE(error.find("clutter.count"), std::string::npos) << bad << ": " << error;
+    EXPECT_NE(error.find("whole number in 0 .. 64"), std::string::npos) << bad << ": " << error;
+  }
+  for (const char* bad : {"-0.01", "1e6"}) {
+    const std::string path = EditedTable([&](std::string& t) {
+      Replace(t, clearance, StrCat("\"clearance\": ", bad));
+    });
+    const std::string error = ErrorOf(path);
+    EXPECT_NE(error.find("clutter.clearance"), std::string::npos) << bad << ": " << error;
+  }
+  SceneRequest r = Request("iiwa14", "table", 1);
+  const auto error_of = [](const SceneRequest& request) -> std::string {
+    try {
+      BuildScene(request);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  for (int objects : {-5, -2, 65, 100000}) {
+    r.objects = objects;
+    const std::string error = error_of(r);
+    EXPECT_NE(error.find(StrCat("objects ", objects, ": expected 0 .. 64")), std::string::npos)
+        << error;
+  }
+  r.objects = -1;
+  for (double c : {-0.5, 0.51, std::nan(""), 1e300}) {
+    r.clearance = c;
+    const std::string error = error_of(r);
+    EXPECT_NE(error.find("clearance"), std::string::npos) << c << ": " << error;
+    EXPECT_NE(error.find("0 .. 0.5 m"), std::string::npos) << c << ": " << error;
+  }
 }
 
 TEST_F(SceneFiles, AnUnknownObjectTypeListsTheValidTypes) {

@@ -299,3 +299,22 @@ def test_command_line_errors_exit_2(jist_command, args):
     import subprocess
     r = subprocess.run([jist_command, *args], capture_output=True, text=True)
     assert r.returncode == 2, (args, r.returncode, r.stderr)
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--seed", "-1"], ["--seed", "-1", "0 .. 18446744073709551615"]),
+    (["--seed", "18446744073709551616"], ["--seed", "18446744073709551616"]),
+    (["--seed", "1.5"], ["--seed", "1.5"]),
+    (["--objects", "-5"], ["objects -5", "0 .. 64"]),
+    (["--objects", "100000"], ["objects 100000", "0 .. 64"]),
+    (["--clearance", "nan"], ["clearance nan", "0 .. 0.5"]),
+    (["--clearance", "-0.5"], ["clearance -0.5", "0 .. 0.5"]),
+])
+def test_scene_values_out_of_range_exit_2_naming_them(run_cli, tmp_path, args, words):
+    out = tmp_path / "never.json"
+    r = run_cli("plan", "--robot", "iiwa14", "--gripper", "parallel", "--scene", "table",
+                "--iterations", "10", "--out", str(out), *args)
+    assert r.returncode == 2, r.stdout + r.stderr
+    for w in words:
+        assert w in r.stderr, r.stderr
+    assert not out.exists()

@@ -199,7 +199,20 @@ class RobotAtStart {
 
 }  // namespace
 
+void CheckSceneRequest(const SceneRequest& request) {
+  if (request.objects != -1 && !(request.objects >= 0 && request.objects <= kMaxClutterObjects)) {
+    throw InputError(StrCat("objects ", request.objects, ": expected 0 .. ", kMaxClutterObjects,
+                            " clutter objects, or -1 for the scene's own count"));
+  }
+  if (request.clearance != -1 &&
+      !(request.clearance >= 0 && request.clearance <= kMaxClearance)) {
+    throw InputError(StrCat("clearance ", request.clearance, ": expected 0 .. ", kMaxClearance,
+                            " m around the target, or -1 for the scene's own"));
+  }
+}
+
 Scene BuildScene(const SceneRequest& request) {
+  CheckSceneRequest(request);
   Scene scene;
   scene.request = request;
   scene.spec = LoadSceneSpec(request.scene, request.seed);

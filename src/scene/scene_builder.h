@@ -30,6 +30,10 @@ struct SceneRequest {
   std::map<std::string, std::vector<double>> start_qpos;
 };
 
+/// Throws InputError for an objects count outside 0 .. kMaxClutterObjects or a clearance
+/// outside 0 .. kMaxClearance (m), or not a number; -1 stands for the scene's own value.
+void CheckSceneRequest(const SceneRequest& request);
+
 struct Scene {
   SceneRequest request;
   SceneSpec spec;

@@ -296,10 +296,15 @@ SceneSpec LoadSceneSpec(const std::string& id_or_path, uint64_t seed) {
     spec.clutter_shapes = ReadPrototypes(r, clutter["shapes"], "clutter.shapes",
                                          spec.surfaces.at(spec.clutter.surface), file.parent_path());
   }
-  spec.clutter_count = static_cast<int>(r.Number(clutter, "count", "clutter"));
-  if (spec.clutter_count < 0) r.Fail("clutter.count", "must be >= 0");
+  const double count = r.Number(clutter, "count", "clutter");
+  if (!(count >= 0 && count <= kMaxClutterObjects) || count != std::floor(count)) {
+    r.Fail("clutter.count", StrCat(count, ": must be a whole number in 0 .. ", kMaxClutterObjects));
+  }
+  spec.clutter_count = static_cast<int>(count);
   spec.clearance = r.Number(clutter, "clearance", "clutter");
-  if (spec.clearance < 0) r.Fail("clutter.clearance", "must be >= 0");
+  if (!(spec.clearance >= 0 && spec.clearance <= kMaxClearance)) {
+    r.Fail("clutter.clearance", StrCat(spec.clearance, ": must be in 0 .. ", kMaxClearance, " m"));
+  }
   if (clutter.contains("front")) {
     spec.front = r.Vector(clutter, "front", "clutter", 2);
     if (spec.front.norm() < 1e-9) r.Fail("clutter.front", "must be a non-zero direction");

@@ -103,6 +103,12 @@ struct SceneSpec {
 /// Scenes shipped in <data>/scenes (by JSON file stem), sorted.
 std::vector<std::string> SceneIds();
 
+/// Bounds of a scene's clutter: more objects than this do not fit any support a scene file can
+/// describe without the generator searching for a very long time, and a gap around the target
+/// wider than this leaves no clutter region.
+inline constexpr int kMaxClutterObjects = 64;
+inline constexpr double kMaxClearance = 0.5;  ///< m
+
 /// The scene's named cameras: the file's "views", else two from different sides of its default
 /// view: "view_main" (that view) and "view_side" (60 degrees around it, 20 degrees higher).
 std::vector<SceneView> SceneViews(const SceneSpec& spec);

@@ -63,7 +63,9 @@ void RegisterDemo(CLI::App& app) {
   auto o = std::make_shared<DemoOptions>();
   cmd->add_option("--out-dir", o->out_dir, "Where the video and the images go")
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "Clutter seed of the shelf scene")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Clutter seed of the shelf scene")
+      ->check(kSeedText)
+      ->capture_default_str();
   cmd->add_option("--time", o->time, "Planning time in seconds (JIST is anytime)")
       ->capture_default_str();
   cmd->add_option("--roadmap-vertices", o->roadmap_vertices, "Size of JIST's roadmap R_ee")

@@ -8,6 +8,16 @@
 
 namespace jist::cli {
 
+const CLI::Validator kSeedText(
+    [](std::string& text) -> std::string {
+      const bool digits = !text.empty() && text.size() <= 20 &&
+                          text.find_first_not_of("0123456789") == std::string::npos;
+      // 20 digits may still exceed 2^64 - 1 = 18446744073709551615.
+      if (digits && (text.size() < 20 || text <= "18446744073709551615")) return "";
+      return StrCat("'", text, "': expected a whole number in 0 .. 18446744073709551615");
+    },
+    "SEED");
+
 void AddSceneOptions(CLI::App* cmd, SceneRequest& request) {
   cmd->add_option("--robot", request.robot,
                   "Robot: an id of `jist models`, an MJCF path, or menagerie:FOLDER[/FILE.xml] (MuJoCo Menagerie, from $MENAGERIE_ROOT or the mujoco-menagerie cache)")
@@ -26,6 +36,7 @@ void AddSceneOptions(CLI::App* cmd, SceneRequest& request) {
       ->capture_default_str();
   cmd->add_option("--seed", request.seed,
                   "Seed of the clutter generator (and of a scene family's dimensions)")
+      ->check(kSeedText)
       ->capture_default_str();
   cmd->add_option("--objects", request.objects,
                   "Number of clutter objects (default: the scene's own, table 12, shelf 4)");

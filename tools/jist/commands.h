@@ -30,6 +30,10 @@ void RegisterRun(CLI::App& app);       // cmd_run.cc
 void RegisterBench(CLI::App& app);     // cmd_bench.cc
 void RegisterBenchMerge(CLI::App& app);  // cmd_bench.cc
 
+/// Checks a seed's text before CLI11 converts it, which would wrap "-1" and saturate 2^64: a
+/// whole number in 0 .. 2^64 - 1.
+extern const CLI::Validator kSeedText;
+
 /// The options that choose a scene (--robot --gripper --arm --scene --seed --objects
 /// --clearance), shared by scene, grasps, plan and run.
 void AddSceneOptions(CLI::App* cmd, SceneRequest& request);
