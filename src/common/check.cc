@@ -15,6 +15,12 @@ void DemandFailed(const char* condition, const char* file, int line, const std::
 
 }  // namespace internal
 
+std::string Fixed(double v, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
+  return buffer;
+}
+
 std::string JoinNames(const std::vector<std::string>& names, std::string_view separator) {
   std::string out;
   for (size_t i = 0; i < names.size(); ++i) {

@@ -38,6 +38,9 @@ std::string StrCat(const Args&... args) {
   return out.str();
 }
 
+/// v with `digits` digits after the point ("%.*f"): figures in messages and overlays.
+std::string Fixed(double v, int digits);
+
 /// "a, b, c": for error messages that list the valid names.
 std::string JoinNames(const std::vector<std::string>& names, std::string_view separator = ", ");
 

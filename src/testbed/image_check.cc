@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "common/check.h"
 #include "model/mujoco_load.h"
 #include "render/image.h"
 #include "scene/scene_spec.h"
+#include "testbed/json_number.h"
 #include "testbed/replay.h"
 
 namespace jist {
@@ -33,12 +33,6 @@ using Capture = ImageChecker::Capture;
 // A contact sheet's images are shrunk by this factor: a run has a dozen of them.
 constexpr int kSheetScale = 2;
 
-json Number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-std::string Fixed(double v, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
-  return buffer;
-}
 std::string Cm(double m) { return StrCat(Fixed(100 * m, 1), " cm"); }
 std::string Mm(double m) { return StrCat(Fixed(1000 * m, 1), " mm"); }
 std::string Deg(double rad) { return StrCat(Fixed(rad * 180 / M_PI, 1), " deg"); }
@@ -197,9 +191,7 @@ void Keep(const mjModel* m, const mjData* d, Capture& c) {
 }
 
 std::string Names(const std::vector<std::string>& names) {
-  std::string out;
-  for (size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + names[i];
-  return out.empty() ? "none" : out;
+  return names.empty() ? "none" : JoinNames(names);
 }
 
 }  // namespace
@@ -231,19 +223,22 @@ std::string ImageCheck::Summary() const {
 json ImageCheckJson(const ImageCheck& c) {
   json cameras = json::array();
   for (const CameraEvidence& e : c.cameras) {
+    const Vec3& p = e.centroid;
+    const json centroid = e.target_pixels > 0
+                              ? json{JsonNumber(p.x()), JsonNumber(p.y()), JsonNumber(p.z())}
+                              : json(nullptr);
     cameras.push_back({{"camera", e.camera},
                        {"moment", e.moment},
                        {"target_pixels", e.target_pixels},
-                       {"centroid", e.target_pixels > 0
-                                        ? json{Number(e.centroid.x()), Number(e.centroid.y()),
-                                               Number(e.centroid.z())}
-                                        : json(nullptr)},
-                       {"top", Number(e.top)}});
+                       {"centroid", centroid},
+                       {"top", JsonNumber(e.top)}});
   }
   json clutter = json::array();
   for (const ClutterSeen& s : c.clutter) {
-    clutter.push_back(
-        {{"name", s.name}, {"visible", s.visible}, {"iou", Number(s.iou)}, {"moved", s.moved}});
+    clutter.push_back({{"name", s.name},
+                       {"visible", s.visible},
+                       {"iou", JsonNumber(s.iou)},
+                       {"moved", s.moved}});
   }
   json doc = {{"checked", c.checked},
               {"verdict", ImageVerdictName(c.verdict)},
@@ -254,17 +249,17 @@ json ImageCheckJson(const ImageCheck& c) {
               {"summary", c.Summary()}};
   if (c.task == Task::kPick) {
     doc["wrist_pixels"] = c.wrist_pixels;
-    doc["hand_distance"] = Number(c.hand_distance);
-    doc["hand_shift"] = Number(c.hand_shift);
-    doc["rise"] = Number(c.rise);
-    doc["rise_wrist"] = Number(c.rise_wrist);
-    doc["rise_scene"] = Number(c.rise_scene);
+    doc["hand_distance"] = JsonNumber(c.hand_distance);
+    doc["hand_shift"] = JsonNumber(c.hand_shift);
+    doc["rise"] = JsonNumber(c.rise);
+    doc["rise_wrist"] = JsonNumber(c.rise_wrist);
+    doc["rise_scene"] = JsonNumber(c.rise_scene);
     doc["rise_views"] = c.rise_views;
   } else {
-    doc["position_error"] = Number(c.position_error);
-    doc["tilt"] = Number(c.tilt);
-    doc["gripper_distance"] = Number(c.gripper_distance);
-    doc["overlap"] = Number(c.overlap);
+    doc["position_error"] = JsonNumber(c.position_error);
+    doc["tilt"] = JsonNumber(c.tilt);
+    doc["gripper_distance"] = JsonNumber(c.gripper_distance);
+    doc["overlap"] = JsonNumber(c.overlap);
     doc["place_views"] = c.place_views;
   }
   doc["cameras"] = cameras;
@@ -276,8 +271,8 @@ ImageChecker::ImageChecker(const ManipulationProblem& problem, int goal_index,
                            ImageCheckSettings settings)
     : problem_(problem), settings_(settings) {
   if (goal_index < 0 || goal_index >= static_cast<int>(problem.goals.size())) {
-    throw InputError(StrCat("image check: goal index ", goal_index, " out of range (the problem has ",
-                            problem.goals.size(), " goals)"));
+    throw InputError(StrCat("image check: goal index ", goal_index,
+                            " out of range (the problem has ", problem.goals.size(), " goals)"));
   }
   if (settings.width < 16 || settings.width > Renderer::kMaxSize || settings.height < 16 ||
       settings.height > Renderer::kMaxSize) {
@@ -323,15 +318,20 @@ void ImageChecker::CaptureAll(const mjModel* m, mjData* d, const char* moment, b
   if (views) cameras = views_;
   if (wrist && mj_name2id(m, mjOBJ_CAMERA, "wrist") >= 0) cameras.push_back("wrist");
   for (const std::string& camera : cameras) {
-    Capture c;
-    c.camera = camera;
-    c.moment = moment;
-    renderer_->SetCamera(CameraSpec{.model_camera = camera});
-    renderer_->RenderDepthAndSegmentation(d, c.depth, c.segmentation);
-    c.view = renderer_->view();
-    Keep(m, d, c);
-    captures_.push_back(std::move(c));
+    Take(m, d, camera, moment);
   }
+}
+
+void ImageChecker::Take(const mjModel* m, mjData* d, const std::string& camera,
+                        const std::string& moment) {
+  Capture c;
+  c.camera = camera;
+  c.moment = moment;
+  renderer_->SetCamera(CameraSpec{.model_camera = camera});
+  renderer_->RenderDepthAndSegmentation(d, c.depth, c.segmentation);
+  c.view = renderer_->view();
+  Keep(m, d, c);
+  captures_.push_back(std::move(c));
 }
 
 void ImageChecker::OnKeyFrame(const char* name, const mjModel* m, mjData* d) {
@@ -488,14 +488,7 @@ void ImageChecker::JudgePlace(const mjModel* m, mjData* d) {
   const size_t first_expected = captures_.size();
   for (const std::string& camera : cameras) {
     if (Find(captures_, camera, "end") == nullptr) continue;
-    Capture e;
-    e.camera = camera;
-    e.moment = "expected";
-    renderer_->SetCamera(CameraSpec{.model_camera = camera});
-    renderer_->RenderDepthAndSegmentation(expected.get(), e.depth, e.segmentation);
-    e.view = renderer_->view();
-    Keep(m, expected.get(), e);
-    captures_.push_back(std::move(e));
+    Take(m, expected.get(), camera, "expected");
   }
   renderer_->SetBodyFilter({});
   // Compare, per camera: the observed target against the expected one where nothing the real

@@ -8,11 +8,12 @@
 //
 // Pick: the target is seen by the wrist camera within `hand_distance` of the TCP (between the
 // fingers, or on the cup), it stayed in the hand (its centroid moved at most `max_slip` in the
-// wrist camera's frame during the hold), and it rose at least `min_lift`. The rise is that of its points'
-// centroid in the wrist camera from the grasp to the end of the hold (a held object shows the
-// camera the same side both times); when the wrist camera did not see it both times, that of
-// its lowest and highest points in the scene views from before the arm moved to the end, each
-// only where both images show the object's own edge rather than something in front of it.
+// wrist camera's frame during the hold), and it rose at least `min_lift`. The rise is that of
+// its points' centroid in the wrist camera from the grasp to the end of the hold (a held
+// object shows the camera the same side both times); when the wrist camera did not see it
+// both times, that of its lowest and highest points in the scene views from before the arm
+// moved to the end, each only where both images show the object's own edge rather than
+// something in front of it.
 // Place: render and compare. Each camera's image of the target is compared with an image of
 // the target alone at the placement, from that camera, with what the real image shows in front
 // of it masked out. The centroid offset between the two point sets estimates the position
@@ -142,14 +143,16 @@ class ImageChecker : public ExecutionObserver {
 
   /// A PNG of every camera image the check used, one row each at half size (moment and camera
   /// written on the RGB): RGB, depth (near bright, nothing black) and a mask (target red,
-  /// gripper blue, the rest of the robot grey, clutter yellow, the static scene dark). Throws InputError
-  /// when nothing was rendered or the file cannot be written.
+  /// gripper blue, the rest of the robot grey, clutter yellow, the static scene dark). Throws
+  /// InputError when nothing was rendered or the file cannot be written.
   void WriteContactSheet(const std::string& path) const;
 
   struct Capture;
 
  private:
   void CaptureAll(const mjModel* m, mjData* d, const char* moment, bool views, bool wrist);
+  // Renders one camera's depth and segmentation of state d into captures_.
+  void Take(const mjModel* m, mjData* d, const std::string& camera, const std::string& moment);
   void JudgePick(mjData* d);
   void JudgePlace(const mjModel* m, mjData* d);
   void JudgeClutter();

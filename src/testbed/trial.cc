@@ -11,6 +11,7 @@
 #include "planners/registry.h"
 #include "planners/solve.h"
 #include "planning/plan_file.h"
+#include "testbed/json_number.h"
 #include "testbed/recorder.h"
 #include "testbed/replay.h"
 
@@ -24,19 +25,11 @@ double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-json Number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
 json PoseJson(const Transform& X) {
   double q[4];
   QuatWxyz(X, q);
   return {{"pos", {X.translation().x(), X.translation().y(), X.translation().z()}},
           {"quat", {q[0], q[1], q[2], q[3]}}};
-}
-
-std::string Fixed(double v, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
-  return buffer;
 }
 
 }  // namespace
@@ -334,7 +327,7 @@ json TrialJson(const TrialResult& r) {
   const PlanCounters& c = plan.counters;
   json p = {{"status", PlanStatusName(plan.status)},
             {"message", plan.message},
-            {"cost", Number(plan.cost)},
+            {"cost", JsonNumber(plan.cost)},
             {"time_to_first", plan.time_to_first},
             {"waypoints", plan.path.size()},
             {"goal_index", plan.goal_index},
