@@ -18,7 +18,7 @@ function(jist_library name)
   set(JIST_EXPORTED_LIBRARIES ${JIST_EXPORTED_LIBRARIES} jist_${name} PARENT_SCOPE)
 endfunction()
 
-jist_library(common DEPS Eigen3::Eigen)
+jist_library(common DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/common/version.h.in ${PROJECT_BINARY_DIR}/generated/common/version.h)
 target_include_directories(jist_common PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
 target_compile_definitions(jist_common PRIVATE

@@ -44,6 +44,14 @@ std::string Fixed(double v, int digits);
 /// "a, b, c": for error messages that list the valid names.
 std::string JoinNames(const std::vector<std::string>& names, std::string_view separator = ", ");
 
+/// The name of `names` nearest to `given` by edit distance (case-insensitive), when it is near
+/// enough to be a misspelling of it (at most a third of its letters differ); "" otherwise.
+std::string NearestName(std::string_view given, const std::vector<std::string>& names);
+
+/// " (did you mean 'x'?)" for the nearest of `names`, or "" when none is near: the tail of an
+/// error message about an unknown name.
+std::string DidYouMean(std::string_view given, const std::vector<std::string>& names);
+
 }  // namespace jist
 
 /// Aborts with a message when an internal invariant does not hold. Not for user input.

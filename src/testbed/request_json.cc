@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/check.h"
+#include "common/json_read.h"
 
 namespace jist {
 namespace {
@@ -25,23 +26,8 @@ const std::vector<std::string>& FieldNames() {
   return names;
 }
 
-size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 [[noreturn]] void Bad(const std::string& field, const json& value, const std::string& allowed) {
-  throw InputError(StrCat("request field '", field, "': ", value.dump(), " ", allowed));
+  throw InputError(StrCat("request field '", field, "': ", JsonExcerpt(value), " ", allowed));
 }
 
 std::string String(const json& doc, const std::string& field, const std::string& fallback) {
@@ -92,21 +78,14 @@ int Int(const json& doc, const std::string& field, int fallback, int lo, int hi)
 }  // namespace
 
 TrialRequest TrialRequestFromJson(const std::string& text) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::exception& e) {
-    throw InputError(StrCat("the request is not valid JSON: ", e.what()));
-  }
+  const json doc = ParseJson(text, "the request");
   if (!doc.is_object()) throw InputError("the request must be a JSON object");
   for (const auto& [key, value] : doc.items()) {
     const auto& names = FieldNames();
     if (std::find(names.begin(), names.end(), key) != names.end()) continue;
-    const auto nearest = std::min_element(names.begin(), names.end(), [&](const auto& a, const auto& b) {
-      return EditDistance(key, a) < EditDistance(key, b);
-    });
-    throw InputError(StrCat("request field '", key, "' is unknown (did you mean '", *nearest,
-                            "'?); the fields are ", JoinNames(names, ", ")));
+    throw InputError(StrCat("request field '", key.size() > 64 ? key.substr(0, 64) + "..." : key,
+                            "' is unknown", DidYouMean(key, names), "; the fields are ",
+                            JoinNames(names, ", ")));
   }
   TrialRequest r;
   r.robot = String(doc, "robot", r.robot);
