@@ -260,7 +260,7 @@ TEST_F(MeshObjects, ShapesThatCannotBeUsedAreClearErrors) {
            Bad{StrCat("[", Mesh("jar.obj", R"(, "size": [1, 1, 1])"), "]"), "a mesh's size is"},
            Bad{R"([{"type": "box", "size": [0.06, 0.06, 0.1], "file": "x.obj"}])", "is for type"},
            Bad{R"([{"type": "mesh", "file": "no_such.obj"}])", "does not exist"},
-           Bad{R"([{"type": "mesh", "file": "x.obj", "scale": 0}])", "must be positive"},
+           Bad{R"([{"type": "mesh", "file": "x.obj", "scale": 0}])", "scale is 0; it must be in (0, 10000]"},
            Bad{R"([{"type": "box", "size": [0.06, 0.06, 0.1], "label": 3}])", "must be a string"},
            Bad{"[]", "must be a non-empty array"}}) {
     const std::string error =

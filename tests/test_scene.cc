@@ -147,6 +147,20 @@ class SceneFiles : public testing::MujocoTest {
     return path;
   }
 
+  // A copy of a shipped scene with `edit` applied to its JSON document.
+  std::string EditedJson(const std::string& scene, const std::function<void(nlohmann::json&)>& edit) {
+    const std::string dir = testing::TempDir();
+    const std::filesystem::path scenes = DataDir() / "scenes";
+    std::filesystem::copy_file(scenes / (scene + ".xml"), dir + "/" + scene + ".xml",
+                               std::filesystem::copy_options::overwrite_existing);
+    std::ifstream in(scenes / (scene + ".json"));
+    nlohmann::json doc = nlohmann::json::parse(in);
+    edit(doc);
+    const std::string path = dir + "/edited_" + scene + ".json";
+    std::ofstream(path) << doc.dump(1);
+    return path;
+  }
+
   std::string ErrorOf(const std::string& scene_path, const std::string& robot = "iiwa14") {
     SceneRequest r = Request(robot, scene_path, 1);
     try {
@@ -172,9 +186,114 @@ TEST_F(SceneFiles, AnUnknownSceneListsTheValidOnes) {
 }
 
 TEST_F(SceneFiles, AMissingFieldIsNamed) {
-  const std::string path = EditedTable([](std::string& t) { Replace(t, "\"place\":", "\"plaice\":"); });
+  const std::string path = EditedJson("table", [](nlohmann::json& d) { d.erase("place"); });
   const std::string error = ErrorOf(path);
   EXPECT_NE(error.find("place is missing"), std::string::npos) << error;
+}
+
+// A misspelt field would otherwise leave its default in place without a word.
+TEST_F(SceneFiles, UnknownAndMisspeltFieldsAreNamedWithTheNearestValidOne) {
+  struct Case {
+    std::function<void(nlohmann::json&)> edit;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {[](nlohmann::json& d) { d["plaice"] = d["place"]; },
+       "plaice is not a field of a scene (did you mean 'place'?)"},
+      {[](nlohmann::json& d) { d["clutter"]["cuont"] = 3; },
+       "clutter.cuont is not a field of clutter (did you mean 'count'?)"},
+      {[](nlohmann::json& d) { d["target"]["yaww"] = 0.1; },
+       "target.yaww is not a field of target (did you mean 'yaw'?)"},
+      {[](nlohmann::json& d) { d["place"]["yaw"] = 0.1; }, "place.yaw is not a field of place"},
+      {[](nlohmann::json& d) { d["surfaces"]["table_top"]["max_heigth"] = 0.3; },
+       "surfaces.table_top.max_heigth is not a field of surfaces.table_top (did you mean "
+       "'max_height'?)"},
+      {[](nlohmann::json& d) { d["robots"]["iiwa14"]["pedestal_hieght"] = 0.5; },
+       "robots.iiwa14.pedestal_hieght is not a field of robots.iiwa14 (did you mean "
+       "'pedestal_height'?)"},
+      {[](nlohmann::json& d) { d["camera"]["distnce"] = 2; },
+       "camera.distnce is not a field of camera (did you mean 'distance'?)"},
+      {[](nlohmann::json& d) {
+         d["views"] = {{{"name", "v"}, {"lookat", {0, 0, 1}}, {"distance", 2}, {"azimuth", 0},
+                        {"elevation", -20}, {"fov", 45}}};
+       },
+       "views[0].fov is not a field of views[0]"},
+      {[](nlohmann::json& d) {
+         d["clutter"]["shapes"] = {{{"type", "box"}, {"size", {0.05, 0.05, 0.1}}, {"mas", 0.2}}};
+       },
+       "clutter.shapes[0].mas is not a field of clutter.shapes[0] (did you mean 'mass'?)"},
+      {[](nlohmann::json& d) {
+         d["objects"] = {{{"type", "box"}, {"size", {0.05, 0.05, 0.1}}, {"surface", "table_top"},
+                          {"position", {0.3, 0.4}}, {"colour", "red"}}};
+       },
+       "objects[0].colour is not a field of objects[0]; its fields: name, label, type"},
+  };
+  for (const Case& c : cases) {
+    const std::string error = ErrorOf(EditedJson("table", c.edit));
+    EXPECT_NE(error.find(c.expected), std::string::npos) << c.expected << "\n  got: " << error;
+  }
+  // A field far from every valid name gets the list, no guess.
+  const std::string error =
+      ErrorOf(EditedJson("table", [](nlohmann::json& d) { d["xyzzy_unrelated"] = 1; }));
+  EXPECT_EQ(error.find("did you mean"), std::string::npos) << error;
+  EXPECT_NE(error.find("its fields: format, title, mjcf"), std::string::npos) << error;
+}
+
+// Numbers that parse but cannot describe a scene: far coordinates, sizes and masses beyond an
+// object, a camera behind its target, a start joint past its limit.
+TEST_F(SceneFiles, NumbersOutsideWhatAFieldMeansAreNamed) {
+  struct Case {
+    std::string scene;
+    std::function<void(nlohmann::json&)> edit;
+    std::string expected;
+  };
+  const nlohmann::json big_box = {{"type", "box"}, {"size", {1e300, 0.05, 0.1}}};
+  const std::vector<Case> cases = {
+      {"table", [](nlohmann::json& d) { d["target"]["half_size"] = {1e300, 0.1}; },
+       "target.half_size has 1e+300; scene coordinates and extents are within +-100 m"},
+      {"table", [](nlohmann::json& d) { d["surfaces"]["table_top"]["z"] = 1e6; },
+       "surfaces.table_top.z is 1e+06; it must be in -100 .. 100 m"},
+      {"table", [](nlohmann::json& d) { d["camera"]["distance"] = -2.6; },
+       "camera.distance is -2.6; it must be in (0, 100] m"},
+      {"table", [](nlohmann::json& d) { d["camera"]["elevation"] = 95; },
+       "camera.elevation is 95; it must be within (-90, 90) degrees"},
+      {"table", [&](nlohmann::json& d) { d["clutter"]["shapes"] = {big_box}; },
+       "clutter.shapes[0].size has 1e+300; scene coordinates and extents are within +-100 m"},
+      {"table",
+       [](nlohmann::json& d) {
+         d["clutter"]["shapes"] = {{{"type", "box"}, {"size", {3, 0.05, 0.1}}}};
+       },
+       "clutter.shapes[0].size is [3, 0.05, 0.1]; objects measure 5 mm to 2 m"},
+      {"table",
+       [](nlohmann::json& d) {
+         d["target"]["shapes"] = {{{"type", "box"}, {"size", {0.05, 0.05, 0.1}}, {"mass", 1e9}}};
+       },
+       "target.shapes[0].mass is 1e+09; it must be in (0, 100] kg"},
+      {"table", [](nlohmann::json& d) { d["robots"]["iiwa14"]["pedestal_height"] = -1; },
+       "robots.iiwa14.pedestal_height is -1; it must be in 0 .. 100 m"},
+      {"table", [](nlohmann::json& d) { d["clutter"]["corridor_half_width"] = -0.1; },
+       "clutter.corridor_half_width is -0.1; it must be in 0 .. 100 m"},
+      {"shelf", [](nlohmann::json& d) { d["robots"]["iiwa14"]["start"]["iiwa_joint_1"] = 100; },
+       "robots.iiwa14.start: joint 'iiwa_joint_1' = 100 is outside its range"},
+      {"shelf", [](nlohmann::json& d) { d["robots"]["iiwa14"]["start"]["iiwa_joint_l"] = 0.1; },
+       "robots.iiwa14.start names joint 'iiwa_joint_l', which the composed model does not have "
+       "(did you mean 'iiwa_joint_1'?)"},
+  };
+  for (const Case& c : cases) {
+    const std::string error = ErrorOf(EditedJson(c.scene, c.edit));
+    EXPECT_NE(error.find(c.expected), std::string::npos) << c.expected << "\n  got: " << error;
+  }
+}
+
+// A hostile file nests arrays far deeper than any scene; printing or converting it must not
+// exhaust the stack.
+TEST_F(SceneFiles, DeepNestingIsRefusedBeforeParsing) {
+  const std::string path = testing::TempDir() + "/deep.json";
+  std::ofstream(path) << std::string(200000, '[') << std::string(200000, ']');
+  const std::string error = ErrorOf(path);
+  EXPECT_NE(error.find("nests arrays and objects more than 64 deep (at byte 64)"),
+            std::string::npos)
+      << error;
 }
 
 TEST_F(SceneFiles, AMalformedFieldNamesFieldAndValue) {
@@ -316,9 +435,9 @@ TEST_F(SceneFiles, TheFilesViewsReplaceTheDefaultsAndBadOnesAreNamed) {
            {R"("views": [{"name": "a b", "lookat": [0,0,1], "distance": 1, "azimuth": 0, "elevation": -10}], "camera":)",
             "views[0].name 'a b'"},
            {R"("views": [{"name": "v", "lookat": [0,0,1], "distance": 0, "azimuth": 0, "elevation": -10}], "camera":)",
-            "views[0].distance 0"},
+            "views[0].distance is 0; it must be in (0, 100] m"},
            {R"("views": [{"name": "v", "lookat": [0,0,1], "distance": 1, "azimuth": 0, "elevation": -90}], "camera":)",
-            "views[0].elevation -90"},
+            "views[0].elevation is -90; it must be within (-90, 90) degrees"},
            {R"("views": [], "camera":)", "views must be a non-empty array"}}) {
     const std::string edited = EditedTable([&](std::string& t) { Replace(t, "\"camera\":", bad); });
     const std::string error = ErrorOf(edited);

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include <Eigen/SVD>
 #include <tinyxml2.h>
 
 #include "common/check.h"
@@ -427,6 +428,36 @@ void AddWristCamera(XMLElement* gripper_root, const mjModel* gripper, const std:
   element->InsertEndChild(camera);
 }
 
+// DISP measures the end effector by the convex hull of its hull_<i> sites; sites on a line or
+// in a plane give a hull without volume, and every distance to it degenerates.
+void CheckHullSpansVolume(const mjModel* gripper, const std::string& origin) {
+  MjDataPtr d(mj_makeData(gripper));
+  mj_kinematics(gripper, d.get());
+  std::vector<Vec3> points;
+  for (int i = 0; i < gripper->nsite; ++i) {
+    const char* name = mj_id2name(gripper, mjOBJ_SITE, i);
+    if (name == nullptr || std::string(name).rfind("hull_", 0) != 0) continue;
+    points.emplace_back(d->site_xpos[3 * i], d->site_xpos[3 * i + 1], d->site_xpos[3 * i + 2]);
+  }
+  if (points.size() < 4) return;  // GripperRootBody names the count
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::MatrixXd centred(points.size(), 3);
+  for (size_t i = 0; i < points.size(); ++i) centred.row(static_cast<int>(i)) = points[i] - mean;
+  const Vec3 spread = Eigen::JacobiSVD<Eigen::MatrixXd>(centred).singularValues() /
+                      std::sqrt(static_cast<double>(points.size()));
+  constexpr double kMinSpread = 0.001;  // m, root mean square about the centroid
+  if (spread.z() < kMinSpread) {
+    throw InputError(StrCat("end effector MJCF ", origin, ": its ", points.size(),
+                            " hull_<i> sites lie ", spread.y() < kMinSpread ? "on a line" :
+                            "in a plane", " (spread ", Fixed(spread.x() * 1000, 1), " x ",
+                            Fixed(spread.y() * 1000, 1), " x ", Fixed(spread.z() * 1000, 1),
+                            " mm); DISP needs hull sites spanning the end effector's volume, "
+                            "at least 1 mm in every direction"));
+  }
+}
+
 void AddCustomText(Composer& c, const char* name, const std::string& data) {
   XMLElement* t = c.Add(c.section("custom"), "text");
   t->SetAttribute("name", name);
@@ -440,6 +471,11 @@ void AddCustomNumeric(Composer& c, const char* name, const std::vector<double>& 
   t->SetAttribute("data", FormatNumbers(data.data(), static_cast<int>(data.size())).c_str());
 }
 
+std::string ModelJointName(const mjModel* m, int j) {
+  const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+  return name ? name : "";
+}
+
 // Writes one <key> from the compiled model: qpos0, then the named values, then the ctrl that
 // holds that configuration with gripper and explicit overrides applied.
 void WriteKeyframe(Composer& c, const mjModel* m, const KeyframeSpec& spec,
@@ -447,20 +483,35 @@ void WriteKeyframe(Composer& c, const mjModel* m, const KeyframeSpec& spec,
                    const std::map<std::string, double>& gripper_ctrl) {
   MjDataPtr d(mj_makeData(m));
   mju_copy(d->qpos, m->qpos0, m->nq);
+  const std::string origin =
+      spec.origin.empty() ? StrCat("keyframe '", spec.name, "'") : spec.origin;
   auto apply = [&](const std::map<std::string, std::vector<double>>& values, bool strict) {
     for (const auto& [joint, q] : values) {
       const int j = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
       if (j < 0) {
         if (strict) {
-          throw InputError(StrCat("keyframe '", spec.name, "' names joint '", joint,
-                                  "', which the composed model does not have"));
+          std::vector<std::string> joints;
+          for (int i = 0; i < m->njnt; ++i) joints.push_back(ModelJointName(m, i));
+          throw InputError(StrCat(origin, " names joint '", joint, "', which the composed model "
+                                  "does not have", DidYouMean(joint, joints)));
         }
         continue;
       }
       const int n = m->jnt_type[j] == mjJNT_FREE ? 7 : m->jnt_type[j] == mjJNT_BALL ? 4 : 1;
       if (static_cast<int>(q.size()) != n) {
-        throw InputError(StrCat("keyframe '", spec.name, "': joint '", joint, "' takes ", n,
-                                " qpos values, got ", q.size()));
+        throw InputError(StrCat(origin, ": joint '", joint, "' takes ", n, " qpos values, got ",
+                                q.size()));
+      }
+      const bool scalar = m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE;
+      if (strict && scalar && m->jnt_limited[j]) {
+        // A little slack: values are written with 12 digits and read back.
+        const double lo = m->jnt_range[2 * j], hi = m->jnt_range[2 * j + 1];
+        const double slack = 1e-9 * std::max(1.0, hi - lo);
+        if (!(q[0] >= lo - slack && q[0] <= hi + slack)) {
+          throw InputError(StrCat(origin, ": joint '", joint, "' = ", q[0],
+                                  " is outside its range [", lo, ", ", hi, "]",
+                                  m->jnt_type[j] == mjJNT_HINGE ? " rad" : " m"));
+        }
       }
       for (int i = 0; i < n; ++i) d->qpos[m->jnt_qposadr[j] + i] = q[i];
     }
@@ -475,7 +526,7 @@ void WriteKeyframe(Composer& c, const mjModel* m, const KeyframeSpec& spec,
       const int a = mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
       if (a < 0) {
         if (strict) {
-          throw InputError(StrCat("keyframe '", spec.name, "' names actuator '", name,
+          throw InputError(StrCat(origin, " names actuator '", name,
                                   "', which the composed model does not have"));
         }
         continue;
@@ -583,6 +634,7 @@ ComposedModel Compose(const CompositionRequest& request) {
     if (const char* v = flange->Attribute(attr)) mount->SetAttribute(attr, v);
   }
   XMLElement* gripper_body = GripperRootBody(gripper);
+  CheckHullSpansVolume(gripper_alone.get(), gripper.origin);
   if (FindByName(gripper_body, "camera", "wrist") == nullptr) {
     AddWristCamera(gripper_body, gripper_alone.get(), gripper.origin);
   }

@@ -34,6 +34,9 @@ struct MjcfPart {
 /// the "open" value (gripper) or their qpos0 (free bodies: their initial pose in the XML).
 struct KeyframeSpec {
   std::string name;
+  /// Where the values come from, for messages (e.g. "scene 'a.json': robots.iiwa14.start");
+  /// empty: "keyframe '<name>'".
+  std::string origin;
   std::map<std::string, std::vector<double>> joint_qpos;  ///< joint name -> qpos entries
   /// Actuator name -> ctrl, overriding the hold-position ctrl computed from qpos.
   std::map<std::string, double> actuator_ctrl;

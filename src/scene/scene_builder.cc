@@ -133,6 +133,10 @@ Scene Compose(Scene scene) {
   KeyframeSpec start;
   start.name = "start";
   for (const auto& [joint, value] : placement.start_joints) start.joint_qpos[joint] = {value};
+  if (!placement.start_joints.empty() && request.start_qpos.empty()) {
+    start.origin = StrCat("scene '", spec.file.string(), "': robots.",
+                          spec.robots.count(robot_id) ? robot_id : "default", ".start");
+  }
   for (const auto& [joint, values] : request.start_qpos) start.joint_qpos[joint] = values;
   c.keyframes.push_back(start);
   c.model_name = StrCat(robot_id, "_", ResolveGripper(request.gripper).id, "_", spec.id, "_seed",

@@ -8,6 +8,7 @@
 
 #include "common/check.h"
 #include "common/data_dir.h"
+#include "common/json_read.h"
 #include "model/catalog.h"
 #include "scene/families.h"
 
@@ -25,6 +26,36 @@ class Reader {
     throw InputError(StrCat("scene '", file_, "': ", field, " ", what));
   }
 
+  // Every key of `obj` is one of `allowed`: a misspelt field fails instead of leaving its
+  // default in place.
+  void OnlyFields(const json& obj, const std::string& field,
+                  const std::vector<std::string>& allowed) const {
+    if (!obj.is_object()) return;  // the field's reader says what it must be
+    for (const auto& [key, value] : obj.items()) {
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      const std::string shown = key.size() > 64 ? key.substr(0, 64) + "..." : key;
+      Fail(Join(field, shown), StrCat("is not a field of ", field.empty() ? "a scene" : field,
+                                      DidYouMean(key, allowed), "; its fields: ",
+                                      JoinNames(allowed)));
+    }
+  }
+
+  // A number in [lo, hi], `unit` naming what it measures in the message.
+  double NumberIn(const json& obj, const std::string& key, const std::string& field, double lo,
+                  double hi, const std::string& unit) const {
+    const double v = Number(obj, key, field);
+    if (!(v >= lo && v <= hi)) {
+      Fail(Join(field, key), StrCat("is ", v, "; it must be in ", lo, " .. ", hi, " ", unit));
+    }
+    return v;
+  }
+
+  double NumberInOr(const json& obj, const std::string& key, const std::string& field, double lo,
+                    double hi, const std::string& unit, double fallback) const {
+    return obj.is_object() && obj.contains(key) ? NumberIn(obj, key, field, lo, hi, unit)
+                                                : fallback;
+  }
+
   const json& Get(const json& obj, const std::string& key, const std::string& field) const {
     if (!obj.is_object()) Fail(field, "must be an object");
     auto it = obj.find(key);
@@ -35,19 +66,19 @@ class Reader {
   double Number(const json& obj, const std::string& key, const std::string& field) const {
     const json& v = Get(obj, key, field);
     if (!v.is_number() || !std::isfinite(v.get<double>())) {
-      Fail(Join(field, key), StrCat("must be a finite number, got ", v.dump()));
+      Fail(Join(field, key), StrCat("must be a finite number, got ", JsonExcerpt(v)));
     }
     return v.get<double>();
   }
 
   double NumberOr(const json& obj, const std::string& key, const std::string& field,
                   double fallback) const {
-    return obj.contains(key) ? Number(obj, key, field) : fallback;
+    return obj.is_object() && obj.contains(key) ? Number(obj, key, field) : fallback;
   }
 
   std::string String(const json& obj, const std::string& key, const std::string& field) const {
     const json& v = Get(obj, key, field);
-    if (!v.is_string()) Fail(Join(field, key), StrCat("must be a string, got ", v.dump()));
+    if (!v.is_string()) Fail(Join(field, key), StrCat("must be a string, got ", JsonExcerpt(v)));
     return v.get<std::string>();
   }
 
@@ -56,18 +87,26 @@ class Reader {
     return obj.is_object() && obj.contains(key) ? String(obj, key, field) : fallback;
   }
 
+  // `size` numbers, each within +-kMaxSceneCoordinate (every vector of a scene is a position,
+  // an extent or a direction in metres).
   Eigen::VectorXd Vector(const json& obj, const std::string& key, const std::string& field,
                          int size) const {
     const json& v = Get(obj, key, field);
     if (!v.is_array() || static_cast<int>(v.size()) != size) {
-      Fail(Join(field, key), StrCat("must be an array of ", size, " numbers, got ", v.dump()));
+      Fail(Join(field, key), StrCat("must be an array of ", size, " numbers, got ",
+                                    JsonExcerpt(v)));
     }
     Eigen::VectorXd out(size);
     for (int i = 0; i < size; ++i) {
       if (!v[i].is_number() || !std::isfinite(v[i].get<double>())) {
-        Fail(Join(field, key), StrCat("must be an array of ", size, " numbers, got ", v.dump()));
+        Fail(Join(field, key), StrCat("must be an array of ", size, " numbers, got ",
+                                      JsonExcerpt(v)));
       }
       out[i] = v[i].get<double>();
+      if (std::abs(out[i]) > kMaxSceneCoordinate) {
+        Fail(Join(field, key), StrCat("has ", out[i], "; scene coordinates and extents are within "
+                                      "+-", kMaxSceneCoordinate, " m"));
+      }
     }
     return out;
   }
@@ -80,15 +119,23 @@ class Reader {
   std::string file_;
 };
 
+// The fields of a region; target and clutter add their own.
+const std::vector<std::string> kRegionFields = {"surface", "centre", "half_size"};
+
 SurfaceRegion ReadRegion(const Reader& r, const json& obj, const std::string& field,
-                         const std::map<std::string, Surface>& surfaces) {
+                         const std::map<std::string, Surface>& surfaces,
+                         std::vector<std::string> extra_fields = {}) {
+  std::vector<std::string> fields = kRegionFields;
+  fields.insert(fields.end(), extra_fields.begin(), extra_fields.end());
+  r.OnlyFields(obj, field, fields);
   SurfaceRegion region;
   region.surface = r.String(obj, "surface", field);
   if (!surfaces.empty() && surfaces.count(region.surface) == 0) {
     std::vector<std::string> names;
     for (const auto& [name, s] : surfaces) names.push_back(name);
     r.Fail(field + ".surface", StrCat("names surface '", region.surface,
-                                      "', which is not defined; surfaces: ", JoinNames(names)));
+                                      "', which is not defined", DidYouMean(region.surface, names),
+                                      "; surfaces: ", JoinNames(names)));
   }
   region.centre = r.Vector(obj, "centre", field, 2);
   region.half_size = r.Vector(obj, "half_size", field, 2);
@@ -113,13 +160,20 @@ ObjectShape ReadObjectShape(const Reader& r, const json& o, const std::string& f
     std::filesystem::path file = r.String(o, "file", field);
     if (file.is_relative()) file = scene_dir / file;
     const double scale = r.NumberOr(o, "scale", field, 1.0);
-    if (scale <= 0) r.Fail(field + ".scale", StrCat("is ", scale, "; it must be positive"));
+    if (!(scale > 0 && scale <= 1e4)) {
+      r.Fail(field + ".scale", StrCat("is ", scale, "; it must be in (0, 10000]"));
+    }
     return MeshObjectShape(LoadMeshShape(std::filesystem::absolute(file).lexically_normal(), scale,
                                          field + ".file"));
   }
   if (o.contains("file")) r.Fail(field + ".file", "is for type \"mesh\"");
   const Eigen::VectorXd size = r.Vector(o, "size", field, 3);
   if ((size.array() <= 0).any()) r.Fail(field + ".size", "must be positive (full extents, m)");
+  if (size.maxCoeff() < kMinObjectExtent || size.maxCoeff() > kMaxObjectExtent) {
+    r.Fail(field + ".size", StrCat("is [", size[0], ", ", size[1], ", ", size[2], "]; objects "
+                                   "measure ", kMinObjectExtent * 1000, " mm to ",
+                                   kMaxObjectExtent, " m along their largest extent"));
+  }
   if (shape.kind == ShapeKind::kCylinder && std::abs(size[0] - size[1]) > 1e-9) {
     r.Fail(field + ".size", StrCat("is [", size[0], ", ", size[1], ", ", size[2], "]; a cylinder's "
                                    "size is [diameter, diameter, height]"));
@@ -138,13 +192,17 @@ std::vector<ObjectPrototype> ReadPrototypes(const Reader& r, const json& list,
   std::vector<ObjectPrototype> out;
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string f = StrCat(field, "[", i, "]");
+    r.OnlyFields(list[i], f, {"type", "size", "file", "scale", "label", "mass"});
     ObjectPrototype proto;
     proto.shape = ReadObjectShape(r, list[i], f, scene_dir);
     proto.label = r.StringOr(list[i], "label", f, proto.shape.kind == ShapeKind::kMesh
                                              ? proto.shape.mesh->file.stem().string()
                                              : ShapeKindName(proto.shape.kind));
     proto.mass = r.NumberOr(list[i], "mass", f, 0.3);
-    if (proto.mass <= 0) r.Fail(f + ".mass", "must be positive (kg)");
+    if (!(proto.mass > 0 && proto.mass <= kMaxObjectMass)) {
+      r.Fail(f + ".mass", StrCat("is ", proto.mass, "; it must be in (0, ", kMaxObjectMass,
+                                 "] kg"));
+    }
     if (proto.shape.height() > surface.max_height) {
       r.Fail(f, StrCat("is a ", proto.shape.Describe(), ", taller than the ", surface.max_height,
                        " m that surface '", surface.name, "' holds"));
@@ -179,6 +237,27 @@ std::string SceneMjcfText(const SceneSpec& spec) {
 
 namespace {
 
+const std::vector<std::string> kViewFields = {"name", "lookat", "distance", "azimuth",
+                                                "elevation"};
+
+// A view's lookat, distance (m), azimuth and elevation (degrees).
+SceneCamera ReadCamera(const Reader& r, const json& c, const std::string& field) {
+  SceneCamera camera;
+  camera.lookat = r.Vector(c, "lookat", field, 3);
+  camera.distance = r.Number(c, "distance", field);
+  if (!(camera.distance > 0 && camera.distance <= kMaxSceneCoordinate)) {
+    r.Fail(Reader::Join(field, "distance"), StrCat("is ", camera.distance, "; it must be in (0, ",
+                                                   kMaxSceneCoordinate, "] m"));
+  }
+  camera.azimuth = r.NumberIn(c, "azimuth", field, -360, 360, "degrees");
+  camera.elevation = r.Number(c, "elevation", field);
+  if (std::abs(camera.elevation) >= 90) {
+    r.Fail(Reader::Join(field, "elevation"), StrCat("is ", camera.elevation,
+                                                    "; it must be within (-90, 90) degrees"));
+  }
+  return camera;
+}
+
 // The "views" array: {"name", "lookat", "distance", "azimuth", "elevation"} each.
 std::vector<SceneView> ReadViews(const Reader& r, const json& doc) {
   std::vector<SceneView> views;
@@ -187,6 +266,7 @@ std::vector<SceneView> ReadViews(const Reader& r, const json& doc) {
   if (!list.is_array() || list.empty()) r.Fail("views", "must be a non-empty array of views");
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string field = StrCat("views[", i, "]");
+    r.OnlyFields(list[i], field, kViewFields);
     SceneView view;
     view.name = r.String(list[i], "name", field);
     const bool valid_name = !view.name.empty() &&
@@ -199,17 +279,7 @@ std::vector<SceneView> ReadViews(const Reader& r, const json& doc) {
     for (const SceneView& other : views) {
       if (other.name == view.name) r.Fail(Reader::Join(field, "name"), StrCat("'", view.name, "' is taken"));
     }
-    view.camera.lookat = r.Vector(list[i], "lookat", field, 3);
-    view.camera.distance = r.Number(list[i], "distance", field);
-    if (!(view.camera.distance > 0)) {
-      r.Fail(Reader::Join(field, "distance"), StrCat(view.camera.distance, " must be > 0 (m)"));
-    }
-    view.camera.azimuth = r.Number(list[i], "azimuth", field);
-    view.camera.elevation = r.Number(list[i], "elevation", field);
-    if (std::abs(view.camera.elevation) >= 90) {
-      r.Fail(Reader::Join(field, "elevation"), StrCat(view.camera.elevation,
-                                              " must be within (-90, 90) degrees"));
-    }
+    view.camera = ReadCamera(r, list[i], field);
     views.push_back(view);
   }
   return views;
@@ -242,14 +312,13 @@ SceneSpec LoadSceneSpec(const std::string& id_or_path, uint64_t seed) {
                               " (or a path to a scene .json file)"));
     }
   }
-  const std::string text = ReadTextFile(file);
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(StrCat("scene '", file.string(), "' is not valid JSON: ", e.what()));
+  const json doc = ReadJsonFile(file, StrCat("scene '", file.string(), "'"));
+  if (!doc.is_object()) {
+    throw InputError(StrCat("scene '", file.string(), "' must be a JSON object"));
   }
   const Reader r(file.string());
+  r.OnlyFields(doc, "", {"format", "title", "mjcf", "surfaces", "target", "clutter", "place",
+                         "robots", "objects", "camera", "views"});
   SceneSpec spec;
   spec.id = file.stem().string();
   spec.file = file;
@@ -271,19 +340,24 @@ SceneSpec LoadSceneSpec(const std::string& id_or_path, uint64_t seed) {
   if (!surfaces.is_object() || surfaces.empty()) r.Fail("surfaces", "must be a non-empty object");
   for (const auto& [name, s] : surfaces.items()) {
     const std::string field = "surfaces." + name;
+    r.OnlyFields(s, field, {"z", "centre", "half_size", "max_height"});
     Surface surface;
     surface.name = name;
-    surface.z = r.Number(s, "z", field);
+    surface.z = r.NumberIn(s, "z", field, -kMaxSceneCoordinate, kMaxSceneCoordinate, "m");
     surface.extent.surface = name;
     surface.extent.centre = r.Vector(s, "centre", field, 2);
     surface.extent.half_size = r.Vector(s, "half_size", field, 2);
     if ((surface.extent.half_size.array() <= 0).any()) r.Fail(field + ".half_size", "must be positive");
     surface.max_height = r.NumberOr(s, "max_height", field, 1.0);
-    if (surface.max_height <= 0) r.Fail(field + ".max_height", "must be positive");
+    if (!(surface.max_height > 0 && surface.max_height <= kMaxSceneCoordinate)) {
+      r.Fail(field + ".max_height", StrCat("is ", surface.max_height, "; it must be in (0, ",
+                                           kMaxSceneCoordinate, "] m"));
+    }
     spec.surfaces[name] = surface;
   }
 
-  spec.target = ReadRegion(r, r.Get(doc, "target", ""), "target", spec.surfaces);
+  spec.target = ReadRegion(r, r.Get(doc, "target", ""), "target", spec.surfaces,
+                           {"yaw", "shapes"});
   spec.target_yaw = r.NumberOr(doc["target"], "yaw", "target", M_PI / 4);
   if (spec.target_yaw < 0 || spec.target_yaw > M_PI) r.Fail("target.yaw", "must be in [0, pi]");
   if (doc["target"].contains("shapes")) {
@@ -291,7 +365,9 @@ SceneSpec LoadSceneSpec(const std::string& id_or_path, uint64_t seed) {
                                         spec.surfaces.at(spec.target.surface), file.parent_path());
   }
   const json& clutter = r.Get(doc, "clutter", "");
-  spec.clutter = ReadRegion(r, clutter, "clutter", spec.surfaces);
+  spec.clutter = ReadRegion(r, clutter, "clutter", spec.surfaces,
+                            {"count", "clearance", "front", "corridor_half_width",
+                             "corridor_beyond", "corridor_clearance", "yaw", "shapes"});
   if (clutter.contains("shapes")) {
     spec.clutter_shapes = ReadPrototypes(r, clutter["shapes"], "clutter.shapes",
                                          spec.surfaces.at(spec.clutter.surface), file.parent_path());
@@ -310,26 +386,35 @@ SceneSpec LoadSceneSpec(const std::string& id_or_path, uint64_t seed) {
     if (spec.front.norm() < 1e-9) r.Fail("clutter.front", "must be a non-zero direction");
     spec.front.normalize();
   }
-  spec.corridor_half_width = r.NumberOr(clutter, "corridor_half_width", "clutter", 0.0);
-  if (spec.corridor_half_width < 0) r.Fail("clutter.corridor_half_width", "must be >= 0");
-  spec.corridor_beyond = r.NumberOr(clutter, "corridor_beyond", "clutter", 0.08);
-  spec.corridor_clearance = r.NumberOr(clutter, "corridor_clearance", "clutter", 0.01);
-  if (spec.corridor_clearance < 0) r.Fail("clutter.corridor_clearance", "must be >= 0");
+  spec.corridor_half_width =
+      r.NumberInOr(clutter, "corridor_half_width", "clutter", 0, kMaxSceneCoordinate, "m", 0.0);
+  spec.corridor_beyond =
+      r.NumberInOr(clutter, "corridor_beyond", "clutter", 0, kMaxSceneCoordinate, "m", 0.08);
+  spec.corridor_clearance =
+      r.NumberInOr(clutter, "corridor_clearance", "clutter", 0, kMaxSceneCoordinate, "m", 0.01);
   spec.clutter_yaw = r.NumberOr(clutter, "yaw", "clutter", -1.0);
-  if (spec.corridor_beyond < 0) r.Fail("clutter.corridor_beyond", "must be >= 0");
+  if (spec.clutter_yaw > M_PI) {
+    r.Fail("clutter.yaw", StrCat("is ", spec.clutter_yaw, "; it must be negative (any yaw) or "
+                                 "a jitter in [0, pi]"));
+  }
   spec.place = ReadRegion(r, r.Get(doc, "place", ""), "place", spec.surfaces);
+
 
   const json robots = doc.contains("robots") ? doc["robots"] : json::object();
   if (!robots.is_object()) r.Fail("robots", "must be an object of robot id: placement");
   for (const auto& [name, p] : robots.items()) {
     const std::string field = "robots." + name;
+    r.OnlyFields(p, field, {"base", "yaw", "pedestal_height", "pedestal_half_size", "start"});
     RobotPlacement placement;
     placement.base = r.Vector(p, "base", field, 3);
-    placement.yaw = r.NumberOr(p, "yaw", field, 0.0);
-    placement.pedestal_height = r.NumberOr(p, "pedestal_height", field, 0.0);
-    if (placement.pedestal_height < 0) r.Fail(field + ".pedestal_height", "must be >= 0");
-    if (p.contains("pedestal_half_size")) {
+    placement.yaw = r.NumberInOr(p, "yaw", field, -2 * M_PI, 2 * M_PI, "rad", 0.0);
+    placement.pedestal_height =
+        r.NumberInOr(p, "pedestal_height", field, 0, kMaxSceneCoordinate, "m", 0.0);
+    if (p.is_object() && p.contains("pedestal_half_size")) {
       placement.pedestal_half_size = r.Vector(p, "pedestal_half_size", field, 2);
+      if ((placement.pedestal_half_size.array() <= 0).any()) {
+        r.Fail(field + ".pedestal_half_size", "must be positive");
+      }
     }
     if (p.contains("start")) {
       const json& start = p["start"];
@@ -347,20 +432,29 @@ SceneSpec LoadSceneSpec(const std::string& id_or_path, uint64_t seed) {
     for (size_t i = 0; i < objects.size(); ++i) {
       const std::string field = StrCat("objects[", i, "]");
       const json& o = objects[i];
+      r.OnlyFields(o, field, {"name", "label", "type", "size", "file", "scale", "surface",
+                              "position", "yaw", "mass"});
       SceneObject object;
       object.name = r.StringOr(o, "name", field, StrCat("object_", i));
       object.label = r.StringOr(o, "label", field, object.name);
       object.shape = ReadObjectShape(r, o, field, file.parent_path());
       const std::string surface = r.String(o, "surface", field);
       if (spec.surfaces.count(surface) == 0) {
-        r.Fail(field + ".surface", StrCat("names unknown surface '", surface, "'"));
+        std::vector<std::string> names;
+        for (const auto& [n, s] : spec.surfaces) names.push_back(n);
+        r.Fail(field + ".surface", StrCat("names unknown surface '", surface, "'",
+                                          DidYouMean(surface, names), "; surfaces: ",
+                                          JoinNames(names)));
       }
       const Eigen::VectorXd xy = r.Vector(o, "position", field, 2);
       object.X_WO = MakeTransform(
           Vec3(xy[0], xy[1], spec.surfaces[surface].z + object.shape.half_size.z()),
           Quat(Eigen::AngleAxisd(r.NumberOr(o, "yaw", field, 0.0), Vec3::UnitZ())));
       object.mass = r.NumberOr(o, "mass", field, 0.3);
-      if (object.mass <= 0) r.Fail(field + ".mass", "must be positive");
+      if (!(object.mass > 0 && object.mass <= kMaxObjectMass)) {
+        r.Fail(field + ".mass", StrCat("is ", object.mass, "; it must be in (0, ", kMaxObjectMass,
+                                       "] kg"));
+      }
       for (const SceneObject& other : spec.fixed_objects) {
         if (FootprintGap(object, other) < 0 && std::abs(object.X_WO.translation().z() -
                                                         other.X_WO.translation().z()) <
@@ -375,10 +469,8 @@ SceneSpec LoadSceneSpec(const std::string& id_or_path, uint64_t seed) {
 
   if (doc.contains("camera")) {
     const json& c = doc["camera"];
-    spec.camera.lookat = r.Vector(c, "lookat", "camera", 3);
-    spec.camera.distance = r.Number(c, "distance", "camera");
-    spec.camera.azimuth = r.Number(c, "azimuth", "camera");
-    spec.camera.elevation = r.Number(c, "elevation", "camera");
+    r.OnlyFields(c, "camera", {"lookat", "distance", "azimuth", "elevation"});
+    spec.camera = ReadCamera(r, c, "camera");
   }
   spec.views = ReadViews(r, doc);
   return spec;

@@ -108,6 +108,14 @@ std::vector<std::string> SceneIds();
 /// wider than this leaves no clutter region.
 inline constexpr int kMaxClutterObjects = 64;
 inline constexpr double kMaxClearance = 0.5;  ///< m
+/// Every position and extent in a scene file lies within this many metres of the origin: a
+/// robot's workspace is a few metres across, and larger numbers are typing errors.
+inline constexpr double kMaxSceneCoordinate = 100;
+/// Objects (boxes, cylinders, meshes) measure 5 mm to 2 m along their largest extent and weigh
+/// up to 100 kg: what a robot hand can pick.
+inline constexpr double kMinObjectExtent = 0.005;  ///< m
+inline constexpr double kMaxObjectExtent = 2.0;    ///< m
+inline constexpr double kMaxObjectMass = 100;      ///< kg
 
 /// The scene's named cameras: the file's "views", else two from different sides of its default
 /// view: "view_main" (that view) and "view_side" (60 degrees around it, 20 degrees higher).
