@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "common/check.h"
+#include "common/json_read.h"
 #include "common/hash.h"
 
 namespace jist::bench {
@@ -39,7 +40,7 @@ struct Reader {
     return j.at(key);
   }
   [[noreturn]] void Bad(const char* key, const char* expected) const {
-    throw InputError(StrCat(where, ": field '", key, "' = ", At(key).dump(), ": expected ",
+    throw InputError(StrCat(where, ": field '", key, "' = ", JsonExcerpt(At(key)), ": expected ",
                             expected));
   }
   std::string Str(const char* key) const {
@@ -408,17 +409,12 @@ BenchRecords ReadRecords(const std::filesystem::path& dir_or_file) {
                                          ? dir_or_file / "records.json"
                                          : dir_or_file;
   const std::string where = path.string();
-  std::ifstream in(path);
-  if (!in) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
     throw InputError(StrCat("'", where, "': cannot read it (a benchmark output folder holds "
                             "records.json)"));
   }
-  json j;
-  try {
-    in >> j;
-  } catch (const json::exception& e) {
-    throw InputError(StrCat("'", where, "': not valid JSON: ", e.what()));
-  }
+  const json j = ReadJsonFile(path, StrCat("'", where, "'"));
   const Reader r{j, where};
   if (r.Str("format") != kRecordsFormat) r.Bad("format", StrCat("\"", kRecordsFormat, "\"").c_str());
   BenchRecords b;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/check.h"
+#include "common/json_read.h"
 #include "model/catalog.h"
 
 namespace jist {
@@ -159,32 +160,36 @@ void WritePlanFile(const PlanFile& f, const std::string& path) {
 }
 
 PlanFile ReadPlanFile(const std::string& path) {
-  json doc;
-  try {
-    doc = json::parse(ReadTextFile(path));
-  } catch (const json::exception& e) {
-    throw InputError(StrCat("plan file '", path, "' is not valid JSON: ", e.what()));
-  }
+  const json doc = ReadJsonFile(path, StrCat("plan file '", path, "'"));
   if (!doc.is_object()) Bad(path, "the document", "must be a JSON object");
   const json& format = Field(doc, "format", path);
   if (format != "jist-plan/1") {
-    Bad(path, "format", StrCat("is ", format.dump(), "; this version reads \"jist-plan/1\""));
+    Bad(path, "format", StrCat("is ", JsonExcerpt(format), "; this version reads \"jist-plan/1\""));
   }
   PlanFile f;
+  std::string field;  // the field being read, for the message of a type error
+  const auto get = [&](const char* name) -> const json& {
+    field = name;
+    return Field(doc, name, path);
+  };
   try {
-    f.scene = Field(doc, "scene", path).get<std::string>();
-    f.robot = Field(doc, "robot", path).get<std::string>();
-    f.gripper = Field(doc, "gripper", path).get<std::string>();
-    f.arm = Field(doc, "arm", path).get<std::string>();
-    if (doc.contains("flange")) f.flange = doc["flange"].get<std::string>();
-    f.scene_name = Field(doc, "scene_name", path).get<std::string>();
-    f.task = Field(doc, "task", path).get<std::string>();
-    f.seed = Field(doc, "seed", path).get<uint64_t>();
-    f.planner = Field(doc, "planner", path).get<std::string>();
-    f.status = Field(doc, "status", path).get<std::string>();
-    f.joints = Field(doc, "joints", path).get<std::vector<std::string>>();
-    f.tcp_site = Field(doc, "tcp_site", path).get<std::string>();
-    for (const json& w : Field(doc, "path", path)) {
+    f.scene = get("scene").get<std::string>();
+    f.robot = get("robot").get<std::string>();
+    f.gripper = get("gripper").get<std::string>();
+    f.arm = get("arm").get<std::string>();
+    if (doc.contains("flange")) f.flange = get("flange").get<std::string>();
+    f.scene_name = get("scene_name").get<std::string>();
+    f.task = get("task").get<std::string>();
+    if (!get("seed").is_number_unsigned()) {
+      Bad(path, "seed", StrCat("is ", JsonExcerpt(doc["seed"]), "; a seed is a whole number in 0 .. "
+                               "18446744073709551615"));
+    }
+    f.seed = doc["seed"].get<uint64_t>();
+    f.planner = get("planner").get<std::string>();
+    f.status = get("status").get<std::string>();
+    f.joints = get("joints").get<std::vector<std::string>>();
+    f.tcp_site = get("tcp_site").get<std::string>();
+    for (const json& w : get("path")) {
       const std::vector<double> q = w.get<std::vector<double>>();
       if (q.size() != f.joints.size()) {
         Bad(path, "path", StrCat("has a waypoint of ", q.size(), " values for ", f.joints.size(),
@@ -192,9 +197,10 @@ PlanFile ReadPlanFile(const std::string& path) {
       }
       f.path.push_back(Eigen::Map<const VecX>(q.data(), static_cast<int>(q.size())));
     }
-    const json& goals = Field(doc, "goals", path);
+    const json& goals = get("goals");
     for (size_t i = 0; i < goals.size(); ++i) f.goals.push_back(ReadPose(goals[i], path, StrCat("goals[", i, "]")));
     if (doc.contains("goal_finals")) {
+      field = "goal_finals";
       for (size_t i = 0; i < doc["goal_finals"].size(); ++i) {
         const json& g = doc["goal_finals"][i];
         f.goal_finals.push_back(ReadPose(g, path, StrCat("goal_finals[", i, "]")));
@@ -202,23 +208,28 @@ PlanFile ReadPlanFile(const std::string& path) {
         f.goal_kinds.push_back(g.value("kind", std::string()));
       }
     }
+    field = "goal_index";
     f.goal_index = doc.value("goal_index", -1);
-    const json& attached = Field(doc, "attached", path);
+    const json& attached = get("attached");
     if (!attached.is_null()) {
       f.attached_body = attached.at("body").get<std::string>();
       f.X_TO = ReadPose(attached, path, "attached");
     }
-    const json& cost = Field(doc, "cost", path);
+    const json& cost = get("cost");
     f.cost = cost.is_null() ? std::numeric_limits<double>::infinity() : cost.get<double>();
-    const json& ttf = Field(doc, "time_to_first", path);
+    const json& ttf = get("time_to_first");
     f.time_to_first = ttf.is_null() ? -1 : ttf.get<double>();
-    for (const json& s : Field(doc, "solutions", path)) {
+    for (const json& s : get("solutions")) {
       f.solutions.push_back({s.at("time").get<double>(), s.at("cost").get<double>(),
                              s.value("iteration", uint64_t{0})});
     }
-    if (doc.contains("counters")) f.counters = PlanCountersFromJson(doc["counters"]);
+    if (doc.contains("counters")) f.counters = PlanCountersFromJson(get("counters"));
   } catch (const json::exception& e) {
-    throw InputError(StrCat("plan file '", path, "': a field has the wrong type: ", e.what()));
+    // nlohmann's text after its "[json.exception.type_error.302] " tag.
+    const std::string what = e.what();
+    const size_t tag = what.find("] ");
+    throw InputError(StrCat("plan file '", path, "': field '", field, "' has the wrong type: ",
+                            tag == std::string::npos ? what : what.substr(tag + 2)));
   }
   return f;
 }

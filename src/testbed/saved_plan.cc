@@ -37,6 +37,7 @@ PlanResult PlanFromFile(const ManipulationProblem& problem, const PlanFile& f,
   same("flange", f.flange, request.flange);
   same("task", f.task, TaskName(problem.task));
   same("scene_name", f.scene_name, PortableName(request.scene));
+  same("tcp_site", f.tcp_site, "tcp");  // every composed end effector's tool frame
   if (f.seed != problem.scene.request.seed) {
     Mismatch(path, "seed", StrCat("is ", f.seed, ", the problem's is ", problem.scene.request.seed));
   }
@@ -47,6 +48,16 @@ PlanResult PlanFromFile(const ManipulationProblem& problem, const PlanFile& f,
   if (f.path.size() < 2) Mismatch(path, "path", "has fewer than two waypoints");
   for (size_t i = 0; i < f.path.size(); ++i) {
     if (!f.path[i].allFinite()) Mismatch(path, StrCat("path[", i, "]"), "has a non-finite value");
+    if (!robot.WithinLimits(f.path[i], 1e-6)) {
+      for (int j = 0; j < robot.num_joints(); ++j) {
+        const double q = f.path[i][j];
+        if (q < robot.lower()[j] - 1e-6 || q > robot.upper()[j] + 1e-6) {
+          Mismatch(path, StrCat("path[", i, "]"),
+                   StrCat("has ", f.joints[j], " = ", q, ", outside its limits [", robot.lower()[j],
+                          ", ", robot.upper()[j], "]"));
+        }
+      }
+    }
   }
   if ((f.path.front() - problem.q_start).cwiseAbs().maxCoeff() > 1e-6) {
     Mismatch(path, "path[0]", "is not the problem's start configuration");
