@@ -21,8 +21,16 @@ struct OutputOptions {
   PlotOptions plot;
 };
 
-/// Writes the data files, then the plots. Throws InputError when a file cannot be written and
-/// std::runtime_error when the plots cannot be drawn (the data files are written by then).
+/// Throws InputError unless `dir` can take a benchmark's outputs: a folder that does not exist
+/// yet (under one that does), an empty folder, or the outputs of an earlier run and nothing
+/// else. Commands call it before the long work, so a bad --out fails at once.
+void CheckOutputFolder(const std::filesystem::path& dir);
+
+/// Writes the data files, then the plots, into a fresh folder beside `dir` that then replaces
+/// it whole: a failure leaves an earlier run's outputs as they were, and no file of an earlier
+/// run (an old plot) stays beside new records. Throws InputError when `dir` fails
+/// CheckOutputFolder or a file cannot be written, and std::runtime_error when the plots cannot
+/// be drawn (the data files are in place by then).
 void WriteOutputs(const BenchRecords& records, const std::filesystem::path& dir,
                   const OutputOptions& options = {});
 

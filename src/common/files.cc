@@ -14,6 +14,7 @@ void CheckOutputPath(const std::filesystem::path& path, std::string_view what) {
   std::error_code ec;
   if (path.empty()) fail("no file name");
   if (std::filesystem::is_directory(path, ec)) fail("it is a folder");
+  if (!path.has_filename()) fail("it names a folder, not a file");
   const std::filesystem::path parent = path.parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
     fail("its folder does not exist");

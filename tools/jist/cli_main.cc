@@ -1,7 +1,10 @@
 // jist: pick-and-place motion planning in clutter (the JIST planner) on a MuJoCo testbed.
 // The whole command line, for the `jist` program and for the Python package's `jist` command.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -34,6 +37,14 @@ int Main(int argc, const char* const* argv, bool throw_input_errors) {
   jist::cli::RegisterBench(app);
   jist::cli::RegisterBenchMerge(app);
   try {
+    // CLI11 says only "A subcommand is required" for a word that names none.
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    if (argc > 1 && argv[1][0] != '-' &&
+        std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      throw InputError(StrCat("unknown command '", argv[1], "'", DidYouMean(argv[1], names),
+                              "; the commands: ", JoinNames(names)));
+    }
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (throw_input_errors && e.get_exit_code() != 0) throw InputError(e.what());

@@ -266,6 +266,7 @@ void RegisterBench(CLI::App& app) {
       return;
     }
     if (o->out.empty()) throw InputError("--out: give the output folder");
+    bench::CheckOutputFolder(o->out);
     if (!o->image_sheets.empty() && !o->execute) {
       throw InputError("--image-sheets needs --execute: the sheets show executions");
     }
@@ -303,6 +304,7 @@ void RegisterBenchMerge(CLI::App& app) {
   cmd->add_flag("--allow-partial", *allow_partial, "Merge even when some trials are missing");
   cmd->add_flag("--no-plots", *no_plots, "Skip the plots (no Python needed)");
   cmd->callback([=] {
+    bench::CheckOutputFolder(*out);
     std::vector<bench::BenchRecords> slices;
     for (const std::string& d : *dirs) slices.push_back(bench::ReadRecords(d));
     const bench::BenchRecords merged = bench::MergeRecords(slices, *dirs, *allow_partial);

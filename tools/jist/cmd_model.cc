@@ -3,6 +3,7 @@
 
 #include "common/check.h"
 #include "commands.h"
+#include "common/files.h"
 #include "model/compose.h"
 
 namespace jist::cli {
@@ -23,10 +24,9 @@ void RegisterModel(CLI::App& app) {
                   "attachment_site, else the chain's last link)");
   cmd->add_option("--out", *out, "Output MJCF file")->required();
   cmd->callback([request, out] {
+    CheckOutputPath(*out, "--out");
     const ComposedModel composed = Compose(*request);
-    std::ofstream file(*out);
-    if (!file) throw InputError(StrCat("--out: cannot write '", *out, "'"));
-    file << composed.xml;
+    WriteFileReplacing(*out, composed.xml, "--out");
     std::printf("wrote %s: %s + %s on arm '%s' (%zu always-touching body pairs excluded)\n",
                 out->c_str(), composed.robot_id.c_str(), composed.gripper_id.c_str(),
                 composed.arm.c_str(), composed.always_touching.size());

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "benchmark/trial.h"
 #include "commands.h"
@@ -75,6 +76,7 @@ void AddPlanningOptions(CLI::App* cmd, PlanningOptions& o) {
   cmd->add_option("--time", o.time, "Planning time in seconds (anytime planners use all of it)")
       ->capture_default_str();
   cmd->add_option("--iterations", o.iterations, "Stop after this many iterations instead (0: no cap)")
+      ->check(WholeNumberText("N", std::numeric_limits<uint64_t>::max(), ""))
       ->capture_default_str();
   cmd->add_flag("--first-solution", o.first_solution,
                 "Stop at the first solution instead of improving it until --time");
@@ -117,6 +119,27 @@ TrialRequest MakeTrialRequest(const SceneRequest& scene, const PlanningOptions& 
   return r;
 }
 
+namespace {
+
+// PLAN.scene.xml is jist's to write only when it is absent or an earlier composed scene:
+// `--out notes.json` must not overwrite a user's notes.scene.xml.
+void CheckSceneBesidePlan(const std::filesystem::path& scene_path) {
+  CheckOutputPath(scene_path, "--out");
+  std::error_code ec;
+  if (!std::filesystem::exists(scene_path, ec)) return;
+  std::ifstream in(scene_path);
+  std::string head(512, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  if (head.find("composed by jist") == std::string::npos) {
+    throw InputError(StrCat("--out: '", scene_path.string(), "', where the plan's scene goes, "
+                            "exists and was not written by jist; move it or choose another "
+                            "--out"));
+  }
+}
+
+}  // namespace
+
 void RegisterPlan(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "plan", "Plan a pick or a place in a scene and write the plan (JSON) and the scene (MJCF)");
@@ -147,6 +170,11 @@ void RegisterPlan(CLI::App& app) {
   AddTrajectoryOptions(cmd, *trajectory);
   cmd->callback([=] {
     CheckOutputPath(*out, "--out");
+    // The scene next to the plan, named after it.
+    const std::filesystem::path plan_path(*out);
+    const std::filesystem::path scene_path =
+        plan_path.parent_path() / (plan_path.stem().string() + ".scene.xml");
+    CheckSceneBesidePlan(scene_path);
     if (!trajectory->file.empty()) CheckOutputPath(trajectory->file, "--trajectory");
     TrialRequest trial = MakeTrialRequest(*request, *o);
     trial.problem.check_follow_up = !*paper_goal_test;
@@ -158,17 +186,14 @@ void RegisterPlan(CLI::App& app) {
     Rng rng(*bench_seed ? bench::PlannerSeed(request->seed, o->planner) : request->seed);
     PathValidation validation;
     const PlanResult result = PlanTrial(problem, trial, rng, nullptr, &validation);
-    // The scene next to the plan, named after it.
-    const std::filesystem::path plan_path(*out);
-    const std::filesystem::path scene_path =
-        plan_path.parent_path() / (plan_path.stem().string() + ".scene.xml");
-    {
-      std::ofstream scene(scene_path);
-      if (!scene) throw InputError(StrCat("cannot write '", scene_path.string(), "'"));
-      scene << problem.scene.composed.xml;
+    // An unsolved run does not replace a plan that is there: it may be the solved one.
+    std::error_code ec;
+    const bool keep_earlier = !result.solved() && std::filesystem::exists(plan_path, ec);
+    if (!keep_earlier) {
+      WriteFileReplacing(scene_path, problem.scene.composed.xml, "--out");
+      WritePlanFile(MakePlanFile(problem, result, o->planner, scene_path.filename().string()),
+                    *out);
     }
-    WritePlanFile(MakePlanFile(problem, result, o->planner, scene_path.filename().string()),
-                  *out);
     std::printf("  status: %s", PlanStatusName(result.status));
     if (result.solved()) {
       std::printf(", cost %.3f (DISP), first solution after %.3f s, %zu improvements, %zu "
@@ -217,7 +242,11 @@ void RegisterPlan(CLI::App& app) {
                   "them collides\n",
                   static_cast<unsigned long long>(c.rejected_follow_up));
     }
-    std::printf("wrote %s and %s\n", out->c_str(), scene_path.string().c_str());
+    if (keep_earlier) {
+      std::printf("not solved: %s is kept as it was\n", out->c_str());
+    } else {
+      std::printf("wrote %s and %s\n", out->c_str(), scene_path.string().c_str());
+    }
     WriteTrajectoryIfAsked(*trajectory, *problem.robot, result, trial.execution.transit);
     if (!result.solved()) throw PlanNotSolved();
   });

@@ -1,22 +1,48 @@
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <limits>
 
 #include "commands.h"
+#include "common/files.h"
 #include "common/check.h"
 #include "manipulation/problem.h"
 #include "scene/scene_builder.h"
 
 namespace jist::cli {
 
-const CLI::Validator kSeedText(
+CLI::Validator WholeNumberText(const std::string& name, uint64_t max, const std::string& note) {
+  return CLI::Validator(
+      [max, note](std::string& text) -> std::string {
+        // Checked as text: CLI11 would wrap "-1" into an unsigned and saturate past 2^64.
+        const bool digits = !text.empty() && text.size() <= 20 &&
+                            text.find_first_not_of("0123456789") == std::string::npos;
+        const bool fits = digits && (text.size() < 20 || text <= "18446744073709551615");
+        if (fits && std::stoull(text) <= max) return "";
+        return StrCat("'", text, "': expected a whole number in 0 .. ", max, note);
+      },
+      name);
+}
+
+const CLI::Validator kSeedText =
+    WholeNumberText("SEED", std::numeric_limits<uint64_t>::max(), "");
+
+namespace {
+
+// --clearance in metres, 0 .. kMaxClearance; leaving it out keeps the scene's own.
+const CLI::Validator kClearanceText(
     [](std::string& text) -> std::string {
-      const bool digits = !text.empty() && text.size() <= 20 &&
-                          text.find_first_not_of("0123456789") == std::string::npos;
-      // 20 digits may still exceed 2^64 - 1 = 18446744073709551615.
-      if (digits && (text.size() < 20 || text <= "18446744073709551615")) return "";
-      return StrCat("'", text, "': expected a whole number in 0 .. 18446744073709551615");
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (!text.empty() && end == text.c_str() + text.size() && v >= 0 && v <= kMaxClearance) {
+        return "";
+      }
+      return StrCat("'", text, "': expected a gap in 0 .. ", kMaxClearance,
+                    " m (leave --clearance out for the scene's own)");
     },
-    "SEED");
+    "M");
+
+}  // namespace
 
 void AddSceneOptions(CLI::App* cmd, SceneRequest& request) {
   cmd->add_option("--robot", request.robot,
@@ -39,10 +65,15 @@ void AddSceneOptions(CLI::App* cmd, SceneRequest& request) {
       ->check(kSeedText)
       ->capture_default_str();
   cmd->add_option("--objects", request.objects,
-                  "Number of clutter objects (default: the scene's own, table 12, shelf 4)");
+                  StrCat("Number of clutter objects, 0 .. ", kMaxClutterObjects,
+                         " (default: the scene's own, table 12, shelf 4)"))
+      ->check(WholeNumberText("N", kMaxClutterObjects,
+                              " clutter objects (leave --objects out for the scene's own)"));
   cmd->add_option("--clearance", request.clearance,
-                  "Gap left around the target in m, the clutter density (default: the scene's "
-                  "own, table 0.057, shelf 0.022)");
+                  StrCat("Gap left around the target in m, 0 .. ", kMaxClearance,
+                         ", the clutter density (default: the scene's own, table 0.057, shelf "
+                         "0.022)"))
+      ->check(kClearanceText);
 }
 
 void RegisterScene(CLI::App& app) {
@@ -60,11 +91,10 @@ void RegisterScene(CLI::App& app) {
   cmd->callback([request, out] {
     // The scene a pick of this request plans in: the clutter is redrawn while no goal is
     // reachable without collision (the same world `jist plan` and `jist run` use).
+    CheckOutputPath(*out, "--out");
     const ManipulationProblem problem = MakeProblem(*request, Task::kPick);
     const Scene& scene = problem.scene;
-    std::ofstream file(*out);
-    if (!file) throw InputError(StrCat("--out: cannot write '", *out, "'"));
-    file << scene.composed.xml;
+    WriteFileReplacing(*out, scene.composed.xml, "--out");
     const SceneObject& t = scene.target();
     const std::string arm = scene.composed.arm == "arm" ? "" : " (" + scene.composed.arm + " arm)";
     std::printf("wrote %s: %s + %s%s at the %s, seed %llu\n", out->c_str(),

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "common/files.h"
 #include "common/check.h"
 #include "model/mujoco_load.h"
 #include "model/urdf_import.h"
@@ -107,12 +108,9 @@ void RegisterUrdf2Mjcf(CLI::App& app) {
     if (prefix->count() > 0) args->options.prefix = args->prefix;
     if (!args->home.empty()) args->options.home = ParseHome(args->home);
     std::vector<std::string> notes;
+    CheckOutputPath(args->out, "--out");
     const std::string xml = UrdfFileToMjcf(args->urdf, args->options, &notes);
-    std::ofstream file(args->out);
-    if (!file) throw InputError(StrCat("--out: cannot write '", args->out, "'"));
-    file << xml;
-    file.close();
-    if (!file) throw InputError(StrCat("--out: cannot write '", args->out, "'"));
+    WriteFileReplacing(args->out, xml, "--out");
     std::printf("wrote %s (converted from %s)\nnotes:\n", args->out.c_str(), args->urdf.c_str());
     for (const std::string& note : notes) std::printf("  - %s\n", note.c_str());
     std::fflush(stdout);

@@ -30,8 +30,10 @@ void RegisterRun(CLI::App& app);       // cmd_run.cc
 void RegisterBench(CLI::App& app);     // cmd_bench.cc
 void RegisterBenchMerge(CLI::App& app);  // cmd_bench.cc
 
-/// Checks a seed's text before CLI11 converts it, which would wrap "-1" and saturate 2^64: a
-/// whole number in 0 .. 2^64 - 1.
+/// Checks a whole number's text before CLI11 converts it, which would wrap "-1" into an
+/// unsigned and saturate past 2^64: digits only, at most `max`. `note` ends the message.
+CLI::Validator WholeNumberText(const std::string& name, uint64_t max, const std::string& note);
+/// A seed: a whole number in 0 .. 2^64 - 1.
 extern const CLI::Validator kSeedText;
 
 /// The options that choose a scene (--robot --gripper --arm --scene --seed --objects
