@@ -63,3 +63,11 @@ if(NOT SKBUILD)
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_package)
   set_tests_properties(install_package PROPERTIES TIMEOUT 600)
 endif()
+
+# The bad-input corpus (tests/bad_input/corpus.py): every case exits 2 with the words of its
+# message, within the time limit (no hang), leaving the user's files as they were.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME bad_input_corpus
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_corpus.py
+                 $<TARGET_FILE:jist> --jobs 2)
+set_tests_properties(bad_input_corpus PROPERTIES TIMEOUT 900)
