@@ -219,7 +219,12 @@ std::shared_ptr<const EeRoadmap> EeRoadmap::Build(
 }
 
 void EeRoadmap::Save(const std::filesystem::path& path) const {
-  std::filesystem::create_directories(path.parent_path());
+  std::error_code ec;
+  std::filesystem::create_directories(path.parent_path(), ec);
+  if (ec) {
+    throw InputError(StrCat("cannot make the cache folder '", path.parent_path().string(), "': ",
+                            ec.message()));
+  }
   // A name of its own per process: two processes building the same roadmap (parallel tests,
   // cluster jobs) must not write into one file; the last rename wins, both files are whole.
   const std::filesystem::path partial = StrCat(path.string(), ".partial.", getpid());
@@ -246,9 +251,20 @@ void EeRoadmap::Save(const std::filesystem::path& path) const {
     w.Put(steps_.data(), steps_.size());
     const uint64_t checksum = w.checksum();
     out.write(reinterpret_cast<const char*>(&checksum), sizeof(checksum));
-    if (!out) throw InputError(StrCat("cannot write the roadmap cache '", partial.string(), "'"));
+    out.flush();
+    if (!out) {
+      out.close();
+      std::filesystem::remove(partial, ec);
+      throw InputError(StrCat("cannot write the roadmap cache '", partial.string(), "'"));
+    }
   }
-  std::filesystem::rename(partial, path);  // readers never see a half-written file
+  std::filesystem::rename(partial, path, ec);  // readers never see a half-written file
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);
+    throw InputError(StrCat("cannot write the roadmap cache '", path.string(), "': ",
+                            ec.message()));
+  }
 }
 
 std::shared_ptr<const EeRoadmap> EeRoadmap::Load(const std::filesystem::path& path,
@@ -362,8 +378,9 @@ EeRoadmapPtr LoadOrBuildRoadmap(const CompositionRequest& robot, const EeRoadmap
     roadmap->Save(file);
     if (verbose) std::fprintf(stderr, "  cached in %s\n", file.string().c_str());
   } catch (const InputError& e) {
-    // An unwritable cache only costs time next run; say so.
-    if (verbose) std::fprintf(stderr, "  not cached: %s\n", e.what());
+    // An unwritable cache only costs time next run; say so, quiet or not.
+    std::fprintf(stderr, "jist: warning: the roadmap is not cached (%s); it is built again next "
+                 "time\n", e.what());
   }
   return roadmap;
 }

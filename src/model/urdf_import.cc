@@ -104,6 +104,10 @@ struct CheckedUrdf {
 
 class UrdfChecker {
  public:
+  // Bounds that keep hostile files from running for minutes: far beyond any real robot.
+  static constexpr int kMaxLinks = 1000;
+  static constexpr size_t kMaxDepth = 400;
+
   explicit UrdfChecker(std::string origin) : origin_(std::move(origin)) {}
 
   CheckedUrdf Check(const std::string& text) {
@@ -132,7 +136,10 @@ class UrdfChecker {
     int count = 0;
     for (XMLElement* link = robot->FirstChildElement("link"); link != nullptr;
          link = link->NextSiblingElement("link")) {
-      ++count;
+      if (++count > kMaxLinks) {
+        Fail(StrCat("has more than ", kMaxLinks, " links; robots have tens (a humanoid with "
+                    "hands about a hundred)"));
+      }
       const char* link_name = link->Attribute("name");
       if (link_name == nullptr || *link_name == '\0') {
         Fail(StrCat("<link> number ", count, " has no name=\"...\""));
@@ -409,11 +416,16 @@ class UrdfChecker {
       Fail(StrCat("the links form ", roots.size(), " separate trees (roots: ", JoinNames(roots),
                   "); every link but one must be the child of a joint"));
     }
-    // Walking up from any link must reach the root within as many steps as there are links.
+    // Walking up from any link must reach the root within kMaxDepth steps (and so without a
+    // loop): MuJoCo's MJCF reader nests elements at most 500 deep, each link a body.
     for (const std::string& link : links) {
       std::string at = link;
       for (size_t steps = 0; parent_joint_.count(at) > 0; ++steps) {
         if (steps > links.size()) Fail(StrCat("the joints above link '", link, "' form a loop"));
+        if (steps >= kMaxDepth) {
+          Fail(StrCat("link '", link, "' hangs more than ", kMaxDepth, " joints below the root; "
+                      "MuJoCo's MJCF nests bodies at most about 500 deep"));
+        }
         at = joints_.at(parent_joint_.at(at)).parent;
       }
     }

@@ -293,6 +293,11 @@ def _cli_cases():
         Case("cli/plan-without-out", ["plan"], ["--out is required"]),
         Case("cli/plan-out-folder-missing", ["plan", "--out", "{d}/no/such/p.json"],
              ["--out: cannot write", "no/such/p.json", "its folder does not exist"]),
+        # A cache folder that cannot be made only costs time: the run goes on, with a warning.
+        Case("cli/plan-cache-dir-unwritable",
+             ["plan", "--robot", "iiwa14", "--gripper", "parallel", "--iterations", "300",
+              "--roadmap-vertices", "100", "--cache-dir", "/proc/jist-cache", "--out", "{d}/p.json"],
+             ["jist: warning: the roadmap is not cached", "it is built again next time"], code=0),
         Case("cli/plan-out-is-folder", ["plan", "--out", "{d}"], ["--out"]),
         Case("cli/plan-out-trailing-slash", ["plan", "--out", "{d}/"],
              ["--out: cannot write '{d}/' (it is a folder)"], absent=[".scene.xml"]),
@@ -369,6 +374,18 @@ _ARM_URDF = """<?xml version="1.0"?>
 """
 
 
+def _chain_urdf(n):
+    """A serial chain of n links: far more than any robot, and deeper than MJCF nests."""
+    inertial = ('<inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" '
+                'iyz="0" izz="0.01"/></inertial>')
+    links = "".join(f'<link name="l{i}">{inertial}</link>' for i in range(n))
+    joints = "".join(
+        f'<joint name="j{i}" type="revolute"><parent link="l{i - 1}"/><child link="l{i}"/>'
+        f'<origin xyz="0 0 0.01"/><axis xyz="0 0 1"/>'
+        f'<limit lower="-1" upper="1" effort="1" velocity="1"/></joint>' for i in range(1, n))
+    return f'<robot name="chain">{links}{joints}</robot>'
+
+
 def _urdf_cases():
     def u(name, text, expect):
         return Case(f"urdf/{name}", ["urdf2mjcf", "{d}/r.urdf", "--out", "{d}/r.xml"], expect,
@@ -399,6 +416,10 @@ def _urdf_cases():
              {"r.urdf": a.replace('<box size="0.04 0.04 0.02"/>', '<mesh filename="package://none/m.stl"/>')}),
         u("velocity-zero", a.replace('velocity="1.5"', 'velocity="0"'), ["velocity"]),
         u("effort-nan", a.replace('effort="100"', 'effort="nan"'), ["effort"]),
+        u("20000-link-chain", _chain_urdf(20000),
+          ["has more than 1000 links; robots have tens"]),
+        u("chain-deeper-than-mjcf-nests", _chain_urdf(600),
+          ["link 'l401' hangs more than 400 joints below the root"]),
         u("axis-zero", a.replace('<axis xyz="0 1 0"/>', '<axis xyz="0 0 0"/>'), ["axis"]),
     ]
 
