@@ -5,6 +5,7 @@
 #include <set>
 
 #include "common/check.h"
+#include "jist/ee_roadmap.h"
 #include "planners/registry.h"
 #include "scene/families.h"
 
@@ -151,8 +152,9 @@ void ValidateSuite(const BenchSuite& s) {
   if (s.time_limit == 0 && s.iteration_limit == 0) {
     throw InputError("--time 0: give a positive time or --iterations");
   }
-  if (s.roadmap_vertices < 10) {
-    throw InputError(StrCat("--roadmap-vertices ", s.roadmap_vertices, ": expected at least 10"));
+  if (s.roadmap_vertices < 10 || s.roadmap_vertices > kMaxRoadmapVertices) {
+    throw InputError(StrCat("--roadmap-vertices ", s.roadmap_vertices, ": expected 10 .. ",
+                            kMaxRoadmapVertices));
   }
   if (s.checkpoints.empty()) throw InputError("--checkpoints: give at least one checkpoint");
   const double budget =

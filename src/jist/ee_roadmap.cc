@@ -89,8 +89,9 @@ uint64_t EeRoadmap::ModelHash(const ComposedModel& robot) {
 std::shared_ptr<const EeRoadmap> EeRoadmap::Build(
     const ComposedModel& composed, const EeRoadmapSettings& settings,
     const std::function<void(const char*, int, int)>& progress) {
-  if (settings.vertices < 2) {
-    throw InputError(StrCat("roadmap vertices: ", settings.vertices, " must be at least 2"));
+  if (settings.vertices < 2 || settings.vertices > kMaxRoadmapVertices) {
+    throw InputError(StrCat("roadmap vertices: ", settings.vertices, " must be in 2 .. ",
+                            kMaxRoadmapVertices));
   }
   if (!(settings.pose_resolution > 0)) {
     throw InputError(StrCat("roadmap pose resolution: ", settings.pose_resolution,

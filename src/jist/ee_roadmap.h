@@ -23,6 +23,9 @@
 
 namespace jist {
 
+/// The largest R_ee built: forty times the paper's, a few hundred MB; more is a typing error.
+inline constexpr int kMaxRoadmapVertices = 1000000;
+
 struct EeRoadmapSettings {
   int vertices = 25000;          ///< |V_ee| (the paper's size)
   int neighbors = 0;             ///< per vertex; 0: ceil(log |V|)

@@ -82,6 +82,15 @@ CatalogEntry MenagerieEntry(const std::string& name, const char* field) {
 }  // namespace
 
 std::string ReadTextFile(const std::filesystem::path& path) {
+  // Model files are kilobytes to a few megabytes; a huge one is a wrong path or a hostile one,
+  // refused before it fills the memory.
+  constexpr std::uintmax_t kMaxBytes = std::uintmax_t{1} << 30;
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxBytes) {
+    throw InputError(StrCat("file '", path.string(), "' is ", size, " bytes; text inputs are at "
+                            "most ", kMaxBytes, " bytes"));
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(StrCat("cannot read file '", path.string(), "'"));
   std::ostringstream buffer;

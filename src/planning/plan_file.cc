@@ -1,5 +1,6 @@
 #include "planning/plan_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -165,6 +166,16 @@ PlanFile ReadPlanFile(const std::string& path) {
   const json& format = Field(doc, "format", path);
   if (format != "jist-plan/1") {
     Bad(path, "format", StrCat("is ", JsonExcerpt(format), "; this version reads \"jist-plan/1\""));
+  }
+  static const std::vector<std::string> kFields = {
+      "format", "scene", "robot", "gripper", "arm", "flange", "scene_name", "task", "seed",
+      "planner", "status", "message", "joints", "tcp_site", "path", "goals", "goal_finals",
+      "goal_index", "attached", "cost", "time_to_first", "solutions", "counters"};
+  for (const auto& [key, value] : doc.items()) {
+    if (std::find(kFields.begin(), kFields.end(), key) == kFields.end()) {
+      Bad(path, key.size() > 64 ? key.substr(0, 64) + "..." : key,
+          StrCat("is not a field of jist-plan/1", DidYouMean(key, kFields)));
+    }
   }
   PlanFile f;
   std::string field;  // the field being read, for the message of a type error

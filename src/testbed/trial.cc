@@ -156,9 +156,9 @@ PlanResult PlanTrial(const ManipulationProblem& problem, const TrialRequest& req
   PlanningProblem planning = MakePlanningProblem(problem);
   auto t0 = Clock::now();
   if (planner.needs_roadmap) {
-    if (request.roadmap_vertices < 100) {
-      throw InputError(StrCat("roadmap_vertices ", request.roadmap_vertices,
-                              ": must be at least 100"));
+    if (request.roadmap_vertices < 100 || request.roadmap_vertices > kMaxRoadmapVertices) {
+      throw InputError(StrCat("roadmap_vertices ", request.roadmap_vertices, ": must be in 100 .. ",
+                              kMaxRoadmapVertices));
     }
     CompositionRequest robot;
     robot.robot = problem.scene.request.robot;

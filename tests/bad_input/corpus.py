@@ -262,9 +262,13 @@ def _cli_cases():
     for value in ["abc", "1s"]:
         cases.append(Case(f"cli/plan--time={value}", plan + ["--time", value],
                           ["--time", value], absent=["p.json"]))
-    for value in ["1", "-5", "99"]:
+    for value in ["1", "-5", "99", "1000001", "2000000000"]:
         cases.append(Case(f"cli/plan--roadmap-vertices={value}", plan + ["--roadmap-vertices", value],
-                          [f"roadmap_vertices {value}: must be at least 100"], absent=["p.json"]))
+                          [f"roadmap_vertices {value}: must be in 100 .. 1000000"], absent=["p.json"]))
+    for value in ["5", "2000000000"]:
+        cases.append(Case(f"cli/bench--roadmap-vertices={value}",
+                          ["bench", "--suite", "tiny", "--roadmap-vertices", value, "--out", "{d}/o"],
+                          [f"--roadmap-vertices {value}: expected 10 .. 1000000"], absent=["o"]))
     names = [
         ("--robot", "foo", "unknown robot 'foo'; valid ids: baxter, iiwa14, sda10f"),
         ("--gripper", "foo", "unknown gripper 'foo'; valid ids: parallel, reflex, vacuum"),
@@ -508,6 +512,8 @@ def _plan_file_cases():
         edited("solutions-not-array", _set(["solutions"], [{"time": "x"}]),
                ["field 'solutions' has the wrong type"]),
         edited("format-missing", _delete(["format"]), ["format"]),
+        edited("unknown-field", _set(["costs"], 1),
+               ["costs is not a field of jist-plan/1 (did you mean 'cost'?)"]),
         edited("scene-name-other", _set(["scene_name"], "shelf"),
                ["path[0] is not the problem's start configuration"]),
         p("not-json", "{", ["plan file", "is not valid JSON"]),

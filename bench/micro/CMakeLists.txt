@@ -1,5 +1,5 @@
 # Micro-benchmarks (Google Benchmark): costs of the planner's inner operations. They measure;
-# they are not tests. Run: build/bench/bench_micro
+# they are not tests. Run: build/bench/micro/bench_micro
 find_package(benchmark)
 if(NOT benchmark_FOUND)
   message(FATAL_ERROR "the micro-benchmarks need Google Benchmark: run tools/install-deps.sh "
