@@ -428,6 +428,47 @@ void AddWristCamera(XMLElement* gripper_root, const mjModel* gripper, const std:
   element->InsertEndChild(camera);
 }
 
+// Numbers MuJoCo compiles but no robot, hand or scene has: near 1e300 they overflow the
+// bounding volumes of the collision code, which then recurses without end.
+void CheckMagnitudes(const mjModel* m, const std::string& origin) {
+  constexpr double kMaxLength = 1000;   // m
+  constexpr double kMaxMass = 1e6;      // kg
+  const auto name = [&](mjtObj type, int id) {
+    const char* n = mj_id2name(m, type, id);
+    return n ? StrCat("'", n, "'") : StrCat("#", id);
+  };
+  const auto check = [&](const mjtNum* v, int count, double limit, const char* kind,
+                         mjtObj type, int id, const char* field, const char* unit) {
+    for (int i = 0; i < count; ++i) {
+      if (!(std::abs(v[i]) <= limit)) {
+        throw InputError(StrCat("MJCF ", origin, ": ", kind, " ", name(type, id), " has ", field,
+                                " ", v[i], "; a model's values stay within +-", limit, " ",
+                                unit));
+      }
+    }
+  };
+  for (int b = 0; b < m->nbody; ++b) {
+    check(m->body_pos + 3 * b, 3, kMaxLength, "body", mjOBJ_BODY, b, "pos", "m");
+    check(m->body_ipos + 3 * b, 3, kMaxLength, "body", mjOBJ_BODY, b, "inertial pos", "m");
+    check(m->body_mass + b, 1, kMaxMass, "body", mjOBJ_BODY, b, "mass", "kg");
+  }
+  for (int g = 0; g < m->ngeom; ++g) {
+    check(m->geom_pos + 3 * g, 3, kMaxLength, "geom", mjOBJ_GEOM, g, "pos", "m");
+    check(m->geom_size + 3 * g, 3, kMaxLength, "geom", mjOBJ_GEOM, g, "size", "m");
+  }
+  for (int s = 0; s < m->nsite; ++s) {
+    check(m->site_pos + 3 * s, 3, kMaxLength, "site", mjOBJ_SITE, s, "pos", "m");
+  }
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_limited[j]) {
+      check(m->jnt_range + 2 * j, 2, kMaxLength, "joint", mjOBJ_JOINT, j, "range", "(rad or m)");
+    }
+  }
+  for (int c = 0; c < m->ncam; ++c) {
+    check(m->cam_pos + 3 * c, 3, kMaxLength, "camera", mjOBJ_CAMERA, c, "pos", "m");
+  }
+}
+
 // DISP measures the end effector by the convex hull of its hull_<i> sites; sites on a line or
 // in a plane give a hull without volume, and every distance to it degenerates.
 void CheckHullSpansVolume(const mjModel* gripper, const std::string& origin) {
@@ -604,6 +645,8 @@ ComposedModel Compose(const CompositionRequest& request) {
   CheckCompiler(gripper);
   const MjModelPtr robot_alone = LoadModelFromXml(robot_xml, robot_entry.mjcf.string());
   const MjModelPtr gripper_alone = LoadModelFromXml(gripper_xml, gripper_entry.mjcf.string());
+  CheckMagnitudes(robot_alone.get(), robot.origin);
+  CheckMagnitudes(gripper_alone.get(), gripper.origin);
   const NamedKeyframe robot_home = ReadKeyframe(robot_alone.get(), "home", robot.origin);
   const NamedKeyframe gripper_open = ReadKeyframe(gripper_alone.get(), "open", gripper.origin);
   const NamedKeyframe gripper_closed =
@@ -736,8 +779,9 @@ ComposedModel Compose(const CompositionRequest& request) {
   }
   composer->Finish();
   out.xml = PrintDocument(composer->doc());
-  LoadModelFromXml(out.xml, StrCat("the composed model of ", out.robot_id, " + ",
-                                   out.gripper_id));  // fails loudly if anything is off
+  const std::string composed = StrCat("the composed model of ", out.robot_id, " + ", out.gripper_id);
+  // Fails loudly if anything is off; the scene's parts are checked here, in the whole.
+  CheckMagnitudes(LoadModelFromXml(out.xml, composed).get(), composed);
   return out;
 }
 
