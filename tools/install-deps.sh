@@ -7,7 +7,9 @@
 #   tools/install-deps.sh              build jist, plan, execute, render, video, plots (the demo)
 #   tools/install-deps.sh --tests      also GoogleTest, Google Benchmark, a one-node Slurm
 #                                      cluster, Chromium and playwright-core for the test suite
-#                                      (tools/test.sh)
+#                                      (tools/test.sh), and clang 14 with its sanitizer and
+#                                      libFuzzer runtimes for its sanitizer stage
+#                                      (tools/sanitize.sh)
 #   tools/install-deps.sh --cluster    also Slurm and munge, for `jist bench` on a cluster
 #
 # Idempotent: what is already present is skipped, so it is cheap to run before every build.
@@ -40,6 +42,7 @@ tests=(
   libbenchmark-dev         # micro-benchmarks
   "${cluster[@]}"          # tests/slurm_bench_test.sh runs a one-node cluster
   chromium                 # tests/replay_test.sh opens the replay page headless
+  clang-14 libclang-rt-14-dev llvm-14  # tools/sanitize.sh: ASan, UBSan, TSan, libFuzzer, llvm-symbolizer
 )
 with_tests=0
 
@@ -47,7 +50,7 @@ for arg in "$@"; do
   case "$arg" in
     --tests) packages+=("${tests[@]}"); with_tests=1 ;;
     --cluster) packages+=("${cluster[@]}") ;;
-    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "install-deps: unknown option '$arg' (allowed: --tests, --cluster)" >&2; exit 2 ;;
   esac
 done
