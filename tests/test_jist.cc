@@ -1,8 +1,10 @@
 // The JIST planner: the end-effector roadmap and its cache, the MSMO A* heuristic, and the
 // planner's properties on seeded problems for every robot (solved within an iteration cap,
 // valid under MuJoCo's contacts, anytime, branch and bound, deterministic), plus bad input.
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -140,6 +142,47 @@ TEST_F(Roadmaps, TheCacheRoundTripsAndDetectsCorruptAndStaleFiles) {
   const EeRoadmapPtr third = LoadOrBuildRoadmap(RobotAlone("iiwa14", "vacuum"), settings, dir, false);
   EXPECT_EQ(third->num_edges(), first->num_edges());
   EXPECT_NE(EeRoadmap::Load(cached, first->model_hash(), settings, &why), nullptr) << why;
+}
+
+// Each count of the header, damaged to a value the range check alone lets through: the file's
+// size gives it away before anything is allocated, and LoadOrBuild rebuilds.
+TEST_F(Roadmaps, ADamagedHeaderCountIsCorruptAndAllocatesNothing) {
+  EeRoadmapSettings settings;
+  settings.vertices = 100;
+  const std::string dir = testing::TempDir() + "/damaged_header";
+  std::filesystem::create_directories(dir);
+  const EeRoadmapPtr built = LoadOrBuildRoadmap(RobotAlone("iiwa14", "vacuum"), settings, dir, false);
+  const std::string cached = dir + "/roadmap_iiwa14_vacuum_arm_v100.bin";
+  ASSERT_TRUE(std::filesystem::exists(cached));
+  std::string good;
+  {
+    std::ifstream in(cached, std::ios::binary);
+    good.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  // Offsets after the magic (8), version (4), model hash (8) and settings hash (8).
+  const std::vector<std::pair<std::string, std::pair<int, int32_t>>> damage = {
+      {"vertices", {28, 100000000}},
+      {"hull points", {32, 1 << 30}},
+      {"joints", {36, 1 << 30}},
+      {"edges", {40, 2000000000}},
+      {"hull points, one more", {32, built->hull_points() + 1}},
+  };
+  for (const auto& [what, at] : damage) {
+    std::string bytes = good;
+    std::memcpy(bytes.data() + at.first, &at.second, sizeof(at.second));
+    {
+      std::ofstream out(cached, std::ios::binary | std::ios::trunc);
+      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    }
+    std::string why;
+    EXPECT_EQ(EeRoadmap::Load(cached, built->model_hash(), settings, &why), nullptr) << what;
+    EXPECT_NE(why.find("size does not match its header (corrupt)"), std::string::npos)
+        << what << ": " << why;
+    const EeRoadmapPtr rebuilt =
+        LoadOrBuildRoadmap(RobotAlone("iiwa14", "vacuum"), settings, dir, false);
+    EXPECT_EQ(rebuilt->num_edges(), built->num_edges()) << what;
+    EXPECT_EQ(rebuilt->hull_points(), built->hull_points()) << what;
+  }
 }
 
 class Heuristic : public testing::MujocoTest {};

@@ -295,6 +295,26 @@ std::shared_ptr<const EeRoadmap> EeRoadmap::Load(const std::filesystem::path& pa
     *why = "the cache file has impossible sizes (corrupt)";
     return nullptr;
   }
+  // The arrays the header announces must be exactly what the file holds, before anything is
+  // allocated: a damaged count must not ask for gigabytes. Every factor is below 2^31, so no
+  // product or sum below overflows 64 bits.
+  const uint64_t un = static_cast<uint64_t>(n), ue = static_cast<uint64_t>(edges);
+  const uint64_t doubles = un * 3 * static_cast<uint64_t>(r.k_) + un * 7 +
+                           un * static_cast<uint64_t>(r.dof_) + ue;  // hull, pose, q, cost
+  const uint64_t ints = (un + 1) + 2 * ue;                          // offsets, targets, steps
+  const uint64_t payload = doubles * sizeof(double) + ints * sizeof(int) + sizeof(uint64_t);
+  const std::streamoff header_end = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff file_end = in.tellg();
+  in.seekg(header_end);
+  if (header_end < 0 || file_end < header_end ||
+      static_cast<uint64_t>(file_end - header_end) != payload) {
+    *why = StrCat("the cache file's size does not match its header (corrupt): ", n,
+                  " vertices of ", r.k_, " hull points and ", r.dof_, " joints and ", edges,
+                  " edges take ", payload, " bytes after the header, the file has ",
+                  file_end - header_end);
+    return nullptr;
+  }
   r.settings_ = settings;
   r.model_hash_ = file_model;
   r.hull_.resize(static_cast<size_t>(n) * 3 * r.k_);
@@ -321,7 +341,10 @@ std::shared_ptr<const EeRoadmap> EeRoadmap::Load(const std::filesystem::path& pa
   // Structural checks, so a damaged file can never index out of bounds.
   bool ok = r.offsets_[0] == 0 && r.offsets_[n] == edges;
   for (int i = 0; ok && i < n; ++i) ok = r.offsets_[i] <= r.offsets_[i + 1];
-  for (int e = 0; ok && e < edges; ++e) ok = r.targets_[e] >= 0 && r.targets_[e] < n && r.steps_[e] > 0;
+  for (int e = 0; ok && e < edges; ++e) {
+    ok = r.targets_[e] >= 0 && r.targets_[e] < n && r.steps_[e] > 0 && std::isfinite(r.cost_[e]) &&
+         r.cost_[e] >= 0;
+  }
   if (!ok) {
     *why = "the cache file's graph is inconsistent (corrupt)";
     return nullptr;
