@@ -246,7 +246,7 @@ SceneSpec LoadSceneSpec(const std::string& id_or_path, uint64_t seed) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // out_of_range too, for a number such as 1e3000
     throw InputError(StrCat("scene '", file.string(), "' is not valid JSON: ", e.what()));
   }
   const Reader r(file.string());
