@@ -102,8 +102,9 @@ TrialRequest TrialRequestFromJson(const std::string& text) {
   for (const auto& [key, value] : doc.items()) {
     const auto& names = FieldNames();
     if (std::find(names.begin(), names.end(), key) != names.end()) continue;
-    const auto nearest = std::min_element(names.begin(), names.end(), [&](const auto& a, const auto& b) {
-      return EditDistance(key, a) < EditDistance(key, b);
+    // An init-capture: clang before 16 cannot capture a structured binding itself.
+    const auto nearest = std::min_element(names.begin(), names.end(), [&k = key](const auto& a, const auto& b) {
+      return EditDistance(k, a) < EditDistance(k, b);
     });
     throw InputError(StrCat("request field '", key, "' is unknown (did you mean '", *nearest,
                             "'?); the fields are ", JoinNames(names, ", ")));
