@@ -7,6 +7,7 @@
 #include <iterator>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -787,6 +788,51 @@ TEST_F(Jist, PlanFilesRoundTrip) {
   EXPECT_EQ(f.solutions.size(), r.history.size());
   std::ofstream(path) << "{\"format\": \"jist-plan/9\"}";
   EXPECT_THROW(ReadPlanFile(path), InputError);
+}
+
+// The fields of a plan file that are not what they must be, each an InputError naming the
+// file and the field, never a crash: found by fuzzing the reader (tests/fuzz/fuzz_plan.cc).
+TEST(PlanFiles, MalformedValuesAreInputErrorsNamingTheField) {
+  const std::string path = testing::TempDir() + "/malformed_plan.json";
+  auto error_of = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      ReadPlanFile(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no InputError");
+  };
+  // A plan `jist plan` wrote (the fuzz seed), with one field changed at a time.
+  nlohmann::json good;
+  std::ifstream(std::string(JIST_SOURCE_DIR) + "/tests/fuzz/corpus/fuzz_plan/plan_pick_small.json") >> good;
+  ASSERT_EQ(error_of(good.dump()), "no InputError");
+  const std::vector<std::tuple<std::string, nlohmann::json, std::string>> bad = {
+      // Floats out of the integer's range: converting them was undefined behaviour.
+      {"seed", 1e300, "seed is 1e+300; it must be a whole number from 0 to 18446744073709551615"},
+      {"seed", -1, "seed is -1"},
+      {"seed", 2.5, "seed is 2.5"},
+      {"goal_index", -1e300, "goal_index is -1e+300; it must be a whole number"},
+      {"goal_index", 2, "goal_index is 2; it must be -1 (none) or the index of one of the 2 goals"},
+      {"goal_finals", nlohmann::json::array(), "goal_finals must be an array of one pose per goal (2)"},
+      {"counters", nlohmann::json::object({{"iterations", 1e300}}), "counters 'iterations' is 1e+300"},
+  };
+  for (const auto& [field, value, message] : bad) {
+    nlohmann::json doc = good;
+    doc[field] = value;
+    const std::string error = error_of(doc.dump());
+    EXPECT_NE(error.find("malformed_plan.json"), std::string::npos) << error;
+    EXPECT_NE(error.find(message), std::string::npos) << field << ": " << error;
+  }
+  // Without goal_finals (optional), each goal is its own final pose: the goals' arrays agree,
+  // so writing the plan back reads no element past their end.
+  nlohmann::json doc = good;
+  doc.erase("goal_finals");
+  std::ofstream(path) << doc.dump();
+  const PlanFile f = ReadPlanFile(path);
+  ASSERT_EQ(f.goal_finals.size(), f.goals.size());
+  EXPECT_EQ(PlanFileJson(f)["goal_finals"].size(), f.goals.size());
+  EXPECT_TRUE(f.goal_finals[1].translation().isApprox(f.goals[1].translation()));
 }
 
 }  // namespace

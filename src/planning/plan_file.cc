@@ -4,10 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "common/check.h"
+#include "common/json_integer.h"
 #include "model/catalog.h"
 
 namespace jist {
@@ -33,6 +36,14 @@ const json& Field(const json& doc, const char* name, const std::string& path) {
   auto it = doc.find(name);
   if (it == doc.end()) Bad(path, name, "is missing");
   return *it;
+}
+
+// A whole number of the field, in T's range.
+template <class T>
+T Integer(const json& j, const std::string& path, const std::string& field) {
+  if (const std::optional<T> v = JsonInteger<T>(j)) return *v;
+  Bad(path, field, StrCat("is ", j.dump(), "; it must be a whole number from ",
+                          +std::numeric_limits<T>::lowest(), " to ", +std::numeric_limits<T>::max()));
 }
 
 Transform ReadPose(const json& j, const std::string& path, const std::string& field) {
@@ -179,7 +190,7 @@ PlanFile ReadPlanFile(const std::string& path) {
     if (doc.contains("flange")) f.flange = doc["flange"].get<std::string>();
     f.scene_name = Field(doc, "scene_name", path).get<std::string>();
     f.task = Field(doc, "task", path).get<std::string>();
-    f.seed = Field(doc, "seed", path).get<uint64_t>();
+    f.seed = Integer<uint64_t>(Field(doc, "seed", path), path, "seed");
     f.planner = Field(doc, "planner", path).get<std::string>();
     f.status = Field(doc, "status", path).get<std::string>();
     f.joints = Field(doc, "joints", path).get<std::vector<std::string>>();
@@ -194,15 +205,29 @@ PlanFile ReadPlanFile(const std::string& path) {
     }
     const json& goals = Field(doc, "goals", path);
     for (size_t i = 0; i < goals.size(); ++i) f.goals.push_back(ReadPose(goals[i], path, StrCat("goals[", i, "]")));
+    // One final pose per goal, so the goals' arrays always have one size; a file without
+    // them gives each goal its own pose, preshape 0 and no kind.
     if (doc.contains("goal_finals")) {
-      for (size_t i = 0; i < doc["goal_finals"].size(); ++i) {
-        const json& g = doc["goal_finals"][i];
+      const json& finals = doc["goal_finals"];
+      if (!finals.is_array() || finals.size() != f.goals.size()) {
+        Bad(path, "goal_finals", StrCat("must be an array of one pose per goal (", f.goals.size(), ")"));
+      }
+      for (size_t i = 0; i < finals.size(); ++i) {
+        const json& g = finals[i];
         f.goal_finals.push_back(ReadPose(g, path, StrCat("goal_finals[", i, "]")));
         f.goal_preshapes.push_back(g.value("preshape", 0.0));
         f.goal_kinds.push_back(g.value("kind", std::string()));
       }
+    } else {
+      f.goal_finals = f.goals;
+      f.goal_preshapes.assign(f.goals.size(), 0.0);
+      f.goal_kinds.assign(f.goals.size(), std::string());
     }
-    f.goal_index = doc.value("goal_index", -1);
+    f.goal_index = doc.contains("goal_index") ? Integer<int>(doc["goal_index"], path, "goal_index") : -1;
+    if (f.goal_index < -1 || f.goal_index >= static_cast<int>(f.goals.size())) {
+      Bad(path, "goal_index", StrCat("is ", f.goal_index, "; it must be -1 (none) or the index of "
+                                     "one of the ", f.goals.size(), " goals"));
+    }
     const json& attached = Field(doc, "attached", path);
     if (!attached.is_null()) {
       f.attached_body = attached.at("body").get<std::string>();
@@ -213,10 +238,17 @@ PlanFile ReadPlanFile(const std::string& path) {
     const json& ttf = Field(doc, "time_to_first", path);
     f.time_to_first = ttf.is_null() ? -1 : ttf.get<double>();
     for (const json& s : Field(doc, "solutions", path)) {
-      f.solutions.push_back({s.at("time").get<double>(), s.at("cost").get<double>(),
-                             s.value("iteration", uint64_t{0})});
+      const uint64_t iteration =
+          s.contains("iteration") ? Integer<uint64_t>(s["iteration"], path, "solutions[].iteration") : 0;
+      f.solutions.push_back({s.at("time").get<double>(), s.at("cost").get<double>(), iteration});
     }
-    if (doc.contains("counters")) f.counters = PlanCountersFromJson(doc["counters"]);
+    if (doc.contains("counters")) {
+      try {
+        f.counters = PlanCountersFromJson(doc["counters"]);
+      } catch (const InputError& e) {
+        Bad(path, "counters", e.what());
+      }
+    }
   } catch (const json::exception& e) {
     throw InputError(StrCat("plan file '", path, "': a field has the wrong type: ", e.what()));
   }
@@ -274,7 +306,12 @@ PlanCounters PlanCountersFromJson(const nlohmann::json& doc) {
   for (const CounterField& f : kCounterFields) {
     if (!doc.contains(f.name)) continue;
     if (f.count != nullptr) {
-      c.*f.count = doc[f.name].get<uint64_t>();
+      const std::optional<uint64_t> count = JsonInteger<uint64_t>(doc[f.name]);
+      if (!count) {
+        throw InputError(StrCat("'", f.name, "' is ", doc[f.name].dump(),
+                                "; it must be a whole number from 0 to 2^64 - 1"));
+      }
+      c.*f.count = *count;
     } else {
       c.*f.seconds = doc[f.name].get<double>();
     }

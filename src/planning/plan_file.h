@@ -55,7 +55,8 @@ PlanFile ReadPlanFile(const std::string& path);
 
 /// Every counter of a plan as a JSON object (the plan file's and `jist run --json`'s "counters").
 nlohmann::json PlanCountersJson(const PlanCounters& counters);
-/// The counters of such an object (absent ones 0); throws json::exception for a wrong type.
+/// The counters of such an object (absent ones 0); throws InputError for a count that is not a
+/// whole number from 0 to 2^64 - 1, json::exception for a time that is not a number.
 PlanCounters PlanCountersFromJson(const nlohmann::json& doc);
 
 }  // namespace jist
