@@ -209,9 +209,12 @@ TEST_F(Heuristic, TheSearchRunsFromTheGoalsToTheStart) {
     ASSERT_LT(++steps, 10000);
   }
   EXPECT_TRUE(h.is_goal(v));
-  // The heuristic is zero at a goal pose and at most the start's cost-to-go at the start (a
-  // closed neighbour may offer a shorter estimate through a straight DISP hop).
-  EXPECT_NEAR(h.Value(h.hull(h.goal_vertex(0))), 0.0, 1e-12);
+  // The heuristic is zero at a closed goal's pose (the search stops once it reaches the start,
+  // so a goal far from it may stay open: which ones depends on the roadmap's last bits, e.g.
+  // the compiler's) and at most the start's cost-to-go at the start (a closed neighbour may
+  // offer a shorter estimate through a straight DISP hop).
+  ASSERT_TRUE(h.closed(v));
+  EXPECT_NEAR(h.Value(h.hull(v)), 0.0, 1e-12);
   EXPECT_LE(h.Value(h.hull(h.start_vertex())), h.g2(h.start_vertex()) + 1e-9);
   EXPECT_GT(h.Value(h.hull(h.start_vertex())), 0.0);
 }
