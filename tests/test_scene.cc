@@ -320,7 +320,7 @@ TEST_F(SceneFiles, TheFilesViewsReplaceTheDefaultsAndBadOnesAreNamed) {
            {R"("views": [{"name": "v", "lookat": [0,0,1], "distance": 1, "azimuth": 0, "elevation": -90}], "camera":)",
             "views[0].elevation -90"},
            {R"("views": [], "camera":)", "views must be a non-empty array"}}) {
-    const std::string edited = EditedTable([&](std::string& t) { Replace(t, "\"camera\":", bad); });
+    const std::string edited = EditedTable([&b = bad](std::string& t) { Replace(t, "\"camera\":", b); });
     const std::string error = ErrorOf(edited);
     EXPECT_NE(error.find(words), std::string::npos) << error;
   }
