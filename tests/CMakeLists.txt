@@ -29,7 +29,8 @@ foreach(source ${test_sources})
   target_compile_definitions(${name} PRIVATE JIST_BINARY_DIR="${PROJECT_BINARY_DIR}"
                                                 JIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                 JIST_TEST_MENAGERIE_ROOT="${JIST_TEST_MENAGERIE_ROOT}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  # The label is the program, so tools/sanitize.sh can pick programs (ctest -L).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS ${name})
 endforeach()
 
 # `jist run --replay` and its page in headless Chromium (playwright-core): offline, the slider
