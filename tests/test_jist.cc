@@ -1,10 +1,13 @@
 // The JIST planner: the end-effector roadmap and its cache, the MSMO A* heuristic, and the
 // planner's properties on seeded problems for every robot (solved within an iteration cap,
 // valid under MuJoCo's contacts, anytime, branch and bound, deterministic), plus bad input.
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -142,6 +145,47 @@ TEST_F(Roadmaps, TheCacheRoundTripsAndDetectsCorruptAndStaleFiles) {
   EXPECT_NE(EeRoadmap::Load(cached, first->model_hash(), settings, &why), nullptr) << why;
 }
 
+// Each count of the header, damaged to a value the range check alone lets through: the file's
+// size gives it away before anything is allocated, and LoadOrBuild rebuilds.
+TEST_F(Roadmaps, ADamagedHeaderCountIsCorruptAndAllocatesNothing) {
+  EeRoadmapSettings settings;
+  settings.vertices = 100;
+  const std::string dir = testing::TempDir() + "/damaged_header";
+  std::filesystem::create_directories(dir);
+  const EeRoadmapPtr built = LoadOrBuildRoadmap(RobotAlone("iiwa14", "vacuum"), settings, dir, false);
+  const std::string cached = dir + "/roadmap_iiwa14_vacuum_arm_v100.bin";
+  ASSERT_TRUE(std::filesystem::exists(cached));
+  std::string good;
+  {
+    std::ifstream in(cached, std::ios::binary);
+    good.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  // Offsets after the magic (8), version (4), model hash (8) and settings hash (8).
+  const std::vector<std::pair<std::string, std::pair<int, int32_t>>> damage = {
+      {"vertices", {28, 100000000}},
+      {"hull points", {32, 1 << 30}},
+      {"joints", {36, 1 << 30}},
+      {"edges", {40, 2000000000}},
+      {"hull points, one more", {32, built->hull_points() + 1}},
+  };
+  for (const auto& [what, at] : damage) {
+    std::string bytes = good;
+    std::memcpy(bytes.data() + at.first, &at.second, sizeof(at.second));
+    {
+      std::ofstream out(cached, std::ios::binary | std::ios::trunc);
+      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    }
+    std::string why;
+    EXPECT_EQ(EeRoadmap::Load(cached, built->model_hash(), settings, &why), nullptr) << what;
+    EXPECT_NE(why.find("size does not match its header (corrupt)"), std::string::npos)
+        << what << ": " << why;
+    const EeRoadmapPtr rebuilt =
+        LoadOrBuildRoadmap(RobotAlone("iiwa14", "vacuum"), settings, dir, false);
+    EXPECT_EQ(rebuilt->num_edges(), built->num_edges()) << what;
+    EXPECT_EQ(rebuilt->hull_points(), built->hull_points()) << what;
+  }
+}
+
 class Heuristic : public testing::MujocoTest {};
 
 TEST_F(Heuristic, TheSearchRunsFromTheGoalsToTheStart) {
@@ -165,9 +209,12 @@ TEST_F(Heuristic, TheSearchRunsFromTheGoalsToTheStart) {
     ASSERT_LT(++steps, 10000);
   }
   EXPECT_TRUE(h.is_goal(v));
-  // The heuristic is zero at a goal pose and at most the start's cost-to-go at the start (a
-  // closed neighbour may offer a shorter estimate through a straight DISP hop).
-  EXPECT_NEAR(h.Value(h.hull(h.goal_vertex(0))), 0.0, 1e-12);
+  // The heuristic is zero at a closed goal's pose (the search stops once it reaches the start,
+  // so a goal far from it may stay open: which ones depends on the roadmap's last bits, e.g.
+  // the compiler's) and at most the start's cost-to-go at the start (a closed neighbour may
+  // offer a shorter estimate through a straight DISP hop).
+  ASSERT_TRUE(h.closed(v));
+  EXPECT_NEAR(h.Value(h.hull(v)), 0.0, 1e-12);
   EXPECT_LE(h.Value(h.hull(h.start_vertex())), h.g2(h.start_vertex()) + 1e-9);
   EXPECT_GT(h.Value(h.hull(h.start_vertex())), 0.0);
 }
@@ -744,6 +791,51 @@ TEST_F(Jist, PlanFilesRoundTrip) {
   EXPECT_EQ(f.solutions.size(), r.history.size());
   std::ofstream(path) << "{\"format\": \"jist-plan/9\"}";
   EXPECT_THROW(ReadPlanFile(path), InputError);
+}
+
+// The fields of a plan file that are not what they must be, each an InputError naming the
+// file and the field, never a crash: found by fuzzing the reader (tests/fuzz/fuzz_plan.cc).
+TEST(PlanFiles, MalformedValuesAreInputErrorsNamingTheField) {
+  const std::string path = testing::TempDir() + "/malformed_plan.json";
+  auto error_of = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      ReadPlanFile(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no InputError");
+  };
+  // A plan `jist plan` wrote (the fuzz seed), with one field changed at a time.
+  nlohmann::json good;
+  std::ifstream(std::string(JIST_SOURCE_DIR) + "/tests/fuzz/corpus/fuzz_plan/plan_pick_small.json") >> good;
+  ASSERT_EQ(error_of(good.dump()), "no InputError");
+  const std::vector<std::tuple<std::string, nlohmann::json, std::string>> bad = {
+      // Floats out of the integer's range: converting them was undefined behaviour.
+      {"seed", 1e300, "seed is 1e+300; it must be a whole number from 0 to 18446744073709551615"},
+      {"seed", -1, "seed is -1"},
+      {"seed", 2.5, "seed is 2.5"},
+      {"goal_index", -1e300, "goal_index is -1e+300; it must be a whole number"},
+      {"goal_index", 2, "goal_index is 2; it must be -1 (none) or the index of one of the 2 goals"},
+      {"goal_finals", nlohmann::json::array(), "goal_finals must be an array of one pose per goal (2)"},
+      {"counters", nlohmann::json::object({{"iterations", 1e300}}), "counters 'iterations' is 1e+300"},
+  };
+  for (const auto& [field, value, message] : bad) {
+    nlohmann::json doc = good;
+    doc[field] = value;
+    const std::string error = error_of(doc.dump());
+    EXPECT_NE(error.find("malformed_plan.json"), std::string::npos) << error;
+    EXPECT_NE(error.find(message), std::string::npos) << field << ": " << error;
+  }
+  // Without goal_finals (optional), each goal is its own final pose: the goals' arrays agree,
+  // so writing the plan back reads no element past their end.
+  nlohmann::json doc = good;
+  doc.erase("goal_finals");
+  std::ofstream(path) << doc.dump();
+  const PlanFile f = ReadPlanFile(path);
+  ASSERT_EQ(f.goal_finals.size(), f.goals.size());
+  EXPECT_EQ(PlanFileJson(f)["goal_finals"].size(), f.goals.size());
+  EXPECT_TRUE(f.goal_finals[1].translation().isApprox(f.goals[1].translation()));
 }
 
 }  // namespace

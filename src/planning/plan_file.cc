@@ -5,11 +5,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "common/check.h"
 #include "common/json_read.h"
+#include "common/json_integer.h"
 #include "model/catalog.h"
 
 namespace jist {
@@ -35,6 +38,14 @@ const json& Field(const json& doc, const char* name, const std::string& path) {
   auto it = doc.find(name);
   if (it == doc.end()) Bad(path, name, "is missing");
   return *it;
+}
+
+// A whole number of the field, in T's range.
+template <class T>
+T Integer(const json& j, const std::string& path, const std::string& field) {
+  if (const std::optional<T> v = JsonInteger<T>(j)) return *v;
+  Bad(path, field, StrCat("is ", JsonExcerpt(j), "; it must be a whole number from ",
+                          +std::numeric_limits<T>::lowest(), " to ", +std::numeric_limits<T>::max()));
 }
 
 Transform ReadPose(const json& j, const std::string& path, const std::string& field) {
@@ -191,11 +202,7 @@ PlanFile ReadPlanFile(const std::string& path) {
     if (doc.contains("flange")) f.flange = get("flange").get<std::string>();
     f.scene_name = get("scene_name").get<std::string>();
     f.task = get("task").get<std::string>();
-    if (!get("seed").is_number_unsigned()) {
-      Bad(path, "seed", StrCat("is ", JsonExcerpt(doc["seed"]), "; a seed is a whole number in 0 .. "
-                               "18446744073709551615"));
-    }
-    f.seed = doc["seed"].get<uint64_t>();
+    f.seed = Integer<uint64_t>(get("seed"), path, "seed");
     f.planner = get("planner").get<std::string>();
     f.status = get("status").get<std::string>();
     f.joints = get("joints").get<std::vector<std::string>>();
@@ -210,17 +217,31 @@ PlanFile ReadPlanFile(const std::string& path) {
     }
     const json& goals = get("goals");
     for (size_t i = 0; i < goals.size(); ++i) f.goals.push_back(ReadPose(goals[i], path, StrCat("goals[", i, "]")));
+    // One final pose per goal, so the goals' arrays always have one size; a file without
+    // them gives each goal its own pose, preshape 0 and no kind.
     if (doc.contains("goal_finals")) {
       field = "goal_finals";
-      for (size_t i = 0; i < doc["goal_finals"].size(); ++i) {
-        const json& g = doc["goal_finals"][i];
+      const json& finals = doc["goal_finals"];
+      if (!finals.is_array() || finals.size() != f.goals.size()) {
+        Bad(path, "goal_finals", StrCat("must be an array of one pose per goal (", f.goals.size(), ")"));
+      }
+      for (size_t i = 0; i < finals.size(); ++i) {
+        const json& g = finals[i];
         f.goal_finals.push_back(ReadPose(g, path, StrCat("goal_finals[", i, "]")));
         f.goal_preshapes.push_back(g.value("preshape", 0.0));
         f.goal_kinds.push_back(g.value("kind", std::string()));
       }
+    } else {
+      f.goal_finals = f.goals;
+      f.goal_preshapes.assign(f.goals.size(), 0.0);
+      f.goal_kinds.assign(f.goals.size(), std::string());
     }
     field = "goal_index";
-    f.goal_index = doc.value("goal_index", -1);
+    f.goal_index = doc.contains("goal_index") ? Integer<int>(doc["goal_index"], path, "goal_index") : -1;
+    if (f.goal_index < -1 || f.goal_index >= static_cast<int>(f.goals.size())) {
+      Bad(path, "goal_index", StrCat("is ", f.goal_index, "; it must be -1 (none) or the index of "
+                                     "one of the ", f.goals.size(), " goals"));
+    }
     const json& attached = get("attached");
     if (!attached.is_null()) {
       f.attached_body = attached.at("body").get<std::string>();
@@ -231,10 +252,17 @@ PlanFile ReadPlanFile(const std::string& path) {
     const json& ttf = get("time_to_first");
     f.time_to_first = ttf.is_null() ? -1 : ttf.get<double>();
     for (const json& s : get("solutions")) {
-      f.solutions.push_back({s.at("time").get<double>(), s.at("cost").get<double>(),
-                             s.value("iteration", uint64_t{0})});
+      const uint64_t iteration =
+          s.contains("iteration") ? Integer<uint64_t>(s["iteration"], path, "solutions[].iteration") : 0;
+      f.solutions.push_back({s.at("time").get<double>(), s.at("cost").get<double>(), iteration});
     }
-    if (doc.contains("counters")) f.counters = PlanCountersFromJson(get("counters"));
+    if (doc.contains("counters")) {
+      try {
+        f.counters = PlanCountersFromJson(get("counters"));
+      } catch (const InputError& e) {
+        Bad(path, "counters", e.what());
+      }
+    }
   } catch (const json::exception& e) {
     // nlohmann's text after its "[json.exception.type_error.302] " tag.
     const std::string what = e.what();
@@ -296,7 +324,12 @@ PlanCounters PlanCountersFromJson(const nlohmann::json& doc) {
   for (const CounterField& f : kCounterFields) {
     if (!doc.contains(f.name)) continue;
     if (f.count != nullptr) {
-      c.*f.count = doc[f.name].get<uint64_t>();
+      const std::optional<uint64_t> count = JsonInteger<uint64_t>(doc[f.name]);
+      if (!count) {
+        throw InputError(StrCat("'", f.name, "' is ", doc[f.name].dump(),
+                                "; it must be a whole number from 0 to 2^64 - 1"));
+      }
+      c.*f.count = *count;
     } else {
       c.*f.seconds = doc[f.name].get<double>();
     }
