@@ -3,8 +3,9 @@
 # folder and only the targets its runs need:
 #  1. build-asan: AddressSanitizer + UndefinedBehaviorSanitizer (float-cast overflow included,
 #     every report fatal), with libFuzzer's coverage so the same build holds the fuzz targets.
-#     Runs the Python-free unit-test programs below, every fuzz target over its seed corpus,
-#     and a short fuzz run of each target (tools/fuzz.sh, FUZZ_SECONDS each).
+#     Runs the Python-free unit-test programs below, the bad-input corpus against its `jist`
+#     (tests/bad_input), every fuzz target over its seed corpus, and a short fuzz run of each
+#     target (tools/fuzz.sh, FUZZ_SECONDS each).
 #  2. build-tsan: ThreadSanitizer. Runs what has threads of its own: the parallel roadmap build
 #     (the Roadmaps tests), `jist bench --threads 2`, and two `jist plan` processes building one
 #     roadmap cache at once, then both reading it.
@@ -58,11 +59,13 @@ stamp() { echo "sanitize: $* ($(date -u +%H:%M:%S))" >&2; }
 if [ "$what" = asan ] || [ "$what" = all ]; then
   stamp "ASan + UBSan build"
   cmake -S . -B build-asan "${clang[@]}" -DJIST_SANITIZE=address -DJIST_BUILD_FUZZERS=ON >/dev/null
-  ninja -C build-asan -j"$jobs" "${asan_tests[@]}" "${fuzz_targets[@]}"
+  ninja -C build-asan -j"$jobs" jist "${asan_tests[@]}" "${fuzz_targets[@]}"
   JIST_CACHE_DIR=$PWD/build-asan/test_cache/roadmaps
   stamp "ASan + UBSan: unit tests, and the fuzz targets over their seed corpora"
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -L "$(labels "${asan_tests[@]}" fuzz_corpus)" \
     -E "$asan_skip"
+  stamp "ASan + UBSan: the bad-input corpus"
+  python3 tests/bad_input/run_corpus.py build-asan/jist --jobs "$jobs" --timeout 600
   stamp "ASan + UBSan: fuzzing each target for ${fuzz_seconds}s"
   BUILD=build-asan ./tools/fuzz.sh "$fuzz_seconds" "${fuzz_targets[@]}"
 fi
