@@ -4,7 +4,8 @@ exit code and the words its message must contain.
 A case runs `jist ARGS` in a fresh folder `{d}` holding its `files`. It passes when the program
 exits with `code` (2 for bad input) within the runner's time limit, stderr contains every phrase
 of `expect`, every file of `keep` is byte for byte what it was, and no file of `absent` exists.
-`{repo}` is the source tree. Bases of the edited inputs are the project's own files.
+`{repo}` is the source tree. A tuple in `expect` asks for any one of its phrases. Bases of the
+edited inputs are the project's own files.
 """
 
 import copy
@@ -507,7 +508,7 @@ def _plan_file_cases():
         edited("robot-unknown", _set(["robot"], "robby"), ["unknown robot 'robby'"]),
         # The plan's robot, gripper and scene compose the world again; another one's goals differ.
         edited("gripper-other", _set(["gripper"], "reflex"),
-               ["goals has 54 poses, this scene 40 (another scene, --objects or --clearance?)"]),
+               ["goals has 54 poses, this scene", "(another scene, --objects or --clearance?)"]),
         edited("task-unknown", _set(["task"], "fly"), ["unknown task 'fly'"]),
         edited("status-unsolved", _set(["status"], "unsolved"),
                ["status is 'unsolved': only a solved plan can be executed"]),
@@ -517,8 +518,10 @@ def _plan_file_cases():
         edited("seed-other", _set(["seed"], 2), ["goals"]),
         edited("goal-malformed", lambda d: d["goals"].__setitem__(0, {"pos": [0, 0]}),
                ["goals[0] must be {\"pos\": [x, y, z], \"quat\": [w, x, y, z]}"]),
+        # The goal count is checked first; a build whose floating point differs (clang's, for
+        # the sanitizers) may draw another number of goals for this scene.
         edited("goal-moved", lambda d: d["goals"][0]["pos"].__setitem__(0, 5.0),
-               ["goals[0] is not this scene's goal pose"]),
+               [("goals[0] is not this scene's goal pose", "goals has 54 poses, this scene")]),
         edited("goal-index-past-end", _set(["goal_index"], 10 ** 6), ["goal_index is 1000000; it must be -1 (none) or the index of one of the 54 goals"]),
         edited("planner-unknown", _set(["planner"], "nope"), ["unknown planner 'nope'"]),
         edited("tcp-site-other", _set(["tcp_site"], "wrist"), ["tcp_site is 'wrist'"]),

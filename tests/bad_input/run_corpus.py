@@ -49,9 +49,10 @@ def run_case(case, jist, timeout, cache_dir):
         if done.returncode != case.code:
             problems.append(f"exit {done.returncode}, expected {case.code}")
         for phrase in case.expect:
-            phrase = substitute(phrase, d)
-            if phrase not in stderr:
-                problems.append(f"stderr lacks {phrase!r}")
+            # A tuple: any one of its phrases.
+            options = [substitute(p, d) for p in (phrase if isinstance(phrase, tuple) else (phrase,))]
+            if not any(p in stderr for p in options):
+                problems.append(f"stderr lacks {' or '.join(map(repr, options))}")
         for word in SANITIZER_WORDS:
             if word in stderr:
                 problems.append(f"stderr reports {word!r}")
