@@ -305,10 +305,12 @@ def test_command_line_errors_exit_2(jist_command, args):
     (["--seed", "-1"], ["--seed", "-1", "0 .. 18446744073709551615"]),
     (["--seed", "18446744073709551616"], ["--seed", "18446744073709551616"]),
     (["--seed", "1.5"], ["--seed", "1.5"]),
-    (["--objects", "-5"], ["objects -5", "0 .. 64"]),
-    (["--objects", "100000"], ["objects 100000", "0 .. 64"]),
-    (["--clearance", "nan"], ["clearance nan", "0 .. 0.5"]),
-    (["--clearance", "-0.5"], ["clearance -0.5", "0 .. 0.5"]),
+    (["--objects", "-5"], ["--objects: '-5'", "0 .. 64"]),
+    (["--objects", "100000"], ["--objects: '100000'", "0 .. 64"]),
+    (["--objects", "-1"], ["--objects: '-1'", "leave --objects out for the scene's own"]),
+    (["--clearance", "nan"], ["--clearance: 'nan'", "0 .. 0.5"]),
+    (["--clearance", "-0.5"], ["--clearance: '-0.5'", "0 .. 0.5"]),
+    (["--clearance", "-1"], ["--clearance: '-1'", "leave --clearance out for the scene's own"]),
 ])
 def test_scene_values_out_of_range_exit_2_naming_them(run_cli, tmp_path, args, words):
     out = tmp_path / "never.json"
