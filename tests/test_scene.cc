@@ -257,7 +257,7 @@ TEST_F(SceneFiles, NumbersOutsideWhatAFieldMeansAreNamed) {
        "camera.distance is -2.6; it must be in (0, 100] m"},
       {"table", [](nlohmann::json& d) { d["camera"]["elevation"] = 95; },
        "camera.elevation is 95; it must be within (-90, 90) degrees"},
-      {"table", [&](nlohmann::json& d) { d["clutter"]["shapes"] = {big_box}; },
+      {"table", [&](nlohmann::json& d) { d["clutter"]["shapes"] = nlohmann::json::array({big_box}); },
        "clutter.shapes[0].size has 1e+300; scene coordinates and extents are within +-100 m"},
       {"table",
        [](nlohmann::json& d) {
