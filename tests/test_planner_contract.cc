@@ -64,9 +64,8 @@ const PlanningProblem& EasyProblem(bool with_roadmap) {
 struct PlannerCase {
   std::string name;
   uint64_t iterations;  // the cap for the easy problem
-  // How far the reported cost may be from PathCost, relative. JIST sums DISP over its edges'
-  // own waypoints (the steering's steps) rather than PathCost's 0.02 rad resampling, which
-  // gives a slightly lower sum; the others report PathCost itself.
+  // How far the reported cost may be from PathCost, relative: every planner reports PathCost
+  // itself, whatever sums its search keeps.
   double cost_tolerance = 1e-12;
 };
 void PrintTo(const PlannerCase& c, std::ostream* os) { *os << c.name; }
@@ -208,7 +207,7 @@ TEST_P(PlannerContract, SettingsAreTypedAndUnknownNamesRejected) {
 }
 
 const PlannerCase kPlanners[] = {
-    {"jist", 1500, 0.02},
+    {"jist", 1500},
     {"grasp-rrt", 3000},
     {"ik-birrt", 3000},
     {"rrtstar", 1500},

@@ -141,9 +141,9 @@ void Search::Finish(double seconds) {
   const Termination& term = c_.termination;
   if (c_.incumbent.found()) {
     result.status = PlanStatus::kSolved;
-    result.path = c_.incumbent.path;
-    result.cost = c_.incumbent.cost;
-    result.goal_index = c_.incumbent.goal;
+    result.path = std::move(c_.reported.path);
+    result.cost = c_.reported.cost;
+    result.goal_index = c_.reported.goal;
     result.time_to_first = result.history.front().time;
   } else if (term.Cancelled()) {
     result.status = PlanStatus::kCancelled;
