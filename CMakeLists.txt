@@ -54,6 +54,8 @@ find_package(ompl REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+include(cmake/CoacdFromPython.cmake)
 
 # Where the binaries find models/ and scenes/ when JIST_DATA_DIR is not set: the source tree
 # for a build tree, the share directory for an installed copy.

@@ -24,7 +24,9 @@ target_include_directories(jist_common PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY
 target_compile_definitions(jist_common PRIVATE
   JIST_SOURCE_DATA_DIR="${JIST_SOURCE_DATA_DIR}"
   JIST_INSTALL_DATA_DIR="${JIST_INSTALL_DATA_DIR}")
-jist_library(model DEPS jist_common mujoco::mujoco tinyxml2::tinyxml2 PkgConfig::URDFDOM nlohmann_json::nlohmann_json)
+jist_library(model DEPS jist_common mujoco::mujoco tinyxml2::tinyxml2 PkgConfig::URDFDOM
+             PkgConfig::ASSIMP nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_compile_definitions(jist_model PRIVATE JIST_COACD_LIBRARY="${JIST_COACD_LIBRARY}")
 jist_library(kinematics DEPS jist_model)
 jist_library(collision DEPS jist_kinematics fcl)
 jist_library(scene DEPS jist_collision nlohmann_json::nlohmann_json)

@@ -628,9 +628,7 @@ TEST_F(UrdfImport, MeshesBecomeAssetsWithResolvedPaths) {
   const std::string meshy = Replace(
       Replace(kArm, "<visual><geometry><sphere radius=\"0.06\"/></geometry></visual>",
               "<visual><geometry><mesh filename=\"package://arm_description/meshes/tet.stl\" "
-              "scale=\"0.1 0.1 0.1\"/></geometry></visual>"
-              "<visual><geometry><mesh filename=\"package://arm_description/meshes/l2.dae\"/>"
-              "</geometry></visual>"),
+              "scale=\"0.1 0.1 0.1\"/></geometry></visual>"),
       "<box size=\"0.04 0.04 0.02\"/>",
       "<mesh filename=\"../meshes/tet.stl\" scale=\"0.1 0.1 0.1\"/>");
   const std::string urdf = WriteFile(dir + "/arm_description/urdf/robot.urdf", meshy);
@@ -644,16 +642,7 @@ TEST_F(UrdfImport, MeshesBecomeAssetsWithResolvedPaths) {
   EXPECT_EQ(fs::path(mesh->Attribute("file")), fs::canonical(stl));
   EXPECT_STREQ(mesh->Attribute("scale"), "0.1 0.1 0.1");
   EXPECT_EQ(mesh->NextSiblingElement("mesh"), nullptr);  // both references share one asset
-  // The DAE is left out, said so in the notes and in the file.
-  bool dae_noted = false;
-  for (const std::string& n : notes) {
-    dae_noted = dae_noted || (n.find("l2.dae") != std::string::npos &&
-                              n.find("STL, OBJ and MSH meshes only") != std::string::npos);
-  }
-  EXPECT_TRUE(dae_noted);
-  EXPECT_NE(
-      xml.find("<!-- link 'l2': visual mesh 'package://arm_description/meshes/l2.dae' left out"),
-      std::string::npos);
+  // (Formats MuJoCo does not read, and non-convex collision meshes: test_mesh_assets.)
 
   // Composition copies the asset elsewhere: the absolute path keeps working.
   WriteFile(dir + "/out/testarm.xml", xml);

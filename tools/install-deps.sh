@@ -20,6 +20,7 @@ packages=(
   libeigen3-dev            # linear algebra
   libfcl-dev libccd-dev    # collision checking
   liburdfdom-dev liburdfdom-headers-dev  # URDF import
+  libassimp-dev            # mesh formats MuJoCo does not read (COLLADA visuals of URDF packages)
   libtinyxml2-dev          # MJCF composition
   libosmesa6-dev           # off-screen OpenGL rendering without display or GPU
   libpng-dev zlib1g-dev    # PNG output

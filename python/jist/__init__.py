@@ -34,6 +34,22 @@ _DATA = _pathlib.Path(__file__).resolve().parent / "data"
 if (_DATA / "models").is_dir():
     _os.environ.setdefault("JIST_DATA_DIR", str(_DATA))
 
+
+def _coacd_library() -> Optional[str]:
+    """lib_coacd.so of this interpreter's coacd, which decomposes non-convex collision meshes."""
+    import importlib.util
+
+    spec = importlib.util.find_spec("coacd")
+    if spec is None or spec.origin is None:
+        return None
+    folder = _pathlib.Path(spec.origin).parent
+    found = sorted(folder.glob("lib_coacd*"))
+    return str(found[0]) if found else None
+
+
+if "JIST_COACD_LIBRARY" not in _os.environ and (_coacd := _coacd_library()) is not None:
+    _os.environ["JIST_COACD_LIBRARY"] = _coacd
+
 from jist import _core  # noqa: E402
 
 __version__ = _core.version()

@@ -9,6 +9,7 @@
 #include "model/menagerie.h"
 #include "model/gripper_import.h"
 #include "model/robot_import.h"
+#include "model/urdf_import.h"
 
 namespace jist {
 namespace {
@@ -40,9 +41,16 @@ std::vector<CatalogEntry> ScanFolder(const std::filesystem::path& folder) {
   return entries;
 }
 
+bool EndsWith(const std::string& s, const std::string& tail) {
+  return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+const char* FileKinds(const char* field) {
+  return std::string(field) == "robot" ? "an MJCF or URDF file" : "an MJCF file";
+}
+
 bool LooksLikePath(const std::string& s) {
-  return s.find('/') != std::string::npos ||
-         (s.size() > 4 && s.compare(s.size() - 4, 4, ".xml") == 0);
+  return s.find('/') != std::string::npos || EndsWith(s, ".xml") || EndsWith(s, ".urdf");
 }
 
 CatalogEntry Resolve(const std::string& id_or_path, const std::vector<CatalogEntry>& catalog,
@@ -51,7 +59,7 @@ CatalogEntry Resolve(const std::string& id_or_path, const std::vector<CatalogEnt
     std::vector<std::string> ids;
     for (const auto& e : catalog) ids.push_back(e.id);
     throw InputError(StrCat(field, " is empty; valid ids: ", JoinNames(ids),
-                            " (or a path to an MJCF file)"));
+                            " (or a path to ", FileKinds(field), ")"));
   }
   if (LooksLikePath(id_or_path)) {
     const std::filesystem::path path(id_or_path);
@@ -67,7 +75,7 @@ CatalogEntry Resolve(const std::string& id_or_path, const std::vector<CatalogEnt
   std::vector<std::string> ids;
   for (const auto& e : catalog) ids.push_back(e.id);
   throw InputError(StrCat("unknown ", field, " '", id_or_path, "'; valid ids: ", JoinNames(ids),
-                          " (or a path to an MJCF file)"));
+                          " (or a path to ", FileKinds(field), ")"));
 }
 
 CatalogEntry MenagerieEntry(const std::string& name, const char* field) {
@@ -106,6 +114,15 @@ std::vector<CatalogEntry> GripperCatalog() {
 CatalogEntry ResolveRobot(const std::string& id_or_path, const std::string& flange) {
   CatalogEntry entry = IsMenagerieName(id_or_path) ? MenagerieEntry(id_or_path, "robot")
                                                    : Resolve(id_or_path, RobotCatalog(), "robot");
+  if (entry.mjcf.extension() == ".urdf") {
+    // A robot description (a ROS package's URDF): converted as `jist urdf2mjcf` does, with
+    // the flange named, else the tree's single leaf link.
+    UrdfImportOptions options;
+    if (!flange.empty()) options.flanges = {flange};
+    entry.xml = UrdfFileToMjcf(entry.mjcf.string(), options, &entry.notes);
+    entry.description = StrCat("URDF ", entry.mjcf.string(), " (converted)");
+    return entry;
+  }
   entry.xml = ReadTextFile(entry.mjcf);
   const bool conventions = FollowsRobotConventions(entry.xml);
   if (conventions && !flange.empty()) {

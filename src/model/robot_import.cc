@@ -12,6 +12,7 @@
 #include "common/check.h"
 #include "common/pose.h"
 #include "common/rng.h"
+#include "model/home_pose.h"
 #include "model/mujoco_load.h"
 #include "model/self_contact.h"
 #include "model/spec_tools.h"
@@ -27,12 +28,6 @@ constexpr double kServoOmega = 2 * M_PI * 10;  // rad/s
 // Inertia allowed for the end effector and the load on every joint when choosing gains,
 // since the arm is imported alone.
 constexpr double kPayloadInertia = 0.05;  // kg m^2 (kg for a slide)
-// Penetration below which a contact at the home pose is not a collision (as the scene check).
-constexpr double kContactTolerance = 1e-4;  // m
-// The home-pose search: fixed seed (the same file gives the same pose), candidates per radius.
-constexpr uint64_t kHomeSearchSeed = 20180521;
-constexpr int kHomeSearchRadii = 40;
-constexpr int kHomeSearchSamples = 50;
 
 // Number of hinge and slide joints from the world to a body.
 int JointDepth(const mjModel* m, int body) {
@@ -181,23 +176,6 @@ std::string FormatVector(const std::vector<double>& v) {
   for (size_t i = 0; i < v.size(); ++i) out << (i ? ", " : "") << v[i];
   out << "]";
   return out.str();
-}
-
-// The first penetrating contact at qpos that is not between always-touching bodies, or
-// (-1, -1, 0) when there is none.
-std::tuple<int, int, double> FirstCollision(const mjModel* m, mjData* d,
-                                            const std::set<std::pair<int, int>>& ignored) {
-  mj_kinematics(m, d);
-  mj_collision(m, d);
-  for (int c = 0; c < d->ncon; ++c) {
-    const mjContact& con = d->contact[c];
-    if (con.dist > -kContactTolerance) continue;
-    int b1 = m->geom_bodyid[con.geom1], b2 = m->geom_bodyid[con.geom2];
-    if (b1 > b2) std::swap(b1, b2);
-    if (ignored.count({b1, b2})) continue;
-    return {b1, b2, -con.dist};
-  }
-  return {-1, -1, 0.0};
 }
 
 ImportedRobot Import(const fs::path& file, const RobotImportOptions& options) {
@@ -359,46 +337,19 @@ ImportedRobot Import(const fs::path& file, const RobotImportOptions& options) {
   MjModelPtr m1 = CompileSpec(parent.get(), origin);
 
   // The home pose, free of self-collision.
-  Rng touching_rng(kHomeSearchSeed);
-  std::set<std::pair<int, int>> ignored;
-  for (const auto& pair : AlwaysTouchingBodies(m1.get(), 400, 0.95, touching_rng)) {
-    ignored.insert(pair);
-  }
-  MjDataPtr d1(mj_makeData(m1.get()));
-  std::copy(home.begin(), home.end(), d1->qpos);
-  const auto [b1, b2, depth] = FirstCollision(m1.get(), d1.get(), ignored);
-  if (b1 >= 0) {
+  {
     std::vector<int> arm_joints(planning.begin(), planning.end());
-    Rng rng(kHomeSearchSeed);
-    bool found = false;
-    double radius = 0;
-    for (int r = 1; r <= kHomeSearchRadii && !found; ++r) {
-      radius = M_PI * r / kHomeSearchRadii;
-      for (int s = 0; s < kHomeSearchSamples && !found; ++s) {
-        std::copy(home.begin(), home.end(), d1->qpos);
-        for (int j : arm_joints) {
-          const int adr = m1->jnt_qposadr[j];
-          d1->qpos[adr] = std::clamp(home[adr] + rng.Uniform(-radius, radius),
-                                     m1->jnt_range[2 * j], m1->jnt_range[2 * j + 1]);
-        }
-        found = std::get<0>(FirstCollision(m1.get(), d1.get(), ignored)) < 0;
-      }
+    const HomePoseSearch search =
+        MakeHomeCollisionFree(m1.get(), arm_joints, &home, origin, home_from);
+    if (search.changed) {
+      std::vector<double> q;
+      for (int j : arm_joints) q.push_back(home[m1->jnt_qposadr[j]]);
+      out.notes.push_back(StrCat(origin, ": its ", home_from, " puts ", search.collision,
+                                 "; starting from a collision-free pose within ", search.radius,
+                                 " rad of it instead: ", FormatVector(q)));
+    } else {
+      out.notes.push_back(StrCat(origin, ": home pose from its ", home_from));
     }
-    const std::string what = StrCat("its ", home_from, " puts body '",
-                                    ModelName(m1.get(), mjOBJ_BODY, b1), "' into body '",
-                                    ModelName(m1.get(), mjOBJ_BODY, b2), "' (", depth * 1000,
-                                    " mm)");
-    if (!found) {
-      throw InputError(StrCat(origin, ": ", what, ", and no collision-free pose lies within pi "
-                              "of it; give the model a keyframe 'home' free of self-collision"));
-    }
-    std::vector<double> q;
-    for (int j : arm_joints) q.push_back(d1->qpos[m1->jnt_qposadr[j]]);
-    home.assign(d1->qpos, d1->qpos + m1->nq);
-    out.notes.push_back(StrCat(origin, ": ", what, "; starting from a collision-free pose within ",
-                               radius, " rad of it instead: ", FormatVector(q)));
-  } else {
-    out.notes.push_back(StrCat(origin, ": home pose from its ", home_from));
   }
   mjsKey* key = mjs_addKey(parent.get());
   mjs_setName(key->element, "home");

@@ -11,6 +11,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 
 #include <Eigen/Eigenvalues>
@@ -21,6 +22,8 @@
 #include "common/check.h"
 #include "common/pose.h"
 #include "model/catalog.h"
+#include "model/home_pose.h"
+#include "model/mesh_assets.h"
 #include "model/mujoco_load.h"
 
 namespace jist {
@@ -550,6 +553,14 @@ class MjcfWriter {
 
   std::string Write();
   bool meshes_found() const { return meshes_found_; }
+  /// The MJCF names of the actuated joints, in the home keyframe's order (after Write).
+  std::vector<std::string> ActuatedJoints() const {
+    std::vector<std::string> names;
+    for (const JointPlan& p : joints_) {
+      if (p.mimic == nullptr) names.push_back(p.name);
+    }
+    return names;
+  }
 
  private:
   [[noreturn]] void Fail(const std::string& message) const {
@@ -585,7 +596,8 @@ class MjcfWriter {
   void WriteInertial(const urdf::Link& link, XMLElement* body);
   void WriteGeom(const urdf::Geometry& geometry, const Origin& origin, const urdf::Visual* visual,
                  const std::string& link, XMLElement* body);
-  std::string MeshAsset(const urdf::Mesh& mesh);
+  std::string MeshAsset(const std::string& path, const std::string& scale,
+                        const std::string& stem);
   void WriteActuatorsAndKeyframe(XMLElement* root);
 
   const urdf::ModelInterface& model_;
@@ -922,66 +934,85 @@ void MjcfWriter::WriteInertial(const urdf::Link& link, XMLElement* body) {
 void MjcfWriter::WriteGeom(const urdf::Geometry& geometry, const Origin& origin,
                            const urdf::Visual* visual, const std::string& link,
                            XMLElement* body) {
-  XMLElement* geom = doc_.NewElement("geom");
-  Set(geom, "class", class_ + (visual ? "_visual" : "_collision"));
+  // One geom per shape: a mesh may become several (one per material of a visual, one per
+  // convex part of a collision mesh).
+  struct Shape {
+    std::string type, size, mesh;
+    std::optional<std::array<double, 4>> rgba;  // the mesh file's own colour
+  };
+  std::vector<Shape> shapes;
   if (const auto* box = dynamic_cast<const urdf::Box*>(&geometry)) {
-    Set(geom, "type", "box");
-    Set(geom, "size", Nums({box->dim.x / 2, box->dim.y / 2, box->dim.z / 2}));
+    shapes.push_back({"box", Nums({box->dim.x / 2, box->dim.y / 2, box->dim.z / 2}), "", {}});
   } else if (const auto* cylinder = dynamic_cast<const urdf::Cylinder*>(&geometry)) {
     // Both along local z; URDF gives the full length, MuJoCo the half-length.
-    Set(geom, "type", "cylinder");
-    Set(geom, "size", Nums({cylinder->radius, cylinder->length / 2}));
+    shapes.push_back({"cylinder", Nums({cylinder->radius, cylinder->length / 2}), "", {}});
   } else if (const auto* sphere = dynamic_cast<const urdf::Sphere*>(&geometry)) {
-    Set(geom, "type", "sphere");
-    Set(geom, "size", Num(sphere->radius));
+    shapes.push_back({"sphere", Num(sphere->radius), "", {}});
   } else if (const auto* mesh = dynamic_cast<const urdf::Mesh*>(&geometry)) {
-    std::string extension = fs::path(mesh->filename).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return std::tolower(c); });
-    if (extension != ".stl" && extension != ".obj" && extension != ".msh") {
-      const std::string why = StrCat(
-          "link '", link, "': ", visual ? "visual" : "collision", " mesh '", mesh->filename,
-          "' left out: MuJoCo loads STL, OBJ and MSH meshes only (convert it, e.g. to STL, "
-          "and add the geom back)");
-      Note(why);
-      body->InsertEndChild(doc_.NewComment(CommentSafe(StrCat(" ", why, " ")).c_str()));
-      doc_.DeleteNode(geom);
-      return;
+    const MeshFile file = ResolveMeshFile(mesh->filename, base_dir_);
+    const std::string scale = Nums({mesh->scale.x, mesh->scale.y, mesh->scale.z});
+    const std::string stem = prefix_ + fs::path(mesh->filename).stem().string();
+    if (!file.found) {
+      meshes_found_ = false;
+      missing_meshes_[file.problem].push_back(mesh->filename);
+      shapes.push_back({"mesh", "", MeshAsset(file.path, scale, stem), {}});
+    } else {
+      const std::string what = StrCat("link '", link, "' ", visual ? "visual" : "collision",
+                                      " mesh '", mesh->filename, "'");
+      try {
+        if (visual != nullptr) {
+          for (const VisualMeshFile& f : VisualMeshFiles(file.path, options_.meshes, &notes_)) {
+            shapes.push_back({"mesh", "", MeshAsset(f.file.string(), scale, stem), f.rgba});
+          }
+        } else {
+          for (const fs::path& f : CollisionMeshFiles(file.path, options_.meshes, &notes_)) {
+            shapes.push_back({"mesh", "", MeshAsset(f.string(), scale, stem), {}});
+          }
+        }
+      } catch (const InputError& e) {
+        Fail(StrCat(what, ": ", e.what()));
+      }
     }
-    Set(geom, "type", "mesh");
-    Set(geom, "mesh", MeshAsset(*mesh));
   }
-  SetOrigin(geom, origin);
+  std::string material_rgba;
   if (visual != nullptr && visual->material) {
     const urdf::Material& m = *visual->material;
     const urdf::Color& c = m.color;
     // A material with only a texture has urdfdom's default colour, black: keep the class's grey.
     const bool texture_only = !m.texture_filename.empty() && c.r == 0 && c.g == 0 && c.b == 0;
     if (!texture_only) {
-      std::string rgba;
-      for (float v : {c.r, c.g, c.b, c.a}) AppendWord(&rgba, NumFloat(v));
-      Set(geom, "rgba", rgba);
+      for (float v : {c.r, c.g, c.b, c.a}) AppendWord(&material_rgba, NumFloat(v));
     }
   }
-  body->InsertEndChild(geom);
+  for (const Shape& shape : shapes) {
+    XMLElement* geom = doc_.NewElement("geom");
+    Set(geom, "class", class_ + (visual ? "_visual" : "_collision"));
+    Set(geom, "type", shape.type);
+    if (!shape.size.empty()) Set(geom, "size", shape.size);
+    if (!shape.mesh.empty()) Set(geom, "mesh", shape.mesh);
+    SetOrigin(geom, origin);
+    // The URDF's material first, as ROS tools show it; else the mesh file's own colour.
+    if (!material_rgba.empty()) {
+      Set(geom, "rgba", material_rgba);
+    } else if (visual != nullptr && shape.rgba) {
+      std::string rgba;
+      for (double v : *shape.rgba) AppendWord(&rgba, NumFloat(float(v)));
+      Set(geom, "rgba", rgba);
+    }
+    body->InsertEndChild(geom);
+  }
 }
 
 // The asset name of a mesh file at a scale, adding the <mesh> asset on first use.
-std::string MjcfWriter::MeshAsset(const urdf::Mesh& mesh) {
-  const MeshFile file = ResolveMeshFile(mesh.filename, base_dir_);
-  const std::string scale = Nums({mesh.scale.x, mesh.scale.y, mesh.scale.z});
-  const std::string key = file.path + "|" + scale;
+std::string MjcfWriter::MeshAsset(const std::string& path, const std::string& scale,
+                                  const std::string& stem) {
+  const std::string key = path + "|" + scale;
   if (auto it = mesh_assets_.find(key); it != mesh_assets_.end()) return it->second;
-  if (!file.found) {
-    meshes_found_ = false;
-    missing_meshes_[file.problem].push_back(mesh.filename);
-  }
-  const std::string stem = prefix_ + fs::path(mesh.filename).stem().string();
   std::string name = stem;
   for (int i = 2; !asset_names_.insert(name).second; ++i) name = StrCat(stem, "_", i);
   XMLElement* asset = Add(asset_, "mesh");
   Set(asset, "name", name);
-  Set(asset, "file", file.path);
+  Set(asset, "file", path);
   if (scale != "1 1 1") Set(asset, "scale", scale);
   mesh_assets_[key] = name;
   return name;
@@ -1136,11 +1167,37 @@ std::string UrdfToMjcf(const std::string& urdf_text, const UrdfImportOptions& op
   std::vector<std::string> local_notes;
   for (const std::string& m : urdfdom_messages) local_notes.push_back("urdfdom: " + m);
   MjcfWriter writer(*model, checked, options, origin, &local_notes);
-  const std::string xml = writer.Write();
+  std::string xml = writer.Write();
   // Compile the result (MuJoCo falls back to the disk for the absolute mesh paths), so a file
   // MuJoCo refuses is reported here, naming the problem, rather than when composing.
   if (writer.meshes_found()) {
-    LoadModelFromXml(xml, StrCat("the MJCF converted from URDF ", origin));
+    const std::string converted = StrCat("the MJCF converted from URDF ", origin);
+    MjModelPtr m = LoadModelFromXml(xml, converted);
+    // Zeros may fold the arm onto itself (a URDF has no start pose): then the nearest pose
+    // free of self-collision, as for robot files without a free keyframe. A home given is kept.
+    const int key = mj_name2id(m.get(), mjOBJ_KEY, "home");
+    if (options.home.empty() && key >= 0) {
+      const std::vector<std::string> names = writer.ActuatedJoints();
+      std::vector<int> joints;
+      for (const std::string& n : names) joints.push_back(mj_name2id(m.get(), mjOBJ_JOINT, n.c_str()));
+      std::vector<double> qpos(m->key_qpos + key * m->nq, m->key_qpos + (key + 1) * m->nq);
+      const HomePoseSearch search = MakeHomeCollisionFree(
+          m.get(), joints, &qpos, converted, "home (zeros clamped into the joint limits)");
+      if (search.changed) {
+        UrdfImportOptions found = options;
+        for (int j : joints) found.home.push_back(qpos[m->jnt_qposadr[j]]);
+        local_notes.clear();
+        for (const std::string& msg : urdfdom_messages) local_notes.push_back("urdfdom: " + msg);
+        MjcfWriter again(*model, checked, found, origin, &local_notes);
+        xml = again.Write();
+        LoadModelFromXml(xml, converted);
+        for (std::string& n : local_notes) {
+          if (n != "keyframe home: the values given") continue;
+          n = StrCat("keyframe home: zeros clamped into the joint limits put ", search.collision,
+                     "; a collision-free pose within ", Num(search.radius), " rad of it instead");
+        }
+      }
+    }
   }
   if (notes != nullptr) notes->insert(notes->end(), local_notes.begin(), local_notes.end());
   return xml;

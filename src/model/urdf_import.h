@@ -12,7 +12,10 @@
 //  - inertials -> <inertial pos fullinertia> with the URDF inertia rotated into the link frame;
 //  - box, cylinder, sphere, mesh geometry -> geoms (collision: group 3, contype=conaffinity=1;
 //    visual: group 2, contype=conaffinity=0, mass 0). Meshes become <mesh> assets with absolute
-//    file paths, because composition copies the asset into a file written elsewhere;
+//    file paths, because composition copies the asset into a file written elsewhere. A visual
+//    mesh MuJoCo cannot read (COLLADA, ...) becomes one OBJ per material with its colour; a
+//    collision mesh that is not convex becomes its convex parts (CoACD), because MuJoCo
+//    collides every mesh as its hull (mesh_assets.h);
 //  - joint user data "vmax amax": vmax from <limit velocity>, amax = max_acceleration_scale *
 //    vmax, an estimate (URDF has no acceleration limits);
 //  - a position servo (kp = kp_per_effort * effort) and a velocity servo (kv = kv_per_effort *
@@ -25,6 +28,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "model/mesh_assets.h"
 
 namespace jist {
 
@@ -49,6 +54,8 @@ struct UrdfImportOptions {
   /// Keyframe "home": one value per actuated joint (non-fixed, non-mimic) in tree order, as
   /// listed in the notes. Empty: zeros clamped into the joint limits.
   std::vector<double> home;
+  /// Where converted meshes and convex decompositions are kept, and how meshes are decomposed.
+  MeshAssetOptions meshes;
 };
 
 /// Converts URDF text into MJCF text. Appends what was estimated, changed or left out to `notes`

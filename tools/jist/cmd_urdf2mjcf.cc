@@ -24,15 +24,20 @@ What the conversion does (models/README.md lists the conventions of robot files)
   - box, cylinder, sphere -> geoms. Collision: group 3, contype=conaffinity=1; visual: group 2,
     contype=conaffinity=0, mass 0
   - meshes -> <mesh> assets with absolute paths (package:// is looked up in the folders above
-    the URDF and in ROS_PACKAGE_PATH; a name not found is kept and reported). MuJoCo 2.2.2
-    loads STL, OBJ and MSH only: other formats (DAE) are left out and reported
+    the URDF and in ROS_PACKAGE_PATH; a name not found is kept and reported). A visual mesh
+    MuJoCo cannot read (COLLADA, PLY, glTF, ...) becomes one OBJ per material in its colour;
+    a collision mesh that is not convex becomes its convex parts (CoACD), since MuJoCo
+    collides every mesh as its hull. Converted files are kept in the cache folder
+    ($JIST_CACHE_DIR/meshes, else ~/.cache/jist/meshes) and referred to there
   - joint user data "vmax amax": vmax = <limit velocity>. URDF has no acceleration limits, so
     amax = --max-acceleration-scale x vmax, an estimate (reported)
   - per actuated joint a <position> servo (kp = --kp-per-effort x effort) and a <velocity>
     servo (kv = --kv-per-effort x effort), forcerange = +-effort (estimates)
   - joint armature --armature (default 0.1), so the composed model is stable at the
     composer's timestep of 0.002 s
-  - a site <arm>_flange on each flange link (its z axis = the tool axis) and a keyframe "home"
+  - a site <arm>_flange on each flange link (its z axis = the tool axis) and a keyframe "home":
+    --home, else zeros clamped into the limits, else (when zeros self-collide) the nearest
+    collision-free pose of a seeded search
 A joint whose velocity or effort limit is 0 or missing is an error unless --default-velocity
 or --default-effort is given. The written file is loaded with MuJoCo as a check (exit status 2
 when it does not load, e.g. mesh files not found); notes on everything estimated or left out
