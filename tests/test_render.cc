@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 
@@ -394,6 +395,29 @@ TEST(Video, OddSizesAreMadeEven) {
   video.Close();
   video.Close();  // a second Close does nothing
   EXPECT_EQ(Probe(path), "160,120,7");
+}
+
+TEST(Video, AnAbandonedVideoLeavesTheEarlierFileAndAClosedOneReplacesIt) {
+  const std::filesystem::path dir = testing::TempDir();
+  const std::string path = (dir / "kept.mp4").string();
+  std::ofstream(path) << "an earlier video";
+  {
+    VideoWriter video(path, 64, 48, 30);
+    for (int i = 0; i < 5; ++i) video.AddFrame(Image(64, 48));
+  }  // not closed: an error unwound the run
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "an earlier video");
+  VideoWriter video(path, 64, 48, 30);
+  for (int i = 0; i < 5; ++i) video.AddFrame(Image(64, 48));
+  video.Close();
+  EXPECT_EQ(Probe(path), "64,48,5");
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    ++files;
+    EXPECT_EQ(entry.path().filename(), "kept.mp4") << "a partial file is left";
+  }
+  EXPECT_EQ(files, 1);
 }
 
 TEST(Video, FfmpegFailureIsAnError) {

@@ -94,12 +94,15 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   if (fd < 0) throw InputError(StrCat("cannot create a temporary file: ", std::strerror(errno)));
   ::close(fd);
   log_path_ = log_template;
+  // ffmpeg writes beside the destination; Close renames the finished video over it, so a run
+  // that fails or stops midway leaves an earlier file at `path` as it was.
+  partial_path_ = StrCat(path_, ".partial-", ::getpid());
 
   const std::string command =
       StrCat("ffmpeg -hide_banner -loglevel error -y -f rawvideo -pix_fmt rgb24 -s ",
              video_width(), "x", video_height(), " -r ", fps_,
-             " -i - -c:v libx264 -pix_fmt yuv420p -crf 23 ", ShellQuote(path_), " 2>",
-             ShellQuote(log_path_));
+             " -i - -c:v libx264 -pix_fmt yuv420p -crf 23 -f mp4 ", ShellQuote(partial_path_),
+             " 2>", ShellQuote(log_path_));
   pipe_ = ::popen(command.c_str(), "w");
   if (pipe_ == nullptr) {
     std::filesystem::remove(log_path_);
@@ -109,11 +112,14 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
 
 VideoWriter::~VideoWriter() {
   if (pipe_ == nullptr) return;
-  try {
-    Close();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "jist: video '%s': %s\n", path_.c_str(), e.what());
+  // Not closed: the video was abandoned (an error unwinding the run); it is not kept.
+  {
+    SigpipeBlock block;
+    ::pclose(pipe_);
   }
+  std::error_code ignored;
+  std::filesystem::remove(partial_path_, ignored);
+  std::filesystem::remove(log_path_, ignored);
 }
 
 void VideoWriter::AddFrame(const Image& frame) {
@@ -135,7 +141,9 @@ void VideoWriter::AddFrame(const Image& frame) {
     const std::string messages = FfmpegMessages();
     ::pclose(pipe_);
     pipe_ = nullptr;
-    std::filesystem::remove(log_path_);
+    std::error_code ignored;
+    std::filesystem::remove(log_path_, ignored);
+    std::filesystem::remove(partial_path_, ignored);
     throw InputError(StrCat("ffmpeg stopped reading frames for '", path_, "' after ", frames_,
                             " frames", messages.empty() ? "" : ": ", messages));
   }
@@ -154,10 +162,17 @@ void VideoWriter::Close() {
   std::error_code ignored;
   std::filesystem::remove(log_path_, ignored);
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::filesystem::remove(partial_path_, ignored);
     throw InputError(StrCat("ffmpeg failed writing '", path_, "' (",
                             WIFEXITED(status) ? StrCat("exit status ", WEXITSTATUS(status))
                                               : std::string("killed"),
                             ")", messages.empty() ? "" : ": ", messages));
+  }
+  std::error_code ec;
+  std::filesystem::rename(partial_path_, path_, ec);
+  if (ec) {
+    std::filesystem::remove(partial_path_, ignored);
+    throw InputError(StrCat("cannot write video '", path_, "': ", ec.message()));
   }
 }
 

@@ -10,7 +10,7 @@ namespace jist {
 
 /// Writes frames of one size to an MP4 file through an `ffmpeg` child process:
 ///   ffmpeg -y -f rawvideo -pix_fmt rgb24 -s WxH -r FPS -i - -c:v libx264 -pix_fmt yuv420p
-///          -crf 23 PATH
+///          -crf 23 -f mp4 PATH.partial-PID    (renamed to PATH by Close)
 /// yuv420p needs an even width and height, so an odd last column or row of every frame is
 /// dropped (the video is width & ~1 by height & ~1). Nothing is started until a VideoWriter
 /// is constructed. Not thread-safe; use from one thread.
@@ -19,7 +19,8 @@ class VideoWriter {
   /// Starts ffmpeg. Throws InputError when `ffmpeg` is not on PATH, for a size below 2x2 or a
   /// frame rate outside (0, 240], and when the process cannot be started.
   VideoWriter(const std::string& path, int width, int height, double fps = 30);
-  /// Closes the stream if Close() was not called; errors are then printed, not thrown.
+  /// A video not closed is abandoned: ffmpeg is stopped and its partial file removed, and a
+  /// file that was at the path before is left as it was.
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
@@ -27,8 +28,9 @@ class VideoWriter {
   /// Appends one frame; it must be width x height (the constructor's size). Throws
   /// InputError when ffmpeg has stopped reading (its messages are included).
   void AddFrame(const Image& frame);
-  /// Ends the stream and waits for ffmpeg. Throws InputError with ffmpeg's messages when it
-  /// failed (e.g. the path cannot be written). Calling it again does nothing.
+  /// Ends the stream, waits for ffmpeg and renames the finished video (written beside the
+  /// path) over the path. Throws InputError with ffmpeg's messages when it failed (e.g. the
+  /// folder cannot be written). Calling it again does nothing.
   void Close();
 
   int frames_written() const { return frames_; }
@@ -42,7 +44,7 @@ class VideoWriter {
  private:
   std::string FfmpegMessages() const;
 
-  std::string path_, log_path_;
+  std::string path_, partial_path_, log_path_;
   int width_, height_;
   double fps_;
   std::FILE* pipe_ = nullptr;
