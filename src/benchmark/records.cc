@@ -32,8 +32,11 @@ ordered_json Num(double v) { return std::isfinite(v) ? ordered_json(v) : ordered
 struct Reader {
   const json& j;
   std::string where;
+  // Every field asked for, present or not: the others are refused by OnlyFieldsAsked.
+  mutable std::vector<std::string> asked;
 
   const json& At(const char* key) const {
+    asked.emplace_back(key);
     if (!j.is_object() || !j.contains(key)) {
       throw InputError(StrCat(where, ": missing field '", key, "'"));
     }
@@ -56,10 +59,12 @@ struct Reader {
   }
   /// As Real, and `missing` when the field is absent too.
   double OptionalReal(const char* key, double missing) const {
+    asked.emplace_back(key);
     return j.is_object() && j.contains(key) ? Real(key, missing) : missing;
   }
   /// As Str, and `missing` when the field is absent.
   std::string OptionalStr(const char* key, const std::string& missing) const {
+    asked.emplace_back(key);
     return j.is_object() && j.contains(key) ? Str(key) : missing;
   }
   int64_t Int(const char* key) const {
@@ -88,6 +93,16 @@ struct Reader {
     const json& v = At(key);
     if (!v.is_array()) Bad(key, "an array");
     return v;
+  }
+  // A field this format does not have is a misspelling or another program's file, not
+  // something to ignore.
+  void OnlyFieldsAsked(const char* what) const {
+    if (!j.is_object()) return;
+    for (const auto& item : j.items()) {
+      if (std::find(asked.begin(), asked.end(), item.key()) != asked.end()) continue;
+      throw InputError(StrCat(where, ": ", JsonExcerpt(json(item.key())), " is not a field of ",
+                              what, DidYouMean(item.key(), asked)));
+    }
   }
 };
 
@@ -361,6 +376,7 @@ TrialRecord RecordFromJson(const json& j, const std::string& where) {
   for (size_t i = 0; i < history.size(); ++i) {
     const Reader h{history[i], StrCat(where, ".history[", i, "]")};
     r.history.push_back({h.Real("time", 0), h.Real("cost", inf), h.UInt("iteration")});
+    h.OnlyFieldsAsked("a history entry");
   }
   r.time_to_first = x.Real("time_to_first", -1);
   c.time_astar = x.Real("time_astar", 0);
@@ -368,6 +384,7 @@ TrialRecord RecordFromJson(const json& j, const std::string& where) {
   c.time_total = x.Real("time_total", 0);
   r.time_problem = x.Real("time_problem", 0);
   r.time_validation = x.Real("time_validation", 0);
+  x.OnlyFieldsAsked("a trial record");
   return r;
 }
 
