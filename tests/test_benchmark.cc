@@ -27,6 +27,7 @@
 #include "benchmark/trial.h"
 #include "common/check.h"
 #include "planners/registry.h"
+#include "scene/families.h"
 #include "support/test_support.h"
 
 namespace jist::bench {
@@ -231,6 +232,31 @@ TEST(BenchSuite, SelectSetupsKeepsTheSuiteOrder) {
   EXPECT_EQ(s.setups[0].id, "pick_iiwa14_reflex_table");
   EXPECT_EQ(s.setups[1].id, "place_sda10f_vacuum_shelf");
   EXPECT_EQ(s.setups[1].task, Task::kPlace);
+}
+
+TEST(BenchSuite, PairsRemakeTheSetupsForEachTaskAndScene) {
+  BenchSuite s = BuiltinSuite("families");
+  const size_t scenes = SceneFamilyNames().size();
+  UsePairs(s, {{"menagerie:universal_robots_ur5e", "parallel"},
+               {"/x/my arm.urdf", "menagerie:robotiq_2f85"}});
+  ASSERT_EQ(s.setups.size(), 2 * scenes);
+  EXPECT_EQ(s.setups[0].id, "pick_universal_robots_ur5e_parallel_family_bookshelf");
+  EXPECT_EQ(s.setups[0].robot, "menagerie:universal_robots_ur5e");
+  EXPECT_EQ(s.setups[1].id, "pick_my_arm_robotiq_2f85_family_bookshelf");
+  EXPECT_EQ(s.setups[1].robot, "/x/my arm.urdf");
+  EXPECT_EQ(s.setups[1].gripper, "menagerie:robotiq_2f85");
+  EXPECT_EQ(s.setups[2].scene, s.setups[3].scene);
+  EXPECT_NE(s.setups[1].scene, s.setups[2].scene);
+  EXPECT_NO_THROW(ValidateSuite(s));
+  // The paper suite's picks and places, on both scenes: four (task, scene) pairs.
+  BenchSuite paper = BuiltinSuite("paper");
+  UsePairs(paper, {{"iiwa14", "vacuum"}});
+  ASSERT_EQ(paper.setups.size(), 4u);
+  EXPECT_EQ(paper.setups[0].id, "pick_iiwa14_vacuum_table");
+  EXPECT_EQ(paper.setups.back().id, "place_iiwa14_vacuum_shelf");
+  const std::string empty =
+      testing::InputErrorMessage([&] { UsePairs(paper, {{"iiwa14", ""}}); });
+  EXPECT_NE(empty.find("expected ROBOT+GRIPPER"), std::string::npos) << empty;
 }
 
 TEST(BenchSuite, FingerprintChangesWithWhatDecidesAnOutcome) {

@@ -1,11 +1,14 @@
 #include "benchmark/suite.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <set>
 
 #include "common/check.h"
 #include "jist/ee_roadmap.h"
+#include "model/menagerie.h"
 #include "planners/registry.h"
 #include "scene/families.h"
 
@@ -129,6 +132,51 @@ void SelectSetups(BenchSuite& suite, const std::vector<std::string>& ids) {
     if (std::find(ids.begin(), ids.end(), s.id) != ids.end()) kept.push_back(s);
   }
   suite.setups = std::move(kept);
+}
+
+namespace {
+
+// The short name of a robot or end effector in a setup id: an id as it is, a file or a
+// Menagerie model by its stem, with anything but letters, digits, '-' and '_' as '_'.
+std::string IdPart(const std::string& name) {
+  std::string part = name;
+  if (part.rfind(kMenageriePrefix, 0) == 0) part = part.substr(std::strlen(kMenageriePrefix));
+  const size_t slash = part.find_last_of('/');
+  if (slash != std::string::npos && slash + 1 < part.size()) part = part.substr(slash + 1);
+  const size_t dot = part.rfind('.');
+  if (dot != std::string::npos && dot > 0) part = part.substr(0, dot);
+  for (char& c : part) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  }
+  return part;
+}
+
+}  // namespace
+
+void UsePairs(BenchSuite& suite, const std::vector<RobotPair>& pairs) {
+  if (pairs.empty()) throw InputError("--robots: no ROBOT+GRIPPER pair given");
+  for (const RobotPair& p : pairs) {
+    if (p.robot.empty() || p.gripper.empty()) {
+      throw InputError(StrCat("--robots '", p.robot, "+", p.gripper,
+                              "': expected ROBOT+GRIPPER, e.g. menagerie:universal_robots_ur5e+parallel"));
+    }
+  }
+  std::vector<std::pair<Task, std::string>> places;  // (task, scene), in the suite's order
+  for (const BenchSetup& s : suite.setups) {
+    if (std::find(places.begin(), places.end(), std::make_pair(s.task, s.scene)) == places.end()) {
+      places.emplace_back(s.task, s.scene);
+    }
+  }
+  std::vector<BenchSetup> setups;
+  for (const auto& [task, scene] : places) {
+    for (const RobotPair& p : pairs) {
+      BenchSetup s = Setup(task, IdPart(p.robot), IdPart(p.gripper), scene);
+      s.robot = p.robot;
+      s.gripper = p.gripper;
+      setups.push_back(s);
+    }
+  }
+  suite.setups = std::move(setups);
 }
 
 void ValidateSuite(const BenchSuite& s) {

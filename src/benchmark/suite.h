@@ -84,6 +84,17 @@ std::vector<double> DefaultCheckpoints(CheckpointAxis axis, double budget);
 /// and listing the suite's.
 void SelectSetups(BenchSuite& suite, const std::vector<std::string>& ids);
 
+/// A robot and the end effector on it, as `jist run` names them (ids, menagerie:NAME, paths).
+struct RobotPair {
+  std::string robot, gripper;
+};
+
+/// Makes the suite's setups again for these pairs: each task and scene of the suite once per
+/// pair, in the suite's order of tasks and scenes, then the pairs' order. Setup ids name the
+/// robot and end effector by their file's stem ("pick_ur5e_robotiq_2f85_family_cage"). Throws
+/// InputError for an empty list or a pair with an empty part.
+void UsePairs(BenchSuite& suite, const std::vector<RobotPair>& pairs);
+
 /// Checks the suite (trials, budget, checkpoints, planners known to the registry, names
 /// unique); throws InputError naming the field and the value.
 void ValidateSuite(const BenchSuite& suite);

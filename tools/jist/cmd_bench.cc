@@ -16,6 +16,7 @@
 #include "benchmark/summary.h"
 #include "commands.h"
 #include "common/check.h"
+#include "model/catalog.h"
 #include "planners/registry.h"
 
 namespace jist::cli {
@@ -29,6 +30,7 @@ struct BenchOptions {
   std::vector<double> checkpoints;
   std::vector<std::string> planners;
   std::vector<std::string> setups;
+  std::vector<std::string> robots;  // ROBOT+GRIPPER
   int64_t seed_base = -1;
   int roadmap_vertices = 0;
   std::vector<std::string> settings;  // PLANNER:name=value
@@ -48,6 +50,30 @@ struct BenchOptions {
 // The suite after the command line's overrides.
 bench::BenchSuite MakeSuite(const BenchOptions& o, const CLI::App& cmd) {
   bench::BenchSuite s = bench::BuiltinSuite(o.suite);
+  if (cmd.count("--robots") > 0) {
+    std::vector<bench::RobotPair> pairs;
+    for (const std::string& text : o.robots) {
+      const size_t plus = text.rfind('+');
+      bench::RobotPair pair;
+      if (plus != std::string::npos) {
+        pair.robot = text.substr(0, plus);
+        pair.gripper = text.substr(plus + 1);
+      }
+      if (pair.robot.empty() || pair.gripper.empty()) {
+        throw InputError(StrCat("--robots '", text, "': expected ROBOT+GRIPPER, e.g. "
+                                "menagerie:universal_robots_ur5e+parallel"));
+      }
+      // Resolved now, so a wrong name fails before any trial runs.
+      try {
+        ResolveRobot(pair.robot, "");
+        ResolveGripper(pair.gripper);
+      } catch (const InputError& e) {
+        throw InputError(StrCat("--robots '", text, "': ", e.what()));
+      }
+      pairs.push_back(pair);
+    }
+    bench::UsePairs(s, pairs);
+  }
   if (cmd.count("--setups") > 0) bench::SelectSetups(s, o.setups);
   if (cmd.count("--planners") > 0) s.planners = o.planners;
   if (cmd.count("--trials") > 0) s.trials = o.trials;
@@ -216,6 +242,12 @@ void RegisterBench(CLI::App& app) {
   cmd->add_option("--planners", o->planners, "Comma-separated planner names (default: all)")
       ->delimiter(',');
   cmd->add_option("--setups", o->setups, "Comma-separated setup ids of the suite (see --list)")
+      ->delimiter(',');
+  cmd->add_option("--robots", o->robots,
+                  "Comma-separated ROBOT+GRIPPER pairs (ids, menagerie:NAME or paths, as "
+                  "`jist run` takes them): the suite's tasks and scenes, each once per pair, "
+                  "instead of its own pairs; e.g. --suite families --robots "
+                  "menagerie:universal_robots_ur5e+parallel")
       ->delimiter(',');
   cmd->add_option("--seed-base", o->seed_base, "Clutter seed of trial 0 (default 1)");
   cmd->add_option("--roadmap-vertices", o->roadmap_vertices, "Size of JIST's roadmap R_ee");
