@@ -9,6 +9,7 @@
 #include "model/menagerie.h"
 #include "model/gripper_import.h"
 #include "model/robot_import.h"
+#include "model/spec_tools.h"
 #include "model/urdf_import.h"
 
 namespace jist {
@@ -117,9 +118,21 @@ CatalogEntry ResolveRobot(const std::string& id_or_path, const std::string& flan
   if (entry.mjcf.extension() == ".urdf") {
     // A robot description (a ROS package's URDF): converted as `jist urdf2mjcf` does, with
     // the flange named, else the tree's single leaf link.
-    UrdfImportOptions options;
-    if (!flange.empty()) options.flanges = {flange};
-    entry.xml = UrdfFileToMjcf(entry.mjcf.string(), options, &entry.notes);
+    // Kept per file for the process, as imports are: a benchmark composes it for every trial.
+    struct Converted {
+      std::string xml;
+      std::vector<std::string> notes;
+    };
+    const Converted converted =
+        CachedPerFile<Converted>(entry.mjcf, flange, [&](const std::filesystem::path& path) {
+          UrdfImportOptions options;
+          if (!flange.empty()) options.flanges = {flange};
+          Converted c;
+          c.xml = UrdfFileToMjcf(path.string(), options, &c.notes);
+          return c;
+        });
+    entry.xml = converted.xml;
+    entry.notes = converted.notes;
     entry.description = StrCat("URDF ", entry.mjcf.string(), " (converted)");
     return entry;
   }
