@@ -122,7 +122,8 @@ def compose_xml(robot: str, gripper: str, scene: Optional[str] = None, seed: int
 
     robot, gripper: an id of ``jist models`` (e.g. "iiwa14", "reflex"), an MJCF path, or a
         MuJoCo Menagerie name "menagerie:FOLDER[/FILE.xml]" (from ``$MENAGERIE_ROOT`` or the
-        mujoco-menagerie cache); a file written for plain MuJoCo is imported (models/README.md).
+        mujoco-menagerie cache); a file written for plain MuJoCo is imported, and a robot may
+        be a URDF path, converted with its meshes (models/README.md).
     scene: "table", "shelf" or a scene JSON path; None: the table.
     flange: the flange site or body of a robot file written for plain MuJoCo (as ``--flange``);
         None: its ``attachment_site``, else the chain's last link.

@@ -13,7 +13,7 @@ void RegisterModel(CLI::App& app) {
       "model", "Compose a robot and an end effector into one standalone MJCF file");
   auto request = std::make_shared<CompositionRequest>();
   auto out = std::make_shared<std::string>();
-  cmd->add_option("--robot", request->robot, "Robot: an id of `jist models`, an MJCF path, or menagerie:FOLDER[/FILE.xml] (MuJoCo Menagerie, from $MENAGERIE_ROOT or the mujoco-menagerie cache)")
+  cmd->add_option("--robot", request->robot, "Robot: an id of `jist models`, an MJCF or URDF path, or menagerie:FOLDER[/FILE.xml] (MuJoCo Menagerie, from $MENAGERIE_ROOT or the mujoco-menagerie cache)")
       ->capture_default_str();
   cmd->add_option("--gripper", request->gripper, "End effector: an id of `jist models`, an MJCF path, or menagerie:FOLDER[/FILE.xml]")
       ->capture_default_str();

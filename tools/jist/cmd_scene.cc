@@ -46,7 +46,7 @@ const CLI::Validator kClearanceText(
 
 void AddSceneOptions(CLI::App* cmd, SceneRequest& request) {
   cmd->add_option("--robot", request.robot,
-                  "Robot: an id of `jist models`, an MJCF path, or menagerie:FOLDER[/FILE.xml] (MuJoCo Menagerie, from $MENAGERIE_ROOT or the mujoco-menagerie cache)")
+                  "Robot: an id of `jist models`, an MJCF or URDF path, or menagerie:FOLDER[/FILE.xml] (MuJoCo Menagerie, from $MENAGERIE_ROOT or the mujoco-menagerie cache)")
       ->capture_default_str();
   cmd->add_option("--gripper", request.gripper, "End effector: an id of `jist models`, an MJCF path, or menagerie:FOLDER[/FILE.xml]")
       ->capture_default_str();
