@@ -111,8 +111,6 @@ std::vector<CachedPart> WriteEntry(const fs::path& dir, const std::vector<Triang
   return *entry;
 }
 
-std::string FileBytes(const fs::path& file) { return ReadTextFile(file); }
-
 }  // namespace
 
 double HullVolume(const TriangleMesh& mesh) {
@@ -143,7 +141,7 @@ double HullVolume(const TriangleMesh& mesh) {
 std::vector<VisualMeshFile> VisualMeshFiles(const fs::path& file, const MeshAssetOptions& options,
                                             std::vector<std::string>* notes) {
   if (MujocoReads(file)) return {{file, std::nullopt}};
-  const std::string bytes = FileBytes(file);
+  const std::string bytes = ReadTextFile(file);
   const fs::path dir = CacheRoot(options) / Hex(Fnv1a(bytes, Fnv1a("visual/1|")));
   auto entry = ReadEntry(dir);
   if (!entry) entry = WriteEntry(dir, ReadMeshFile(file, MeshGrouping::kByMaterial));
@@ -158,7 +156,7 @@ std::vector<VisualMeshFile> VisualMeshFiles(const fs::path& file, const MeshAsse
 
 std::vector<fs::path> CollisionMeshFiles(const fs::path& file, const MeshAssetOptions& options,
                                          std::vector<std::string>* notes) {
-  const std::string bytes = FileBytes(file);
+  const std::string bytes = ReadTextFile(file);
   const DecompositionSettings& d = options.decomposition;
   const std::string settings =
       StrCat("coacd-1.0.14|", d.threshold, "|", d.max_parts, "|", d.seed, "|",
