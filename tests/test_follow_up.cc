@@ -1,6 +1,6 @@
 // The follow-up check: a pick's goal configuration counts only when the executor's approach
-// (2 cm to the grasp) and lift (10 cm up) from it are collision-free for the arm, and the lift
-// for the target it carries.
+// (2 cm to the grasp) and lift (10 cm up, or at least 5 cm under a bin's ceiling) from it are
+// collision-free for the arm, and the lift for the target it carries.
 #include <gtest/gtest.h>
 
 #include "collision/checks.h"
@@ -40,6 +40,7 @@ TEST_F(FollowUpTest, EveryPickGoalHasTheApproachAndTheLift) {
     const Transform& lifted = p.follow_ups[g].poses[1];
     EXPECT_LT((grasp.translation() - p.goals[g].X_WG_final.translation()).norm(), 1e-12);
     EXPECT_NEAR(lifted.translation().z() - grasp.translation().z(), 0.10, 1e-12);
+    EXPECT_EQ(p.follow_ups[g].last_at_least, 0.05) << "under a bin's ceiling, 5 cm will do";
     EXPECT_NEAR((p.goals[g].X_WG.translation() - grasp.translation()).norm(), 0.02, 1e-9);
   }
   // Off: the paper's goal test, no follow-ups.
@@ -58,6 +59,18 @@ TEST_F(FollowUpTest, TheFeasibleGoalPassesAndImpossibleMotionsFail) {
   // A lift of 40 cm goes through the ceiling of a 30 cm bin.
   FollowUp through_ceiling = p.follow_ups[g];
   through_ceiling.poses[1].translation().z() += 0.30;
+  through_ceiling.last_at_least = -1;
+  EXPECT_FALSE(
+      FollowUpFree(*p.collision, ws, p.q_feasible_goal, through_ceiling, p.follow_up_ignore_body));
+  // Allowed to end short, it ends below the ceiling: at least the 5 cm asked, less than 30.
+  through_ceiling.last_at_least = 0.05;
+  double lift = -1;
+  EXPECT_TRUE(FollowUpFree(*p.collision, ws, p.q_feasible_goal, through_ceiling,
+                           p.follow_up_ignore_body, kFollowUpLines, &lift));
+  EXPECT_GE(lift, 0.05);
+  EXPECT_LT(lift, 0.30);
+  // Asked for more than the bin's height, it is not free.
+  through_ceiling.last_at_least = 0.30;
   EXPECT_FALSE(
       FollowUpFree(*p.collision, ws, p.q_feasible_goal, through_ceiling, p.follow_up_ignore_body));
   // An approach 40 cm deeper goes through the back of the shelf (the target is ignored, the
@@ -81,8 +94,12 @@ TEST_F(FollowUpTest, AGoalPoseWithABlockedFollowUpIsNotAGoal) {
   ASSERT_GE(g, 0);
   Workspace kin(*p.robot);
   EXPECT_EQ(ReachedGoal(planning, kin, p.q_feasible_goal), g);
-  // Every lift through the ceiling: the pose still matches, the goal test no longer does.
-  for (FollowUp& f : planning.follow_ups) f.poses[1].translation().z() += 0.30;
+  // Every lift through the ceiling, all the way: the pose still matches, the goal test no
+  // longer does.
+  for (FollowUp& f : planning.follow_ups) {
+    f.poses[1].translation().z() += 0.30;
+    f.last_at_least = -1;
+  }
   EXPECT_EQ(AcceptedGoal(planning, ws, p.q_feasible_goal), -1);
   EXPECT_GE(ReachedGoal(planning, kin, p.q_feasible_goal), 0);
 }
@@ -121,6 +138,7 @@ TEST_F(FollowUpTest, ALiftThatDrivesTheHeldTargetIntoTheBoardAboveIsNotFree) {
     for (int cm = 1; cm <= 30; ++cm) {
       FollowUp f = p.follow_ups[g];
       f.poses[1].translation().z() = f.poses[0].translation().z() + 0.01 * cm;
+      f.last_at_least = -1;
       if (!carried) f.carry_from = -1;
       if (!FollowUpFree(*p.collision, ws, p.q_feasible_goal, f, p.follow_up_ignore_body)) return cm;
     }

@@ -111,7 +111,8 @@ TEST_F(ImageCheckOfADrop, IsAFailureThatAgrees) {
   EXPECT_EQ(c.verdict, ImageVerdict::kFailure) << c.reason;
   EXPECT_TRUE(c.agrees);
   if (std::isfinite(c.rise)) {
-    EXPECT_LT(c.rise, ImageCheckSettings{}.min_lift) << c.reason;
+    EXPECT_LT(c.rise, ImageCheckSettings{}.min_lift_fraction * result.execution.lift_height)
+        << c.reason;
   }
 }
 

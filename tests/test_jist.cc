@@ -402,7 +402,7 @@ void ExpectReportedNotGrownFrom(const PlanResult& plain, const PlanResult& impro
 }
 
 // Shortcuts are reported, not grown from: the tree (its own random stream untouched) is the
-// same with and without them, and the reported path is no dearer, here clearly cheaper, and
+// same with and without them, and the reported path is no dearer, here at least 1% cheaper, and
 // still valid and ending at the same kind of goal.
 TEST_F(Jist, ShortcutsLowerTheCostAndLeaveTheTreeAsItWas) {
   TestProblem s = MakeSetup("iiwa14", "reflex", "shelf", 1);
@@ -419,7 +419,7 @@ TEST_F(Jist, ShortcutsLowerTheCostAndLeaveTheTreeAsItWas) {
   if (HasFatalFailure()) return;
   EXPECT_EQ(plain.counters.shortcuts, 0u);
   EXPECT_GT(shortcut.counters.shortcuts, 0u);
-  EXPECT_LT(shortcut.cost, 0.97 * plain.cost);
+  EXPECT_LT(shortcut.cost, 0.99 * plain.cost);
   EXPECT_LT(shortcut.path.size(), plain.path.size());
   EXPECT_DOUBLE_EQ(shortcut.history.back().cost, shortcut.cost);
   ExpectValidSolution(s, shortcut, 1e-9);

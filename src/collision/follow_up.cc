@@ -6,10 +6,13 @@
 #include "kinematics/forward.h"
 
 namespace jist {
+namespace {
+const std::vector<std::pair<int, int>> kNoPairs;
+}  // namespace
 
 bool FollowUpFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q,
                   const FollowUp& follow_up, int ignore_body,
-                  const StraightLineSettings& settings) {
+                  const StraightLineSettings& settings, double* last_length) {
   if (follow_up.poses.empty()) return true;
   const RobotModel& robot = model.robot();
   const mjModel* m = robot.mj();
@@ -20,28 +23,44 @@ bool FollowUpFree(const CollisionModel& model, CollisionWorkspace& ws, const Vec
   for (size_t k = 0; k < follow_up.poses.size(); ++k) {
     const bool carried = ignore_body >= 0 && follow_up.carry_from >= 0 &&
                          static_cast<int>(k) >= follow_up.carry_from;
+    const bool may_end_short = k + 1 == follow_up.poses.size() && follow_up.last_at_least >= 0;
     if (carried && k == static_cast<size_t>(follow_up.carry_from)) {
       X_WT_grasp = TcpPoseAt(robot, ws.kin, from);
       at_rest = MovedBodyContacts(model, ws, ignore_body, Transform::Identity());
     }
-    if (!StraightLinePath(robot, ws.kin, from, follow_up.poses[k], settings, line, nullptr)) {
-      return false;
-    }
-    for (size_t i = 1; i < line.size(); ++i) {
+    const Vec3 line_start =
+        may_end_short ? Vec3(TcpPoseAt(robot, ws.kin, from).translation()) : Vec3::Zero();
+    const bool whole =
+        StraightLinePath(robot, ws.kin, from, follow_up.poses[k], settings, line, nullptr);
+    if (!whole && !may_end_short) return false;
+    // The waypoints up to the first that collides (or that the line could not reach).
+    size_t free_end = line.size();
+    for (size_t i = 1; i < line.size() && free_end == line.size(); ++i) {
+      bool touches = false;
       if (!ConfigurationFree(model, ws, line[i])) {
         // In collision: acceptable only when every touching pair involves the ignored body.
-        if (ignore_body < 0) return false;
-        for (const auto& [a, b] : CollidingGeomPairs(model, ws, line[i])) {
-          if (m->geom_bodyid[a] != ignore_body && m->geom_bodyid[b] != ignore_body) return false;
+        touches = ignore_body < 0;
+        for (const auto& [a, b] : touches ? kNoPairs : CollidingGeomPairs(model, ws, line[i])) {
+          if (m->geom_bodyid[a] != ignore_body && m->geom_bodyid[b] != ignore_body) touches = true;
         }
       }
-      if (!carried) continue;
-      const Transform X_delta = TcpPoseAt(robot, ws.kin, line[i]) * X_WT_grasp.inverse();
-      for (const auto& pair : MovedBodyContacts(model, ws, ignore_body, X_delta)) {
-        if (std::find(at_rest.begin(), at_rest.end(), pair) == at_rest.end()) return false;
+      if (!touches && carried) {
+        const Transform X_delta = TcpPoseAt(robot, ws.kin, line[i]) * X_WT_grasp.inverse();
+        for (const auto& pair : MovedBodyContacts(model, ws, ignore_body, X_delta)) {
+          if (std::find(at_rest.begin(), at_rest.end(), pair) == at_rest.end()) touches = true;
+        }
       }
+      if (touches) free_end = i;
     }
-    from = line.back();
+    if (!may_end_short) {
+      if (free_end < line.size()) return false;
+    } else {
+      const double gone =
+          (TcpPoseAt(robot, ws.kin, line[free_end - 1]).translation() - line_start).norm();
+      if (gone < follow_up.last_at_least - 1e-9) return false;
+      if (last_length != nullptr) *last_length = gone;
+    }
+    from = line[free_end - 1];
   }
   return true;
 }

@@ -15,10 +15,13 @@ namespace jist {
 /// What follows a goal: the TCP moves on straight lines through `poses` (world frame), each
 /// from the previous one, as kinematics/straight_line.h solves them. The lines to poses[k] for
 /// k >= carry_from carry the ignored body (the target, grasped at poses[carry_from - 1]) with
-/// the hand; -1 carries nothing.
+/// the hand; -1 carries nothing. A last line with `last_at_least` >= 0 may end short of its
+/// pose, at its last free waypoint, once the TCP has gone that far along it: a lift ends
+/// lower where a bin's ceiling is near.
 struct FollowUp {
   std::vector<Transform> poses;
   int carry_from = -1;
+  double last_at_least = -1;  ///< m; < 0: the last line goes all the way
 };
 
 /// True when the TCP can move from its pose at q (n planning joints) through follow_up.poses on
@@ -27,14 +30,17 @@ struct FollowUp {
 /// carries it on the lift; -1 ignores nothing). On the carried lines the body moves rigidly
 /// with the TCP and must touch no static geom it did not already touch where the scene holds
 /// it (its support, a neighbour it leans on: the lift slides off them): a tall object lifted
-/// into the shelf board above fails. An empty follow-up is free. Leaves the kinematics of the
-/// last configuration it checked in ws.kin.
+/// into the shelf board above fails, unless the last line may end short (last_at_least) and
+/// the board is above that. An empty follow-up is free. `last_length` (optional) receives how
+/// far the TCP goes along the last line when free. Leaves the kinematics of the last
+/// configuration it checked in ws.kin.
 /// The check's straight lines: waypoints 1 cm apart (the executor's are 2 mm apart for a
 /// smooth motion; a link moves about as far as the TCP between checks).
 inline constexpr StraightLineSettings kFollowUpLines{.step = 0.01};
 
 bool FollowUpFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q,
                   const FollowUp& follow_up, int ignore_body,
-                  const StraightLineSettings& settings = kFollowUpLines);
+                  const StraightLineSettings& settings = kFollowUpLines,
+                  double* last_length = nullptr);
 
 }  // namespace jist

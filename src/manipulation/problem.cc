@@ -254,7 +254,8 @@ ManipulationProblem MakeProblemOnce(const SceneRequest& request, Task task,
     for (const GoalPose& goal : p.goals) {
       Transform lifted = goal.X_WG_final;
       lifted.translation().z() += settings.follow_up_lift;
-      p.follow_ups.push_back({{goal.X_WG_final, lifted}, /*carry_from=*/1});
+      p.follow_ups.push_back({{goal.X_WG_final, lifted}, /*carry_from=*/1,
+                              /*last_at_least=*/settings.follow_up_min_lift});
     }
   }
   return p;

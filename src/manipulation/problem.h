@@ -50,9 +50,11 @@ struct ProblemSettings {
   int feasibility_attempts = 16;     ///< IK starts per goal in that check
   /// Pick: a goal configuration counts only when the arm can carry on from it without
   /// collision: straight to the grasp (pregrasp_distance) and up `follow_up_lift`, as the
-  /// executor moves (see collision/follow_up.h). false: the paper's goal test (the pose only).
+  /// executor moves (see collision/follow_up.h), or, where a bin's ceiling is nearer, at least
+  /// `follow_up_min_lift` up. false: the paper's goal test (the pose only).
   bool check_follow_up = true;
-  double follow_up_lift = 0.10;      ///< m: the executor's lift
+  double follow_up_lift = 0.10;      ///< m: the executor's lift where there is room
+  double follow_up_min_lift = 0.05;  ///< m: the lowest lift a goal configuration may have
 };
 
 struct ManipulationProblem {

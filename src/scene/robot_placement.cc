@@ -27,6 +27,8 @@ constexpr double kBinHeight = 0.5;              // x reach: a lower ceiling make
 constexpr double kFirstDistance = 0.55;         // x reach
 constexpr double kMaxDistance = 0.95;           // x reach
 constexpr double kStep = 0.02;                  // m
+// m: the stands beside the line along front, tried when none on it passes.
+const std::vector<double> kSideSteps = {-0.06, 0.06, -0.12, 0.12, -0.18, 0.18};
 constexpr double kClearance = 0.02;             // m
 constexpr double kAboveSurface = 0.05;          // m: the target's and the place's centre height
 constexpr double kMinPedestalHalfSize = 0.1;    // m
@@ -35,6 +37,7 @@ constexpr double kAboveTop = 0.15;              // m: the probe from above, over
 constexpr double kFrontProbeHeight = 0.08;      // m: the probe from the front, over the surface
 constexpr double kSameDirection = 0.996;        // cos 5 degrees
 constexpr double kLift = 0.10;                  // m: the probes' lift after the grasp
+constexpr double kMinLift = 0.05;               // m: or this, under a bin's ceiling
 constexpr int kProbeAttempts = 32;              // IK starts per probe: home, then random
 
 struct PosedShape {
@@ -184,7 +187,8 @@ RobotPlacement FindPlacement(const SceneSpec& spec, const PlacementRequest& requ
     return true;
   };
   // A probe is a short motion: the pre-grasp, then (seeded from it) the grasp 2 cm on and the
-  // lift 10 cm up, as the executor moves after a pick; each pose with a free arm.
+  // lift 10 cm up, or 5 cm where no grasp has that (a bin's ceiling), as the executor moves
+  // after a pick (see collision/follow_up.h); each pose with a free arm.
   auto reaches = [&](const Transform& X_WB, const Vec3& centre) {
     const Transform X_BW = X_WB.inverse();
     Vec3 from_shoulder = centre - X_WB * shoulder;
@@ -199,22 +203,25 @@ RobotPlacement FindPlacement(const SceneSpec& spec, const PlacementRequest& requ
         from_shoulder.normalized().dot(along_front) < kSameDirection) {
       grasps.push_back(ApproachPose(level, from_shoulder.normalized()));
     }
-    Rng probe_rng(kReachSeed);
     IkSettings ik;
     ik.restarts = 0;
-    for (const Transform& X_WG : grasps) {
-      Transform X_pre = X_WG;
-      X_pre.translation() -= kPreGraspBack * X_WG.linear().col(2);
-      Transform X_lift = X_WG;
-      X_lift.translation().z() += kLift;
-      for (int attempt = 0; attempt < kProbeAttempts; ++attempt) {
-        const VecX seed = attempt == 0 ? home : RandomConfiguration(*robot, probe_rng);
-        const auto q_pre = SolveIk(*robot, ws, X_BW * X_pre, seed, probe_rng, ik);
-        if (!q_pre || !arm_free(X_WB, *q_pre)) continue;
-        const auto q_grasp = SolveIk(*robot, ws, X_BW * X_WG, *q_pre, probe_rng, ik);
-        if (!q_grasp || !arm_free(X_WB, *q_grasp)) continue;
-        const auto q_lift = SolveIk(*robot, ws, X_BW * X_lift, *q_grasp, probe_rng, ik);
-        if (q_lift && arm_free(X_WB, *q_lift)) return true;
+    // The full lift first at every grasp; the shorter one only when no grasp has it.
+    for (const double lift : {kLift, kMinLift}) {
+      Rng probe_rng(kReachSeed);
+      for (const Transform& X_WG : grasps) {
+        Transform X_pre = X_WG;
+        X_pre.translation() -= kPreGraspBack * X_WG.linear().col(2);
+        Transform X_lift = X_WG;
+        X_lift.translation().z() += lift;
+        for (int attempt = 0; attempt < kProbeAttempts; ++attempt) {
+          const VecX seed = attempt == 0 ? home : RandomConfiguration(*robot, probe_rng);
+          const auto q_pre = SolveIk(*robot, ws, X_BW * X_pre, seed, probe_rng, ik);
+          if (!q_pre || !arm_free(X_WB, *q_pre)) continue;
+          const auto q_grasp = SolveIk(*robot, ws, X_BW * X_WG, *q_pre, probe_rng, ik);
+          if (!q_grasp || !arm_free(X_WB, *q_grasp)) continue;
+          const auto q_lift = SolveIk(*robot, ws, X_BW * X_lift, *q_grasp, probe_rng, ik);
+          if (q_lift && arm_free(X_WB, *q_lift)) return true;
+        }
       }
     }
     return false;
@@ -226,30 +233,43 @@ RobotPlacement FindPlacement(const SceneSpec& spec, const PlacementRequest& requ
   }
 
   // At each shoulder height in turn, the nearest clear stand that reaches for each quarter
-  // turn of the base, the home pose facing the target first; the nearest of them wins.
+  // turn of the base, the home pose facing the target first; the nearest of them wins. The
+  // stands on the line along `front` through the target come first, at both heights; then
+  // those beside it: an arm whose wrist stands off its shoulder's plane (a UR's) reaches
+  // straight into a narrow bin only from a stand off the line.
   Transform X_WB = Transform::Identity();
   Vec3 shoulder_W = Vec3::Zero();
   double yaw = 0, best = std::numeric_limits<double>::infinity(), best_z = 0;
-  for (size_t h = 0; h < shoulder_heights.size() && !std::isfinite(best); ++h) {
-    base_z = std::max(0.0, target_surface.z + shoulder_heights[h] - shoulder.z());
-    pedestal = base_z > 0 ? std::make_shared<fcl::Boxd>(2 * footprint, 2 * footprint, base_z)
-                          : nullptr;
-    for (int quarter = 0; quarter < 4; ++quarter) {
-      const double turn = std::remainder(facing + quarter * M_PI / 2, 2 * M_PI);
-      const Mat3 R = Eigen::AngleAxisd(turn, Vec3::UnitZ()).toRotationMatrix();
-      const Vec3 offset = R * shoulder;  // base to shoulder, in the world's axes
-      for (double dist = kFirstDistance * reach;
-           dist <= kMaxDistance * reach + 1e-9 && dist < best; dist += kStep) {
-        const Vec3 s_W(target.x() + front.x() * dist, target.y() + front.y() * dist,
-                       base_z + shoulder.z());
-        const Transform X = MakeTransform(
-            Vec3(s_W.x() - offset.x(), s_W.y() - offset.y(), base_z), Quat(R));
-        if (clear(X) && reaches(X, target) && (!place_centre || reaches(X, *place_centre))) {
-          best = dist;
-          best_z = base_z;
-          X_WB = X;
-          shoulder_W = s_W;
-          yaw = turn;
+  const Eigen::Vector2d side(-front.y(), front.x());
+  const std::vector<std::vector<double>> lateral_passes = {{0.0}, kSideSteps};
+  for (const std::vector<double>& laterals : lateral_passes) {
+    for (size_t h = 0; h < shoulder_heights.size() && !std::isfinite(best); ++h) {
+      base_z = std::max(0.0, target_surface.z + shoulder_heights[h] - shoulder.z());
+      pedestal = base_z > 0 ? std::make_shared<fcl::Boxd>(2 * footprint, 2 * footprint, base_z)
+                            : nullptr;
+      for (int quarter = 0; quarter < 4; ++quarter) {
+        const double turn = std::remainder(facing + quarter * M_PI / 2, 2 * M_PI);
+        const Mat3 R = Eigen::AngleAxisd(turn, Vec3::UnitZ()).toRotationMatrix();
+        const Vec3 offset = R * shoulder;  // base to shoulder, in the world's axes
+        for (double along = kFirstDistance * reach;
+             along <= kMaxDistance * reach + 1e-9 && along < best; along += kStep) {
+          for (const double lateral : laterals) {
+            const double dist = std::hypot(along, lateral);
+            if (dist >= best || dist > kMaxDistance * reach + 1e-9) continue;
+            const Vec3 s_W(target.x() + front.x() * along + side.x() * lateral,
+                           target.y() + front.y() * along + side.y() * lateral,
+                           base_z + shoulder.z());
+            const Transform X = MakeTransform(
+                Vec3(s_W.x() - offset.x(), s_W.y() - offset.y(), base_z), Quat(R));
+            if (clear(X) && reaches(X, target) &&
+                (!place_centre || reaches(X, *place_centre))) {
+              best = dist;
+              best_z = base_z;
+              X_WB = X;
+              shoulder_W = s_W;
+              yaw = turn;
+            }
+          }
         }
       }
     }
@@ -260,7 +280,8 @@ RobotPlacement FindPlacement(const SceneSpec& spec, const PlacementRequest& requ
   if (!found) {
     throw InputError(StrCat("scene '", spec.id, "' does not place ", who, ", and no base along its "
                             "front direction between ", kFirstDistance, " and ", kMaxDistance,
-                            " of the reach from the target keeps the robot at home ", kClearance,
+                            " of the reach from the target, or up to ", kSideSteps.back(),
+                            " m beside that line, keeps the robot at home ", kClearance,
                             " m from the scene and reaches the target and the place region with "
                             "a collision-free arm; add a placement for it under \"robots\" in ",
                             spec.file.string()));

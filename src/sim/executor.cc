@@ -6,6 +6,7 @@
 #include <optional>
 #include <tuple>
 
+#include "collision/follow_up.h"
 #include "common/check.h"
 #include "kinematics/forward.h"
 #include "sim/controller.h"
@@ -128,7 +129,7 @@ class Run {
     next_frame_ = 0;
   }
 
-  ExecutionReport Pick(const std::vector<VecX>& path, const GoalPose& goal);
+  ExecutionReport Pick(const std::vector<VecX>& path, int goal_index);
   ExecutionReport Place(const std::vector<VecX>& path, const GoalPose& goal);
 
  private:
@@ -442,6 +443,19 @@ class Run {
     observer_->OnKeyFrame(name, m_, d_);
   }
 
+  // The pick's lift: lift_height, or as high as the goal's follow-up found free where a bin's
+  // ceiling is nearer (collision/follow_up.h), as the planner accepted the goal.
+  double LiftHeight(const VecX& q_goal, int goal_index) const {
+    if (goal_index >= static_cast<int>(p_.follow_ups.size())) return s_.lift_height;
+    CollisionWorkspace cws(*p_.collision);
+    double free_lift = s_.lift_height;
+    if (!FollowUpFree(*p_.collision, cws, q_goal, p_.follow_ups[goal_index],
+                      p_.follow_up_ignore_body, kFollowUpLines, &free_lift)) {
+      return s_.lift_height;
+    }
+    return std::min(s_.lift_height, free_lift);
+  }
+
   const ManipulationProblem& p_;
   const RobotModel& robot_;
   MjModelPtr model_;  // this run's copy: the suction seal switches welds on and off in it
@@ -471,7 +485,9 @@ class Run {
   ExecutionReport report_;
 };
 
-ExecutionReport Run::Pick(const std::vector<VecX>& path, const GoalPose& goal) {
+ExecutionReport Run::Pick(const std::vector<VecX>& path, int goal_index) {
+  const GoalPose& goal = p_.goals[goal_index];
+  report_.lift_height = LiftHeight(path.back(), goal_index);
   // The scene settles under gravity; the arm holds its start.
   Begin(Phase::kSettle);
   Hold(s_.settle_time);
@@ -510,7 +526,7 @@ ExecutionReport Run::Pick(const std::vector<VecX>& path, const GoalPose& goal) {
   Begin(Phase::kLift);
   if (ok) {
     Transform X_lift = TcpPoseAt(robot_, kin_, q_ref_);
-    X_lift.translation().z() += s_.lift_height;
+    X_lift.translation().z() += report_.lift_height;
     ok = StraightLine(X_lift, "lift");
   }
   mj_forward(m_, d_);
@@ -528,13 +544,14 @@ ExecutionReport Run::Pick(const std::vector<VecX>& path, const GoalPose& goal) {
   report_.slip = (X_OT_held.translation() - X_OT_lifted.translation()).norm();
   report_.hold_rotation = RotationAngle(X_OT_held.linear(), X_OT_lifted.linear());
   report_.in_hand = end.gripper_object;
-  if (report_.lift < s_.min_lift) {
+  const double min_lift = s_.min_lift_fraction * report_.lift_height;
+  if (report_.lift < min_lift) {
     if (!report_.in_hand) {
       Fail(Failure::kDropped, StrCat("the target is not in the gripper: it rose ",
                                      Cm(report_.lift), " cm and fell out"));
     } else {
       Fail(Failure::kNotLifted, StrCat("the target rose only ", Cm(report_.lift), " cm (needs ",
-                                       Cm(s_.min_lift), " cm)"));
+                                       Cm(min_lift), " cm)"));
     }
   }
   if (report_.slip > s_.max_slip) {
@@ -684,7 +701,7 @@ ExecutionReport Execute(const ManipulationProblem& problem, const std::vector<Ve
   }
   Run run(problem, settings, observer);
   const GoalPose& goal = problem.goals[goal_index];
-  return problem.task == Task::kPick ? run.Pick(path, goal) : run.Place(path, goal);
+  return problem.task == Task::kPick ? run.Pick(path, goal_index) : run.Place(path, goal);
 }
 
 }  // namespace jist

@@ -7,8 +7,9 @@
 // Pick: the scene settles; the arm follows the time-parameterised plan to the pre-grasp; the
 // ReFlex hand takes the grasp's preshape; the TCP moves `approach_distance` along its approach
 // axis on a straight line (damped least squares on the TCP); the gripper closes (fingers, jaws,
-// or suction on); the TCP rises `lift_height` straight up and holds for `hold_time`. Verdict:
-// the target rose at least `min_lift` and stays in the gripper (in contact, its grasp point
+// or suction on); the TCP rises `lift_height` straight up (lower where a bin's ceiling is
+// nearer: as high as the goal's follow-up found free) and holds for `hold_time`. Verdict: the
+// target rose at least `min_lift_fraction` of that and stays in the gripper (in contact, its grasp point
 // sliding less than `max_slip` from the TCP during the hold). How far each clutter object was pushed
 // is reported.
 // Place: the gripper closes on the object held in the start state (pinned to the hand while it
@@ -81,7 +82,9 @@ struct ExecutionSettings {
   /// The straight-line TCP motions' inverse kinematics.
   StraightLineSettings straight_line;
   double approach_distance = 0.02;  ///< pick: from the pre-grasp to the grasp (m)
-  double lift_height = 0.10;        ///< pick (m)
+  /// Pick (m); lower where the goal's follow-up lift ends short under a bin's ceiling
+  /// (ManipulationProblem::follow_ups).
+  double lift_height = 0.10;
   double hold_time = 2.0;           ///< pick (s)
   double lower_distance = 0.05;     ///< place: from the pre-placement down (m)
   double retreat_distance = 0.05;   ///< place: back along the approach axis (m)
@@ -107,7 +110,8 @@ struct ExecutionSettings {
   double arrival_tcp_tolerance = 0.002;
   double arrival_tcp_rotation_tolerance = 1 * M_PI / 180;
   // Verdict thresholds.
-  double min_lift = 0.08;                       ///< pick: the target rises at least this (m)
+  /// Pick: the target rises at least this fraction of the TCP's lift (report.lift_height).
+  double min_lift_fraction = 0.8;
   double max_slip = 0.01;                       ///< pick: largest slip while held (m)
   double place_position_tolerance = 0.01;       ///< place (m)
   double place_rotation_tolerance = 5 * M_PI / 180;  ///< place (rad)
@@ -150,6 +154,7 @@ struct ExecutionReport {
   long steps = 0;                  ///< physics steps
 
   // Pick.
+  double lift_height = 0;  ///< m: how far the TCP rose on the lift (ExecutionSettings)
   double lift = 0;      ///< m: the target's rise above its rest height at the end
   /// m: during the hold, how far the object's grasp point (the TCP's position in the object
   /// frame at the end of the lift) moved away from the TCP: sliding, not turning about it.

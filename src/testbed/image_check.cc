@@ -198,7 +198,7 @@ std::string Names(const std::vector<std::string>& names) {
 
 ImageCheckSettings ImageCheckSettingsFor(const ExecutionSettings& execution) {
   ImageCheckSettings s;
-  s.min_lift = execution.min_lift;
+  s.min_lift_fraction = execution.min_lift_fraction;
   s.max_slip = execution.max_slip;
   s.place_position_tolerance = execution.place_position_tolerance;
   s.place_rotation_tolerance = execution.place_rotation_tolerance;
@@ -342,6 +342,7 @@ void ImageChecker::OnKeyFrame(const char* name, const mjModel* m, mjData* d) {
 
 void ImageChecker::OnFinish(const ExecutionReport& report, const mjModel* m, mjData* d) {
   check_.physics_success = report.success;
+  min_rise_ = settings_.min_lift_fraction * report.lift_height;
   mj_forward(m, d);
   CaptureAll(m, d, "end", true, true);
   if (problem_.task == Task::kPick) {
@@ -425,21 +426,21 @@ void ImageChecker::JudgePick(mjData* d) {
   const std::string by =
       from_wrist ? "the wrist camera sees" : StrCat(c.rise_views, " scene views see");
   if (std::isfinite(c.rise)) {
-    if (in_hand && c.rise >= s.min_lift && stayed) {
+    if (in_hand && c.rise >= min_rise_ && stayed) {
       c.verdict = ImageVerdict::kSuccess;
       c.reason = StrCat("the wrist camera sees the target ", Cm(c.hand_distance),
                         " from the TCP, and ", by, " it rise ", Cm(c.rise),
                         std::isfinite(c.hand_shift)
                             ? StrCat("; it moved ", Mm(c.hand_shift), " in the hand while held")
                             : std::string());
-    } else if (in_hand && c.rise >= s.min_lift) {
+    } else if (in_hand && c.rise >= min_rise_) {
       c.verdict = ImageVerdict::kFailure;
       c.reason = StrCat("the wrist camera sees the target move ", Mm(c.hand_shift),
                         " in the hand while held (at most ", Mm(s.max_slip), ")");
     } else {
       c.verdict = ImageVerdict::kFailure;
       c.reason = in_hand ? StrCat("the target is in the hand but ", by, " it rise only ",
-                                  Cm(c.rise), " (needs ", Cm(s.min_lift), ")")
+                                  Cm(c.rise), " (needs ", Cm(min_rise_), ")")
                  : c.wrist_pixels >= s.min_pixels
                      ? StrCat("the wrist camera sees the target ", Cm(c.hand_distance),
                               " from the TCP: not in the hand (", by, " it rise ",

@@ -44,7 +44,8 @@ namespace jist {
 struct ImageCheckSettings {
   int width = 640, height = 480;  ///< every camera image
   int min_pixels = 30;            ///< a camera sees an object with at least this many pixels
-  double min_lift = 0.08;         ///< pick (m)
+  /// Pick: the target rises at least this fraction of the TCP's lift (report.lift_height).
+  double min_lift_fraction = 0.8;
   /// Pick: the target's nearest point to the TCP (m), at most; half the lift threshold, so a
   /// target left where it stood while the hand rose is farther.
   double hand_distance = 0.04;
@@ -60,8 +61,8 @@ struct ImageCheckSettings {
   double moved_iou = 0.8;  ///< clutter: pixel overlap below this counts as moved
 };
 
-/// The image check's thresholds from the physics verdict's (min_lift, max_slip, place
-/// tolerances).
+/// The image check's thresholds from the physics verdict's (min_lift_fraction, max_slip,
+/// place tolerances).
 ImageCheckSettings ImageCheckSettingsFor(const ExecutionSettings& execution);
 
 enum class ImageVerdict { kSuccess, kFailure, kNotVisible };
@@ -160,6 +161,7 @@ class ImageChecker : public ExecutionObserver {
   const ManipulationProblem& problem_;
   Transform X_WO_goal_;
   ImageCheckSettings settings_;
+  double min_rise_ = 0;             // pick: the rise the verdict needs (m), from the report
   std::vector<std::string> views_;  // scene view cameras
   std::unique_ptr<Renderer> renderer_;
   std::vector<int> role_;           // per geom

@@ -377,6 +377,7 @@ json TrialJson(const TrialResult& r) {
               {"phases", phases},
               {"warnings", e.warnings}};
     if (e.task == Task::kPick) {
+      x["lift_height"] = e.lift_height;
       x["lift"] = e.lift;
       x["slip"] = e.slip;
       x["hold_rotation"] = e.hold_rotation;
