@@ -1,6 +1,7 @@
 // Mesh objects and sized objects in scene files: a mesh's hull, units and resting pose; its
 // grasps for the jaws, the ReFlex and suction; scene files that give the target's and the
 // clutter's shapes; and clear errors for meshes and shapes that cannot be used.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,7 @@
 #include "manipulation/problem.h"
 #include "scene/clutter.h"
 #include "scene/mesh_shape.h"
+#include "scene/objects.h"
 #include "scene/scene_spec.h"
 #include "support/test_support.h"
 
@@ -94,6 +96,55 @@ TEST_F(MeshObjects, AnObjectTheFilePoseDoesNotHoldIsTurnedOntoAFace) {
   EXPECT_NEAR(shape->half_size.z(), 0.025, 1e-7);
   // Its centre of mass is nearer the base than the apex now.
   EXPECT_LT(shape->com.z(), 0);
+}
+
+// The other faces a place may set a mesh down on: steady ones only, each turned face down.
+TEST_F(MeshObjects, ACartonRestsOnItsSidesAndABottleOnlyOnItsBase) {
+  const auto carton = LoadMeshShape(Objects() / "carton.obj", 1.0, "test");
+  ASSERT_GE(carton->other_rests.size(), 2u);
+  for (const Mat3& R : carton->other_rests) {
+    EXPECT_TRUE((R * R.transpose()).isApprox(Mat3::Identity(), 1e-9));
+    // Some face of the hull turns to face straight down, and the centre of mass stands over
+    // it, at least 10 degrees from tipping.
+    bool face_down = false;
+    for (const HullFacet& f : carton->hull.facets) face_down |= (R * f.normal).z() < -0.9999;
+    EXPECT_TRUE(face_down);
+    EXPECT_LT((R * Vec3::UnitZ()).z(), 0.9999) << "not the pose it stands in";
+  }
+  // The bottle's round side rolls and its neck is too narrow to stand on.
+  const auto bottle = LoadMeshShape(Objects() / "bottle.obj", 0.001, "test");
+  EXPECT_TRUE(bottle->other_rests.empty()) << bottle->other_rests.size();
+}
+
+// A place of a mesh target sets it down upright first and then on its other steady faces,
+// each just above the surface and clear of the clutter.
+TEST_F(MeshObjects, PlacementsOfACartonLayItOnItsSidesJustAboveTheTable) {
+  SceneRequest request;
+  request.robot = "iiwa14";
+  request.gripper = "parallel";
+  request.scene = TableWith(StrCat("[", Mesh("carton.obj"), "]"), "", "carton_place.json");
+  request.seed = 1;
+  const ManipulationProblem p = MakeProblem(request, Task::kPlace);
+  const SceneObject& target = p.scene.target();
+  ASSERT_EQ(target.shape.kind, ShapeKind::kMesh);
+  int upright = 0, lying = 0;
+  for (const GoalPose& g : p.goals) {
+    const bool up = g.X_WO_final.linear()(2, 2) > 0.9999;
+    (up ? upright : lying) += 1;
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const Vec3& v : target.shape.mesh->hull.vertices) {
+      lowest = std::min(lowest, (g.X_WO_final * v).z());
+    }
+    EXPECT_NEAR(lowest, 0.75 + 1e-3, 1e-6);
+    SceneObject placed = target;
+    placed.X_WO = g.X_WO_final;
+    for (size_t i = 1; i < p.scene.objects.size(); ++i) {
+      EXPECT_GE(FootprintGap(placed, p.scene.objects[i]), ProblemSettings{}.placement_gap - 1e-9);
+    }
+  }
+  EXPECT_GT(upright, 0);
+  EXPECT_GT(lying, 0);
+  EXPECT_TRUE(p.goals.front().X_WO_final.linear()(2, 2) > 0.9999) << "upright placements first";
 }
 
 TEST_F(MeshObjects, RaysLeaveAndEnterTheHullAtItsFaces) {

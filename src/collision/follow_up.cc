@@ -1,6 +1,7 @@
 #include "collision/follow_up.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "collision/checks.h"
 #include "kinematics/forward.h"
@@ -8,6 +9,27 @@
 namespace jist {
 namespace {
 const std::vector<std::pair<int, int>> kNoPairs;
+
+// Where the line first takes a joint closer to a limit than the follow-up's margin and closer
+// than it started: line.size() when nowhere.
+size_t FirstNearLimit(const RobotModel& robot, const FollowUp& follow_up,
+                      const std::vector<VecX>& line) {
+  if (line.empty()) return 0;
+  const mjModel* m = robot.mj();
+  const VecX& lo = robot.lower();
+  const VecX& hi = robot.upper();
+  const auto room = [&](const VecX& q, int j) { return std::min(q[j] - lo[j], hi[j] - q[j]); };
+  for (size_t i = 1; i < line.size(); ++i) {
+    for (int j = 0; j < robot.num_joints(); ++j) {
+      const double margin = m->jnt_type[robot.joint_ids()[j]] == mjJNT_SLIDE
+                                ? follow_up.slide_margin
+                                : follow_up.hinge_margin;
+      const double r = room(line[i], j);
+      if (r < margin && r < room(line.front(), j) - 1e-9) return i;
+    }
+  }
+  return line.size();
+}
 }  // namespace
 
 bool FollowUpFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q,
@@ -30,12 +52,23 @@ bool FollowUpFree(const CollisionModel& model, CollisionWorkspace& ws, const Vec
     }
     const Vec3 line_start =
         may_end_short ? Vec3(TcpPoseAt(robot, ws.kin, from).translation()) : Vec3::Zero();
-    const bool whole =
+    bool whole =
         StraightLinePath(robot, ws.kin, from, follow_up.poses[k], settings, line, nullptr);
-    if (!whole && !may_end_short) return false;
-    // The waypoints up to the first that collides (or that the line could not reach).
+    // A line that drives a joint against its limit is one the executor, starting a little
+    // elsewhere, may not follow: it ends where the joint comes near.
+    const size_t near_limit = FirstNearLimit(robot, follow_up, line);
+    if (near_limit < line.size()) {
+      line.resize(near_limit);
+      whole = false;
+    }
+    if ((!whole && !may_end_short) || line.empty()) return false;
+    // The waypoints up to the last checked one before the first that collides (or all the
+    // line could reach), checked kFollowUpCheckSpacing apart and at the end.
+    const size_t stride = std::max<size_t>(1, std::lround(kFollowUpCheckSpacing / settings.step));
     size_t free_end = line.size();
+    size_t last_free = 0;
     for (size_t i = 1; i < line.size() && free_end == line.size(); ++i) {
+      if (i % stride != 0 && i + 1 != line.size()) continue;
       bool touches = false;
       if (!ConfigurationFree(model, ws, line[i])) {
         // In collision: acceptable only when every touching pair involves the ignored body.
@@ -50,7 +83,11 @@ bool FollowUpFree(const CollisionModel& model, CollisionWorkspace& ws, const Vec
           if (std::find(at_rest.begin(), at_rest.end(), pair) == at_rest.end()) touches = true;
         }
       }
-      if (touches) free_end = i;
+      if (touches) {
+        free_end = last_free + 1;
+      } else {
+        last_free = i;
+      }
     }
     if (!may_end_short) {
       if (free_end < line.size()) return false;

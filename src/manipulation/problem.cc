@@ -1,6 +1,7 @@
 #include "manipulation/problem.h"
 
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "collision/checks.h"
@@ -82,36 +83,54 @@ std::vector<GoalPose> PlaceGoals(const ManipulationProblem& p, const ProblemSett
   const Transform X_OG = p.X_TO.inverse();
   const int nx = std::max(1, static_cast<int>(2 * spec.place.half_size.x() / settings.placement_spacing) + 1);
   const int ny = std::max(1, static_cast<int>(2 * spec.place.half_size.y() / settings.placement_spacing) + 1);
-  for (int ix = 0; ix < nx; ++ix) {
-    for (int iy = 0; iy < ny; ++iy) {
-      const Eigen::Vector2d xy =
-          spec.place.centre - spec.place.half_size +
-          Eigen::Vector2d(nx > 1 ? ix * 2 * spec.place.half_size.x() / (nx - 1) : spec.place.half_size.x(),
-                          ny > 1 ? iy * 2 * spec.place.half_size.y() / (ny - 1) : spec.place.half_size.y());
-      for (int k = 0; k < settings.placement_yaws; ++k) {
-        ++report.generated;
-        SceneObject placed = target;
-        const double yaw = k * M_PI / settings.placement_yaws;
-        placed.X_WO = MakeTransform(Vec3(xy.x(), xy.y(), surface.z + target.shape.half_size.z() + 1e-3),
-                                    Quat(Eigen::AngleAxisd(yaw, Vec3::UnitZ())));
-        // A stable placement: upright, on the surface, clear of every other object.
-        bool clear = true;
-        for (size_t i = 1; clear && i < p.scene.objects.size(); ++i) {
-          clear = FootprintGap(placed, p.scene.objects[i]) >= settings.placement_gap;
+  // The resting poses: upright (as the object stands), then a mesh's other steady faces down;
+  // each with the height of the object's origin above the surface.
+  std::vector<std::pair<Mat3, double>> rests = {{Mat3::Identity(), target.shape.half_size.z()}};
+  if (target.shape.kind == ShapeKind::kMesh) {
+    const std::vector<Mat3>& others = target.shape.mesh->other_rests;
+    for (size_t r = 0;
+         r < others.size() && static_cast<int>(rests.size()) < settings.placement_rests; ++r) {
+      double lowest = std::numeric_limits<double>::infinity();
+      for (const Vec3& v : target.shape.mesh->hull.vertices) {
+        lowest = std::min(lowest, (others[r] * v).z());
+      }
+      rests.emplace_back(others[r], -lowest);
+    }
+  }
+  for (const auto& [R_rest, height] : rests) {
+    const bool upright = &R_rest == &rests.front().first;
+    for (int ix = 0; ix < nx; ++ix) {
+      for (int iy = 0; iy < ny; ++iy) {
+        const Eigen::Vector2d xy =
+            spec.place.centre - spec.place.half_size +
+            Eigen::Vector2d(nx > 1 ? ix * 2 * spec.place.half_size.x() / (nx - 1) : spec.place.half_size.x(),
+                            ny > 1 ? iy * 2 * spec.place.half_size.y() / (ny - 1) : spec.place.half_size.y());
+        for (int k = 0; k < settings.placement_yaws; ++k) {
+          ++report.generated;
+          SceneObject placed = target;
+          const double yaw = k * M_PI / settings.placement_yaws;
+          const Eigen::AngleAxisd turn(yaw, Vec3::UnitZ());
+          placed.X_WO = MakeTransform(Vec3(xy.x(), xy.y(), surface.z + height + 1e-3),
+                                      upright ? Quat(turn) : Quat(turn.toRotationMatrix() * R_rest));
+          // A stable placement: resting on the surface, clear of every other object.
+          bool clear = true;
+          for (size_t i = 1; clear && i < p.scene.objects.size(); ++i) {
+            clear = FootprintGap(placed, p.scene.objects[i]) >= settings.placement_gap;
+          }
+          if (!clear) continue;
+          GoalPose goal;
+          goal.grasp = p.held_grasp;
+          goal.X_WO_final = placed.X_WO;
+          goal.X_WG_final = placed.X_WO * X_OG;
+          Transform X_WO_pre = placed.X_WO;
+          X_WO_pre.translation().z() += settings.preplace_height;
+          goal.X_WG = X_WO_pre * X_OG;
+          if (!ApproachFree(*p.collision, cws, goal.X_WG, goal.X_WG_final)) continue;
+          ++report.collision_free;
+          if ((goal.X_WG.translation() - anchor).norm() > p.reach) continue;
+          ++report.reachable;
+          goals.push_back(goal);
         }
-        if (!clear) continue;
-        GoalPose goal;
-        goal.grasp = p.held_grasp;
-        goal.X_WO_final = placed.X_WO;
-        goal.X_WG_final = placed.X_WO * X_OG;
-        Transform X_WO_pre = placed.X_WO;
-        X_WO_pre.translation().z() += settings.preplace_height;
-        goal.X_WG = X_WO_pre * X_OG;
-        if (!ApproachFree(*p.collision, cws, goal.X_WG, goal.X_WG_final)) continue;
-        ++report.collision_free;
-        if ((goal.X_WG.translation() - anchor).norm() > p.reach) continue;
-        ++report.reachable;
-        goals.push_back(goal);
       }
     }
   }
@@ -256,6 +275,17 @@ ManipulationProblem MakeProblemOnce(const SceneRequest& request, Task task,
       lifted.translation().z() += settings.follow_up_lift;
       p.follow_ups.push_back({{goal.X_WG_final, lifted}, /*carry_from=*/1,
                               /*last_at_least=*/settings.follow_up_min_lift});
+    }
+  }
+  if (task == Task::kPlace && settings.check_follow_up) {
+    // The lowering and, the object let go, the retreat back along the approach axis. The
+    // held object is left out of the check: the goal's approach test has already lowered it
+    // with the hand clear, and on the retreat it stays behind.
+    p.follow_up_ignore_body = p.attached_body;
+    for (const GoalPose& goal : p.goals) {
+      Transform back = goal.X_WG_final;
+      back.translation() -= back.linear().col(2) * settings.follow_up_retreat;
+      p.follow_ups.push_back({{goal.X_WG_final, back}});
     }
   }
   return p;

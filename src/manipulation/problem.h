@@ -42,19 +42,28 @@ struct ProblemSettings {
   double preplace_height = 0.05;     ///< pre-placements this far above the support (m)
   double placement_spacing = 0.03;   ///< grid of placement positions (m)
   int placement_yaws = 4;            ///< object yaws per placement position
+  /// A mesh target's resting poses a place uses: the one it stands in, then the steadiest
+  /// others (MeshShape::other_rests), this many in all. Which of them the hand, holding the
+  /// object as it does, can set down is left to the approach test (a side grasp cannot lay
+  /// the object on the face its approach points away from). Boxes and cylinders are placed
+  /// upright.
+  int placement_rests = 6;
   double placement_gap = 0.01;       ///< a placement keeps this gap to other objects (m)
   uint64_t seed = 1;                 ///< for the IK restarts of the place start state
   /// Draws of the clutter to try until some goal has a collision-free IK solution (scenes are
   /// solvable at the goal by construction); 0 keeps the first draw whatever it is.
   int max_redraws = 20;
   int feasibility_attempts = 16;     ///< IK starts per goal in that check
-  /// Pick: a goal configuration counts only when the arm can carry on from it without
-  /// collision: straight to the grasp (pregrasp_distance) and up `follow_up_lift`, as the
-  /// executor moves (see collision/follow_up.h), or, where a bin's ceiling is nearer, at least
-  /// `follow_up_min_lift` up. false: the paper's goal test (the pose only).
+  /// A goal configuration counts only when the arm can carry on from it without collision and
+  /// within its joint limits, as the executor moves (see collision/follow_up.h). A pick:
+  /// straight to the grasp (pregrasp_distance) and up `follow_up_lift`, or, where a bin's
+  /// ceiling is nearer, at least `follow_up_min_lift` up. A place: down to the placement and,
+  /// the object let go, back `follow_up_retreat` along the approach axis. false: the paper's
+  /// goal test (the pose only).
   bool check_follow_up = true;
   double follow_up_lift = 0.10;      ///< m: the executor's lift where there is room
   double follow_up_min_lift = 0.05;  ///< m: the lowest lift a goal configuration may have
+  double follow_up_retreat = 0.05;   ///< m: the executor's retreat after a place
 };
 
 struct ManipulationProblem {
@@ -65,10 +74,12 @@ struct ManipulationProblem {
   VecX start_qpos;              ///< full qpos (nq) of the keyframe "start"
   VecX q_start;                 ///< planning joints (n)
   std::vector<GoalPose> goals;
-  /// Per goal, the executor's motions after it (a pick: to the grasp, then the lift); empty
-  /// when ProblemSettings::check_follow_up is off or for a place.
+  /// Per goal, the executor's motions after it (a pick: to the grasp, then the lift; a
+  /// place: down to the placement, then the retreat); empty when
+  /// ProblemSettings::check_follow_up is off.
   std::vector<FollowUp> follow_ups;
-  int follow_up_ignore_body = -1;  ///< the target, which the follow-up reaches and carries
+  /// The target, which a pick's follow-up reaches and carries and a place's leaves out.
+  int follow_up_ignore_body = -1;
   GoalSetReport report;
   double reach = 0;             ///< largest TCP distance from the arm's first joint (m)
   // Place tasks: the held object and its pose in the TCP frame.

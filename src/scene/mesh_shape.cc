@@ -135,6 +135,26 @@ double RestingMargin(const HullFacet& f, const Vec3& com) {
   return margin;
 }
 
+// The steady faces other than the one it stands on (normal -z in the object frame), by tip
+// angle, the steadiest first.
+std::vector<Mat3> OtherRests(const ConvexHull& hull, const Vec3& com) {
+  std::vector<std::pair<double, Mat3>> steady;
+  for (const HullFacet& f : hull.facets) {
+    if (f.normal.z() < -0.9994) continue;
+    const double margin = RestingMargin(f, com);
+    const double height = f.offset - f.normal.dot(com);
+    if (margin < kRestingMargin || height <= 0) continue;
+    const double tip = std::atan2(margin, height);
+    if (tip < kSteadyTipAngle) continue;
+    steady.emplace_back(tip, Quat::FromTwoVectors(f.normal, -Vec3::UnitZ()).toRotationMatrix());
+  }
+  std::stable_sort(steady.begin(), steady.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<Mat3> rests;
+  for (const auto& [tip, R] : steady) rests.push_back(R);
+  return rests;
+}
+
 std::shared_ptr<const MeshShape> Load(const std::filesystem::path& file, double scale,
                                       const std::string& field) {
   const std::string where = StrCat(field, ": mesh '", file.string(), "'");
@@ -249,6 +269,7 @@ std::shared_ptr<const MeshShape> Load(const std::filesystem::path& file, double 
   shape->com = shape->X_OF * com;
   shape->half_size = (hi - lo) / 2;
   shape->file_vertices = m->mesh_vertnum[0];
+  shape->other_rests = OtherRests(shape->hull, shape->com);
   return shape;
 }
 

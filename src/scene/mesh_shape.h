@@ -57,7 +57,16 @@ struct MeshShape {
   /// How the object rests: "as in the file" (its -z face down), or the face it was turned
   /// onto because the file's pose does not stand.
   std::string resting;
+  /// Its other stable resting poses, the steadiest first: each the rotation R_OS (applied
+  /// in the object frame, about its origin) that turns another hull face down, one whose
+  /// centre of mass tips over only past kSteadyTipAngle (a long cylinder's side facets do
+  /// not count: it rolls). A place may set the object down in any of them.
+  std::vector<Mat3> other_rests;
 };
+
+/// A resting face counts as steady when the object tips over it only once turned this far
+/// (rad): the angle at the centre of mass between the face's normal and its nearest edge.
+inline constexpr double kSteadyTipAngle = 10 * M_PI / 180;
 
 /// Loads a mesh file (whatever MuJoCo's mesh loader reads: OBJ, STL, MSH) at a scale and finds
 /// its resting pose: the face the file stands on (the hull face with outward normal -z), when

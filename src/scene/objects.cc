@@ -43,6 +43,23 @@ Footprint FootprintOf(const SceneObject& o) {
     f.radius = o.shape.half_size.x();
     return f;
   }
+  if (o.shape.kind == ShapeKind::kMesh && std::abs(o.X_WO.linear()(2, 2)) < 1 - 1e-9) {
+    // A mesh set down on another face: the rectangle, square to its most horizontal axis,
+    // around its hull's vertices seen from above.
+    const Mat3 R = o.X_WO.linear();
+    const int axis = std::hypot(R(0, 0), R(1, 0)) >= std::hypot(R(0, 1), R(1, 1)) ? 0 : 1;
+    const Vec2 u = R.block<2, 1>(0, axis).normalized();
+    const Vec2 v(-u.y(), u.x());
+    double u0 = std::numeric_limits<double>::infinity(), u1 = -u0, v0 = u0, v1 = -u0;
+    for (const Vec3& p : o.shape.mesh->hull.vertices) {
+      const Vec2 q = (R * p).head<2>();
+      u0 = std::min(u0, q.dot(u)), u1 = std::max(u1, q.dot(u));
+      v0 = std::min(v0, q.dot(v)), v1 = std::max(v1, q.dot(v));
+    }
+    f.corners = {f.centre + u1 * u + v1 * v, f.centre + u0 * u + v1 * v,
+                 f.centre + u0 * u + v0 * v, f.centre + u1 * u + v0 * v};
+    return f;
+  }
   const Vec2 ex = o.X_WO.linear().block<2, 1>(0, 0).normalized() * o.shape.half_size.x();
   const Vec2 ey = o.X_WO.linear().block<2, 1>(0, 1).normalized() * o.shape.half_size.y();
   f.corners = {f.centre + ex + ey, f.centre - ex + ey, f.centre - ex - ey, f.centre + ex - ey};

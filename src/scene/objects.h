@@ -50,9 +50,10 @@ struct ObjectPrototype {
   double mass = 0.3;  ///< kg
 };
 
-/// Smallest horizontal gap between the footprints of two upright objects (negative when they
-/// overlap). Exact for cylinder-cylinder; for boxes, exact between their rotated rectangles;
-/// a mesh counts as its bounding box (a conservative footprint).
+/// Smallest horizontal gap between the footprints of two objects resting on a support
+/// (negative when they overlap). Exact for cylinder-cylinder; for boxes, exact between their
+/// rotated rectangles; a mesh counts as its bounding box, or, set down on another of its
+/// faces, as the rectangle around its hull seen from above (conservative footprints).
 double FootprintGap(const SceneObject& a, const SceneObject& b);
 
 /// Horizontal distance from a point to an object's footprint (0 inside).

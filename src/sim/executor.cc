@@ -647,7 +647,10 @@ ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) 
   const Transform X_WO = ObjectNow();
   const Transform& X_goal = goal.X_WO_final;
   report_.place_position_error = (X_WO.translation() - X_goal.translation()).norm();
-  report_.place_tilt = std::acos(std::clamp(X_WO.linear()(2, 2), -1.0, 1.0));
+  // The tilt of the placement's up (the object's z, or a mesh's face set down on) from the
+  // world's.
+  const Vec3 up_O = X_goal.linear().transpose() * Vec3::UnitZ();
+  report_.place_tilt = std::acos(std::clamp((X_WO.linear() * up_O).z(), -1.0, 1.0));
   const bool cylinder = p_.scene.target().shape.kind == ShapeKind::kCylinder;
   report_.place_rotation_error =
       cylinder ? report_.place_tilt : RotationAngle(X_WO.linear(), X_goal.linear());
@@ -655,7 +658,7 @@ ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) 
     Fail(Failure::kNotReleased, "the object is still in contact with the gripper after release");
   }
   if (report_.place_tilt > s_.place_rotation_tolerance) {
-    Fail(Failure::kTipped, StrCat("the object does not stand upright: tilted ",
+    Fail(Failure::kTipped, StrCat("the object does not rest as placed: tilted ",
                                   Deg(report_.place_tilt), " deg"));
   }
   if (report_.place_position_error > s_.place_position_tolerance ||
@@ -669,7 +672,8 @@ ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) 
   if (report_.failure == Failure::kNone) {
     report_.reason = StrCat("placed: the object rests ", Mm(report_.place_position_error),
                             " mm and ", Deg(report_.place_rotation_error),
-                            " deg from the placement, upright");
+                            " deg from the placement, ",
+                            up_O.z() > 1 - 1e-9 ? "upright" : "on the face it was set down on");
   }
   Finish();
   return report_;

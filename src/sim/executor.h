@@ -17,8 +17,8 @@
 // (the line shifted across, or up, by how far the object as the gripper really holds it would
 // miss the pose the plan gives it there: a suction cup draws it in on its bellows), releases
 // it, retreats `retreat_distance` back along the approach axis and waits. Verdict:
-// the object rests upright within `place_position_tolerance` and `place_rotation_tolerance` of
-// the placement.
+// the object rests as placed (upright, or a mesh on the face it was set down on) within
+// `place_position_tolerance` and `place_rotation_tolerance` of the placement.
 //
 // The simulator never plans and never renders: an ExecutionObserver sees the state at a frame
 // rate of its choice (and at key moments) and may disturb the run (fault injection).
@@ -64,7 +64,7 @@ enum class Failure {
   kNotLifted,        ///< the target did not rise far enough
   kNotReleased,      ///< place: the object stuck to the gripper
   kPlacementOff,     ///< place: the object rests too far from the placement
-  kTipped,           ///< place: the object does not stand upright
+  kTipped,           ///< place: the object does not rest as placed (upright, or a mesh on the face set down on)
   kUnstable,         ///< the simulation diverged (MuJoCo warnings, non-finite state)
 };
 /// "none", "timeout", "unreachable", "fingers_blocked", "nothing_grasped", "dropped",
