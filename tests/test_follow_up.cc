@@ -24,6 +24,26 @@ namespace {
 
 class FollowUpTest : public testing::MujocoTest {
  protected:
+  // The table with the iiwa14 and the parallel jaws, seed 1.
+  static ManipulationProblem TableProblem(Task task, const ProblemSettings& settings = {}) {
+    SceneRequest request;
+    request.robot = "iiwa14";
+    request.gripper = "parallel";
+    request.scene = "table";
+    request.seed = 1;
+    return MakeProblem(request, task, settings);
+  }
+
+  // The goal whose pose the problem's solvability check reached, its follow-up free there.
+  static int FeasibleGoal(const ManipulationProblem& p, CollisionWorkspace& ws) {
+    EXPECT_EQ(p.q_feasible_goal.size(), p.robot->num_joints()) << "no feasible goal was found";
+    if (p.q_feasible_goal.size() != p.robot->num_joints()) return -1;
+    const PlanningProblem planning = MakePlanningProblem(p);
+    const int g = AcceptedGoal(planning, ws, p.q_feasible_goal);
+    if (g >= 0) EXPECT_TRUE(FollowUpAt(planning, ws, p.q_feasible_goal, g));
+    return g;
+  }
+
   static ManipulationProblem ShelfPick(bool check_follow_up, const std::string& robot = "iiwa14",
                                        const std::string& gripper = "reflex", uint64_t seed = 1) {
     SceneRequest request;
@@ -58,13 +78,10 @@ TEST_F(FollowUpTest, EveryPickGoalHasTheApproachAndTheLift) {
 
 TEST_F(FollowUpTest, TheFeasibleGoalPassesAndImpossibleMotionsFail) {
   const ManipulationProblem p = ShelfPick(true);
-  ASSERT_EQ(p.q_feasible_goal.size(), p.robot->num_joints()) << "no feasible goal was found";
-  const PlanningProblem planning = MakePlanningProblem(p);
   CollisionWorkspace ws(*p.collision);
   // The solvability check's configuration is a goal whose follow-up is free.
-  const int g = AcceptedGoal(planning, ws, p.q_feasible_goal);
+  const int g = FeasibleGoal(p, ws);
   ASSERT_GE(g, 0);
-  EXPECT_TRUE(FollowUpAt(planning, ws, p.q_feasible_goal, g));
   // A lift of 40 cm goes through the ceiling of a 30 cm bin.
   FollowUp through_ceiling = p.follow_ups[g];
   through_ceiling.poses[1].translation().z() += 0.30;
@@ -97,12 +114,7 @@ TEST_F(FollowUpTest, TheFeasibleGoalPassesAndImpossibleMotionsFail) {
 // A place's follow-up: the lowering to the placement and, the object let go, the retreat 5 cm
 // back along the approach axis, with the held object left out of the check.
 TEST_F(FollowUpTest, APlaceGoalLowersTheObjectAndBacksAway) {
-  SceneRequest request;
-  request.robot = "iiwa14";
-  request.gripper = "parallel";
-  request.scene = "table";
-  request.seed = 1;
-  const ManipulationProblem p = MakeProblem(request, Task::kPlace);
+  const ManipulationProblem p = TableProblem(Task::kPlace);
   ASSERT_FALSE(p.goals.empty());
   ASSERT_EQ(p.follow_ups.size(), p.goals.size());
   ASSERT_GT(p.attached_body, 0);
@@ -118,12 +130,9 @@ TEST_F(FollowUpTest, APlaceGoalLowersTheObjectAndBacksAway) {
     EXPECT_NEAR(back.norm(), 0.05, 1e-12);
     EXPECT_TRUE(f.poses[1].linear().isApprox(f.poses[0].linear(), 1e-12));
   }
-  ASSERT_EQ(p.q_feasible_goal.size(), p.robot->num_joints()) << "no feasible goal was found";
-  const PlanningProblem planning = MakePlanningProblem(p);
   CollisionWorkspace ws(*p.collision);
-  const int g = AcceptedGoal(planning, ws, p.q_feasible_goal);
+  const int g = FeasibleGoal(p, ws);
   ASSERT_GE(g, 0);
-  EXPECT_TRUE(FollowUpAt(planning, ws, p.q_feasible_goal, g));
   // A retreat of 1.5 m leaves the arm's reach.
   FollowUp far = p.follow_ups[g];
   far.poses[1].translation() -= 1.45 * far.poses[0].linear().col(2);
@@ -131,19 +140,14 @@ TEST_F(FollowUpTest, APlaceGoalLowersTheObjectAndBacksAway) {
   // Off: the paper's goal test, no follow-ups.
   ProblemSettings off;
   off.check_follow_up = false;
-  EXPECT_TRUE(MakeProblem(request, Task::kPlace, off).follow_ups.empty());
+  EXPECT_TRUE(TableProblem(Task::kPlace, off).follow_ups.empty());
 }
 
 // At the start pose with the flange's joint 3.5 degrees inside its lower limit, a 2 degree
 // wrist turn that drives it toward the limit, though the line stays within it, is not free
 // (the 3 degree margin); the opposite turn, away from the limit, is.
 TEST_F(FollowUpTest, ALineThatDrivesAJointAgainstItsLimitIsNotFree) {
-  SceneRequest request;
-  request.robot = "iiwa14";
-  request.gripper = "parallel";
-  request.scene = "table";
-  request.seed = 1;
-  const ManipulationProblem p = MakeProblem(request, Task::kPick);
+  const ManipulationProblem p = TableProblem(Task::kPick);
   const int j = p.robot->num_joints() - 1;  // the flange's joint
   const double lower = p.robot->lower()[j];
   VecX q = p.q_start;

@@ -41,12 +41,12 @@ inline constexpr double kFollowUpCheckSpacing = 0.01;  ///< m
 /// joint driven toward one closer than the follow-up's margins) and touching nothing but
 /// `ignore_body` (the target: the gripper reaches it at the grasp and carries it on the lift;
 /// a place leaves the held object out; -1 ignores nothing). On the carried lines the body
-/// moves rigidly with the TCP and must touch no static geom it did not already touch where the scene holds
-/// it (its support, a neighbour it leans on: the lift slides off them): a tall object lifted
-/// into the shelf board above fails, unless the last line may end short (last_at_least) and
-/// the board is above that. An empty follow-up is free. `last_length` (optional) receives how
-/// far the TCP goes along the last line when free. Leaves the kinematics of the last
-/// configuration it checked in ws.kin.
+/// moves rigidly with the TCP and must touch no static geom it did not already touch where the
+/// scene holds it (its support, a neighbour it leans on: the lift slides off them): a tall
+/// object lifted into the shelf board above fails, unless the last line may end short
+/// (last_at_least) and the board is above that. An empty follow-up is free. `last_length`
+/// (optional) receives how far the TCP goes along the last line when free. Leaves the
+/// kinematics of the last configuration it checked in ws.kin.
 bool FollowUpFree(const CollisionModel& model, CollisionWorkspace& ws, const VecX& q,
                   const FollowUp& follow_up, int ignore_body,
                   const StraightLineSettings& settings = kFollowUpLines,

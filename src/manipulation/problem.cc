@@ -97,8 +97,8 @@ std::vector<GoalPose> PlaceGoals(const ManipulationProblem& p, const ProblemSett
       rests.emplace_back(others[r], -lowest);
     }
   }
-  for (const auto& [R_rest, height] : rests) {
-    const bool upright = &R_rest == &rests.front().first;
+  for (size_t r = 0; r < rests.size(); ++r) {
+    const auto& [R_rest, height] = rests[r];
     for (int ix = 0; ix < nx; ++ix) {
       for (int iy = 0; iy < ny; ++iy) {
         const Eigen::Vector2d xy =
@@ -110,8 +110,9 @@ std::vector<GoalPose> PlaceGoals(const ManipulationProblem& p, const ProblemSett
           SceneObject placed = target;
           const double yaw = k * M_PI / settings.placement_yaws;
           const Eigen::AngleAxisd turn(yaw, Vec3::UnitZ());
-          placed.X_WO = MakeTransform(Vec3(xy.x(), xy.y(), surface.z + height + 1e-3),
-                                      upright ? Quat(turn) : Quat(turn.toRotationMatrix() * R_rest));
+          // The upright rest keeps the yaw's own quaternion, as boxes and cylinders always had.
+          const Quat rotation = r == 0 ? Quat(turn) : Quat(turn.toRotationMatrix() * R_rest);
+          placed.X_WO = MakeTransform(Vec3(xy.x(), xy.y(), surface.z + height + 1e-3), rotation);
           // A stable placement: resting on the surface, clear of every other object.
           bool clear = true;
           for (size_t i = 1; clear && i < p.scene.objects.size(); ++i) {
