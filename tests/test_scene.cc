@@ -1,6 +1,7 @@
 // Scenes: deterministic, standalone, collision-free at the start, physically stable clutter at
 // the requested density, and clear errors for broken scene files.
 #include <cmath>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <utility>
@@ -35,6 +36,45 @@ TEST_F(Scenes, TheSameSeedWritesTheSameFile) {
   const Scene c = BuildScene(Request("iiwa14", "table", 43));
   EXPECT_EQ(a.composed.xml, b.composed.xml);
   EXPECT_NE(a.composed.xml, c.composed.xml);
+}
+
+// A seed draws the same scene whatever compiler built the project. The values are the draws
+// (GCC 12, x86-64) of table seed 1, the target and every clutter object's position and yaw,
+// and of table seed 2, whose target is a box. The clang build of the sanitizer stage runs this
+// test too, so a draw whose order is left to the compiler (two draws among one call's
+// arguments) fails it.
+TEST_F(Scenes, ASeedDrawsTheSameSceneUnderEveryCompiler) {
+  const double drawn[][3] = {  // x, y (m), yaw (rad)
+      {0.0072286444093323451, 0.039435683311992299, -0.67380059895957989},
+      {0.29159634480166285, 0.41149635019597469, 1.0624664178468002},
+      {-0.21866958863797997, -0.10630792477047643, -0.022155954404275313},
+      {-0.28532178899338612, -0.19586072763448106, 3.030039777707108},
+      {-0.16180614686147879, 0.20296249291355303, 2.1203652505994395},
+      {-0.23498333554817599, 0.25052549095952908, 1.1912330265425846},
+      {0.22012257711223515, 0.057123086879586352, 0.10015165026111152},
+      {-0.33759216418540017, 0.1662365997531004, -0.5053174706899447},
+      {-0.1219110503371689, -0.20774189498231435, -1.3072857420153181},
+      {0.046572786238910688, -0.38438866276423611, -2.6348230550148282},
+      {0.2041027250527721, -0.37875618691703455, -1.882215447269729},
+      {-0.10708124901140742, -0.11974616221844384, -1.0914865032849601},
+      {-0.32165150784819924, 0.36000734365332915, 0.026810829270397907},
+  };
+  const Scene one = BuildScene(Request("iiwa14", "table", 1));
+  ASSERT_EQ(one.objects.size(), std::size(drawn));
+  for (size_t i = 0; i < one.objects.size(); ++i) {
+    const Transform& X = one.objects[i].X_WO;
+    EXPECT_NEAR(X.translation().x(), drawn[i][0], 1e-12) << one.objects[i].name;
+    EXPECT_NEAR(X.translation().y(), drawn[i][1], 1e-12) << one.objects[i].name;
+    EXPECT_NEAR(std::atan2(X.linear()(1, 0), X.linear()(0, 0)), drawn[i][2], 1e-12)
+        << one.objects[i].name;
+  }
+  const Scene two = BuildScene(Request("iiwa14", "table", 2));
+  const SceneObject& box = two.target();
+  EXPECT_NEAR(box.shape.half_size.x(), 0.025608891721030144, 1e-12);
+  EXPECT_NEAR(box.shape.half_size.y(), 0.024339624454734084, 1e-12);
+  EXPECT_NEAR(box.shape.half_size.z(), 0.068137932212878893, 1e-12);
+  EXPECT_NEAR(box.X_WO.translation().x(), 0.067655013693578542, 1e-12);
+  EXPECT_NEAR(box.X_WO.translation().y(), -0.052802637647007392, 1e-12);
 }
 
 TEST_F(Scenes, EveryRobotStandsInEverySceneAndPlainMujocoLoadsIt) {

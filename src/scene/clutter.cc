@@ -49,8 +49,13 @@ SceneObject DrawTarget(const SceneSpec& spec, Rng& rng) {
   if (rng.Bernoulli(0.5)) {
     t.label = "box";
     t.shape.kind = ShapeKind::kBox;
-    t.shape.half_size = Vec3(rng.Uniform(0.04, 0.055), rng.Uniform(0.045, 0.065),
-                             rng.Uniform(0.10, 0.15)) / 2;
+    // One draw per statement, here and below: the order of a call's arguments differs between
+    // compilers, and a seed must draw the same scene under every one. The orders kept are
+    // those the seeds' scenes (and the benchmark records) were drawn in.
+    const double z = rng.Uniform(0.10, 0.15);
+    const double y = rng.Uniform(0.045, 0.065);
+    const double x = rng.Uniform(0.04, 0.055);
+    t.shape.half_size = Vec3(x, y, z) / 2;
   } else {
     t.label = "cylinder";
     t.shape.kind = ShapeKind::kCylinder;
@@ -131,8 +136,9 @@ ClutterResult GenerateClutter(const SceneSpec& spec, const ClutterSettings& sett
   bool target_placed = false;
   for (int attempt = 0; attempt < settings.attempts_per_object && !target_placed; ++attempt) {
     target = DrawTarget(spec, rng);
-    const Eigen::Vector2d xy(rng.Uniform(-1, 1) * spec.target.half_size.x(),
-                             rng.Uniform(-1, 1) * spec.target.half_size.y());
+    const double v = rng.Uniform(-1, 1);
+    const double u = rng.Uniform(-1, 1);
+    const Eigen::Vector2d xy(u * spec.target.half_size.x(), v * spec.target.half_size.y());
     target.X_WO = Upright(spec.target.centre + xy,
                           target_surface.z + target.shape.half_size.z() + 1e-4,
                           rng.Uniform(-spec.target_yaw, spec.target_yaw));
@@ -188,16 +194,24 @@ ClutterResult GenerateClutter(const SceneSpec& spec, const ClutterSettings& sett
         const double beside = spec.corridor_half_width > 0
                                   ? spec.corridor_half_width + spec.corridor_clearance + reach
                                   : 0.0;
-        xy = t + front * rng.Uniform(settings.clearance + reach, settings.clearance + reach + 0.25) +
-             side * ((rng.Bernoulli(0.5) ? 1 : -1) * (beside + rng.Uniform(0, 0.12)));
+        const double sign = rng.Bernoulli(0.5) ? 1 : -1;
+        const double aside = beside + rng.Uniform(0, 0.12);
+        const double ahead =
+            rng.Uniform(settings.clearance + reach, settings.clearance + reach + 0.25);
+        xy = t + front * ahead + side * (sign * aside);
       } else {
-        xy = spec.clutter.centre + Eigen::Vector2d(rng.Uniform(-1, 1) * spec.clutter.half_size.x(),
-                                                   rng.Uniform(-1, 1) * spec.clutter.half_size.y());
+        const double v = rng.Uniform(-1, 1);
+        const double u = rng.Uniform(-1, 1);
+        xy = spec.clutter.centre +
+             Eigen::Vector2d(u * spec.clutter.half_size.x(), v * spec.clutter.half_size.y());
       }
-      const double yaw = spec.clutter_yaw < 0
-                             ? rng.Uniform(-M_PI, M_PI)
-                             : (rng.Bernoulli(0.5) ? 0.0 : M_PI / 2) +
-                                   rng.Uniform(-spec.clutter_yaw, spec.clutter_yaw);
+      double yaw = 0;
+      if (spec.clutter_yaw < 0) {
+        yaw = rng.Uniform(-M_PI, M_PI);
+      } else {
+        yaw = rng.Bernoulli(0.5) ? 0.0 : M_PI / 2;
+        yaw += rng.Uniform(-spec.clutter_yaw, spec.clutter_yaw);
+      }
       o.X_WO = Upright(xy, clutter_surface.z + o.shape.half_size.z() + 1e-4, yaw);
       if (!spec.clutter.Contains(xy) || !FootprintInside(o, clutter_surface.extent, 0.0)) continue;
       bool clear = FootprintGap(o, target) >= settings.clearance;
