@@ -617,6 +617,20 @@ TEST_F(Jist, RegressionTheForestGrownAlongTheRoadmapSolvesSda10fShelfSeeds31To35
   }
 }
 
+// Regression test of the placement rule's room to reach in (scenes/README.md). From a stand
+// where the arm only just reaches the target, folded against its elbow's limit, JIST seldom
+// finds a way into a cubby; from the stand the rule chooses, with room for the hand to come
+// 12 cm straight in, it solves the iiwa14's picks in cubby rows 1, 2 and 6 within 10,000
+// iterations, validly.
+TEST_F(Jist, RegressionTheIiwa14ReachesIntoTheCubbiesFromTheRulesStand) {
+  for (const uint64_t seed : {1, 2, 6}) {
+    TestProblem s = MakeSetup("iiwa14", "reflex", "family:cubbies", seed);
+    const PlanResult r = SolveToFirstSolution(s, JistSettings{}, seed, 10000);
+    ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
+    ExpectValidSolution(s, r, 0.02 * r.cost);
+  }
+}
+
 TEST_F(Jist, TheSameSeedGivesTheSamePath) {
   TestProblem s = MakeSetup("iiwa14", "parallel", "table", 4);
   auto solve = [&](uint64_t seed) {

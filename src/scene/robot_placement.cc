@@ -32,7 +32,9 @@ const std::vector<double> kSideSteps = {-0.06, 0.06, -0.12, 0.12, -0.18, 0.18};
 constexpr double kClearance = 0.02;             // m
 constexpr double kAboveSurface = 0.05;          // m: the target's and the place's centre height
 constexpr double kMinPedestalHalfSize = 0.1;    // m
-constexpr double kPreGraspBack = 0.02;          // m: the probes stand as a pre-grasp does
+// m: the probes' hand first this far back along the approach, then at the grasp: a stand
+// where the arm has room to come straight in, not one where it just reaches the grasp.
+constexpr double kStraightIn = 0.12;
 constexpr double kAboveTop = 0.15;              // m: the probe from above, over the surface
 constexpr double kFrontProbeHeight = 0.08;      // m: the probe from the front, over the surface
 constexpr double kSameDirection = 0.996;        // cos 5 degrees
@@ -186,9 +188,11 @@ RobotPlacement FindPlacement(const SceneSpec& spec, const PlacementRequest& requ
     }
     return true;
   };
-  // A probe is a short motion: the pre-grasp, then (seeded from it) the grasp 2 cm on and the
-  // lift 10 cm up, or 5 cm where no grasp has that (a bin's ceiling), as the executor moves
-  // after a pick (see collision/follow_up.h); each pose with a free arm.
+  // A probe is a short motion: the hand 12 cm back along the approach, then (seeded from
+  // there) the grasp and the lift 10 cm up, or 5 cm where no grasp has that (a bin's
+  // ceiling), as the executor moves after a pick (see collision/follow_up.h); each pose with a
+  // free arm. The 12 cm rule out stands where the arm only just reaches the grasp, folded
+  // against a joint limit, with no room to move in a bin.
   auto reaches = [&](const Transform& X_WB, const Vec3& centre) {
     const Transform X_BW = X_WB.inverse();
     Vec3 from_shoulder = centre - X_WB * shoulder;
@@ -210,7 +214,7 @@ RobotPlacement FindPlacement(const SceneSpec& spec, const PlacementRequest& requ
       Rng probe_rng(kReachSeed);
       for (const Transform& X_WG : grasps) {
         Transform X_pre = X_WG;
-        X_pre.translation() -= kPreGraspBack * X_WG.linear().col(2);
+        X_pre.translation() -= kStraightIn * X_WG.linear().col(2);
         Transform X_lift = X_WG;
         X_lift.translation().z() += lift;
         for (int attempt = 0; attempt < kProbeAttempts; ++attempt) {

@@ -8,9 +8,10 @@
 // the scene's `front` direction from the target, the shoulder starts 0.55 R away and moves
 // out in 2 cm steps, up to 0.95 R, until the robot at its start pose and its pedestal keep
 // 2 cm from every geom of the scene and the arm reaches the target's and the place region's
-// centres: a collision-free IK solution (32 starts, the home pose first) for a pre-grasp 8 cm
+// centres: a collision-free IK solution (32 starts, the home pose first) for a grasp 8 cm
 // above the surface coming level along -front or from the shoulder, or 15 cm above it from
-// above, then the grasp and a lift of 10 cm (5 cm when no probe has that). This for the base
+// above, the hand first 12 cm back along the approach, then at the grasp, then lifted 10 cm
+// (5 cm when no probe has that). This for the base
 // turned so that the home pose's tool centre point points from the shoulder toward the
 // target, and turned by a quarter, a half and three quarters more; the nearest stand wins (the
 // first turn on a tie); when none on the line along front passes, those 6, 12 and 18 cm beside
