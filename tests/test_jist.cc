@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <map>
 #include <sstream>
@@ -46,6 +47,19 @@ PlanResult SolveToFirstSolution(const TestProblem& s, const JistSettings& settin
   Termination termination = Termination::AfterIterations(iterations);
   termination.SetStopAtFirstSolution(true);
   return SolveJist(s.planning, settings, termination, ws, rng);
+}
+
+// JIST with its default settings solves each seed's pick to a valid first solution within
+// 10,000 iterations (the planner seeded with the scene's seed).
+void ExpectSolvedWithin10000Iterations(const std::string& robot, const std::string& gripper,
+                                       const std::string& scene,
+                                       std::initializer_list<uint64_t> seeds) {
+  for (const uint64_t seed : seeds) {
+    TestProblem s = MakeSetup(robot, gripper, scene, seed);
+    const PlanResult r = SolveToFirstSolution(s, JistSettings{}, seed, 10000);
+    ASSERT_TRUE(r.solved()) << scene << " seed " << seed << ": " << r.message;
+    ExpectValidSolution(s, r, 0.02 * r.cost);
+  }
 }
 
 class Roadmaps : public testing::MujocoTest {};
@@ -609,12 +623,7 @@ TEST_F(Jist, RegressionRefocusingSolvesTheIiwa14ShelfSeed13) {
 // of them, validly, within 10,000 iterations. The mechanism itself:
 // JistGoalForest.GrowingAlongTheRoadmapFindsTheWayOutOfTheShelf in test_jist_search.cc.
 TEST_F(Jist, RegressionTheForestGrownAlongTheRoadmapSolvesSda10fShelfSeeds31To35) {
-  for (const uint64_t seed : {31, 33, 35}) {
-    TestProblem s = MakeSetup("sda10f", "reflex", "shelf", seed);
-    const PlanResult r = SolveToFirstSolution(s, JistSettings{}, seed, 10000);
-    ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
-    ExpectValidSolution(s, r, 0.02 * r.cost);
-  }
+  ExpectSolvedWithin10000Iterations("sda10f", "reflex", "shelf", {31, 33, 35});
 }
 
 // Regression test of the placement rule's room to reach in (scenes/README.md). From a stand
@@ -623,12 +632,7 @@ TEST_F(Jist, RegressionTheForestGrownAlongTheRoadmapSolvesSda10fShelfSeeds31To35
 // 12 cm straight in, it solves the iiwa14's picks in cubby rows 1, 2 and 6 within 10,000
 // iterations, validly.
 TEST_F(Jist, RegressionTheIiwa14ReachesIntoTheCubbiesFromTheRulesStand) {
-  for (const uint64_t seed : {1, 2, 6}) {
-    TestProblem s = MakeSetup("iiwa14", "reflex", "family:cubbies", seed);
-    const PlanResult r = SolveToFirstSolution(s, JistSettings{}, seed, 10000);
-    ASSERT_TRUE(r.solved()) << "seed " << seed << ": " << r.message;
-    ExpectValidSolution(s, r, 0.02 * r.cost);
-  }
+  ExpectSolvedWithin10000Iterations("iiwa14", "reflex", "family:cubbies", {1, 2, 6});
 }
 
 TEST_F(Jist, TheSameSeedGivesTheSamePath) {
