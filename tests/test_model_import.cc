@@ -297,6 +297,19 @@ TEST_F(MenagerieTest, AScenePlacesARobotItDoesNotNameWithinReach) {
   EXPECT_LT(scene.X_WB.translation().x(), -0.4);
 }
 
+// In the lowest cubby rows drawn, the UR5e's wrist and forearm meet the boards with the hand
+// level in the cubby; the rule finds it a stand from which the hand comes in pitched down,
+// and some goal there has a collision-free arm configuration.
+TEST_F(MenagerieTest, TheUr5eReachesIntoALowCubby) {
+  SceneRequest request;
+  request.robot = "menagerie:universal_robots_ur5e";
+  request.gripper = "parallel";
+  request.scene = "family:cubbies";
+  request.seed = 3;  // 0.285 m from board to board: the lowest row of seeds 1 to 10
+  const ManipulationProblem p = MakeProblem(request, Task::kPick);
+  EXPECT_GT(p.q_feasible_goal.size(), 0) << JoinNames(p.notes, "; ");
+}
+
 TEST_F(MenagerieTest, TheFoldersOnTheMachineAreListedFromTheRootAndTheCache) {
   const std::string cache = testing::TempDir() + "/menagerie_cache";
   std::filesystem::create_directories(cache + "/models/franka_fr3-0123abcd");

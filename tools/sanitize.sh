@@ -47,9 +47,11 @@ asan_tests=(
 # running code that the cases kept run too: JIST's planning runs on every robot (the roadmap,
 # heuristic, bad-problem, settings and plan-file cases stay), the thread and shard invariance of
 # the benchmark (TSan runs the parallel benchmark), the FCL-MuJoCo agreement on 10,000 random
-# configurations of every robot and scene but one, and the plots (Python and matplotlib).
+# configurations of every robot and scene but one, the plots (Python and matplotlib), and the
+# UR5e's placement in a low cubby (the rule's whole search, twice; the other placement tests
+# run its code).
 asan_skip='^(Robots/JistSolves\..*|Jist\.(TheGoalForest|Shortcuts|ReTargeting|TheDirectSweep|TheSweep|ASweep|Regression|TheSameSeed|PlansAPlace).*'
-asan_skip+='|BenchRun\.OutcomesDoNotDependOnThreadsOrShards|BenchPlots\..*'
+asan_skip+='|BenchRun\.OutcomesDoNotDependOnThreadsOrShards|BenchPlots\..*|MenagerieTest\.TheUr5eReachesIntoALowCubby'
 asan_skip+='|Scenes/FclAgreesWithMujoco\..*/(baxter_.*|sda10f_.*|iiwa14_shelf))( |$)'
 fuzz_targets=(fuzz_scene fuzz_plan fuzz_records fuzz_roadmap fuzz_model_mjcf fuzz_urdf)
 

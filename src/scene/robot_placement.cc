@@ -38,6 +38,9 @@ constexpr double kStraightIn = 0.12;
 constexpr double kAboveTop = 0.15;              // m: the probe from above, over the surface
 constexpr double kFrontProbeHeight = 0.08;      // m: the probe from the front, over the surface
 constexpr double kSameDirection = 0.996;        // cos 5 degrees
+// rad: the probes' hand pitched down, tried when no stand passes with the hand level: an arm
+// whose wrist stands off the tool's axis (a UR's) fits into a low bin only so.
+constexpr double kPitchedDown = 20 * M_PI / 180;
 constexpr double kLift = 0.10;                  // m: the probes' lift after the grasp
 constexpr double kMinLift = 0.05;               // m: or this, under a bin's ceiling
 constexpr int kProbeAttempts = 32;              // IK starts per probe: home, then random
@@ -193,6 +196,7 @@ RobotPlacement FindPlacement(const SceneSpec& spec, const PlacementRequest& requ
   // ceiling), as the executor moves after a pick (see collision/follow_up.h); each pose with a
   // free arm. The 12 cm rule out stands where the arm only just reaches the grasp, folded
   // against a joint limit, with no room to move in a bin.
+  bool pitched = false;  // the probes include the hand pitched down
   auto reaches = [&](const Transform& X_WB, const Vec3& centre) {
     const Transform X_BW = X_WB.inverse();
     Vec3 from_shoulder = centre - X_WB * shoulder;
@@ -206,6 +210,11 @@ RobotPlacement FindPlacement(const SceneSpec& spec, const PlacementRequest& requ
     if (from_shoulder.norm() > 1e-6 &&
         from_shoulder.normalized().dot(along_front) < kSameDirection) {
       grasps.push_back(ApproachPose(level, from_shoulder.normalized()));
+    }
+    if (pitched) {
+      const Vec3 down_front =
+          std::cos(kPitchedDown) * along_front - std::sin(kPitchedDown) * Vec3::UnitZ();
+      grasps.push_back(ApproachPose(level, down_front));
     }
     IkSettings ik;
     ik.restarts = 0;
@@ -240,38 +249,42 @@ RobotPlacement FindPlacement(const SceneSpec& spec, const PlacementRequest& requ
   // turn of the base, the home pose facing the target first; the nearest of them wins. The
   // stands on the line along `front` through the target come first, at both heights; then
   // those beside it: an arm whose wrist stands off its shoulder's plane (a UR's) reaches
-  // straight into a narrow bin only from a stand off the line.
+  // straight into a narrow bin only from a stand off the line. When none passes, all of that
+  // again with the probes' hand also pitched down along -front (kPitchedDown).
   Transform X_WB = Transform::Identity();
   Vec3 shoulder_W = Vec3::Zero();
   double yaw = 0, best = std::numeric_limits<double>::infinity(), best_z = 0;
   const Eigen::Vector2d side(-front.y(), front.x());
   const std::vector<std::vector<double>> lateral_passes = {{0.0}, kSideSteps};
-  for (const std::vector<double>& laterals : lateral_passes) {
-    for (size_t h = 0; h < shoulder_heights.size() && !std::isfinite(best); ++h) {
-      base_z = std::max(0.0, target_surface.z + shoulder_heights[h] - shoulder.z());
-      pedestal = base_z > 0 ? std::make_shared<fcl::Boxd>(2 * footprint, 2 * footprint, base_z)
-                            : nullptr;
-      for (int quarter = 0; quarter < 4; ++quarter) {
-        const double turn = std::remainder(facing + quarter * M_PI / 2, 2 * M_PI);
-        const Mat3 R = Eigen::AngleAxisd(turn, Vec3::UnitZ()).toRotationMatrix();
-        const Vec3 offset = R * shoulder;  // base to shoulder, in the world's axes
-        for (double along = kFirstDistance * reach;
-             along <= kMaxDistance * reach + 1e-9 && along < best; along += kStep) {
-          for (const double lateral : laterals) {
-            const double dist = std::hypot(along, lateral);
-            if (dist >= best || dist > kMaxDistance * reach + 1e-9) continue;
-            const Vec3 s_W(target.x() + front.x() * along + side.x() * lateral,
-                           target.y() + front.y() * along + side.y() * lateral,
-                           base_z + shoulder.z());
-            const Transform X = MakeTransform(
-                Vec3(s_W.x() - offset.x(), s_W.y() - offset.y(), base_z), Quat(R));
-            if (clear(X) && reaches(X, target) &&
-                (!place_centre || reaches(X, *place_centre))) {
-              best = dist;
-              best_z = base_z;
-              X_WB = X;
-              shoulder_W = s_W;
-              yaw = turn;
+  for (const bool pitched_pass : {false, true}) {
+    pitched = pitched_pass;
+    for (const std::vector<double>& laterals : lateral_passes) {
+      for (size_t h = 0; h < shoulder_heights.size() && !std::isfinite(best); ++h) {
+        base_z = std::max(0.0, target_surface.z + shoulder_heights[h] - shoulder.z());
+        pedestal = base_z > 0 ? std::make_shared<fcl::Boxd>(2 * footprint, 2 * footprint, base_z)
+                              : nullptr;
+        for (int quarter = 0; quarter < 4; ++quarter) {
+          const double turn = std::remainder(facing + quarter * M_PI / 2, 2 * M_PI);
+          const Mat3 R = Eigen::AngleAxisd(turn, Vec3::UnitZ()).toRotationMatrix();
+          const Vec3 offset = R * shoulder;  // base to shoulder, in the world's axes
+          for (double along = kFirstDistance * reach;
+               along <= kMaxDistance * reach + 1e-9 && along < best; along += kStep) {
+            for (const double lateral : laterals) {
+              const double dist = std::hypot(along, lateral);
+              if (dist >= best || dist > kMaxDistance * reach + 1e-9) continue;
+              const Vec3 s_W(target.x() + front.x() * along + side.x() * lateral,
+                             target.y() + front.y() * along + side.y() * lateral,
+                             base_z + shoulder.z());
+              const Transform X = MakeTransform(
+                  Vec3(s_W.x() - offset.x(), s_W.y() - offset.y(), base_z), Quat(R));
+              if (clear(X) && reaches(X, target) &&
+                  (!place_centre || reaches(X, *place_centre))) {
+                best = dist;
+                best_z = base_z;
+                X_WB = X;
+                shoulder_W = s_W;
+                yaw = turn;
+              }
             }
           }
         }
@@ -287,7 +300,9 @@ RobotPlacement FindPlacement(const SceneSpec& spec, const PlacementRequest& requ
                             " of the reach from the target, or up to ", kSideSteps.back(),
                             " m beside that line, keeps the robot at home ", kClearance,
                             " m from the scene and reaches the target and the place region with "
-                            "a collision-free arm; add a placement for it under \"robots\" in ",
+                            "a collision-free arm (the hand level, from above, or pitched ",
+                            kPitchedDown * 180 / M_PI, " degrees down); add a placement for it "
+                            "under \"robots\" in ",
                             spec.file.string()));
   }
   const double to_target = (target - shoulder_W).norm();

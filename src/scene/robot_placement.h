@@ -15,8 +15,9 @@
 // turned so that the home pose's tool centre point points from the shoulder toward the
 // target, and turned by a quarter, a half and three quarters more; the nearest stand wins (the
 // first turn on a tie); when none on the line along front passes, those 6, 12 and 18 cm beside
-// it. The answer is kept per scene file, robot, end effector, arm and flange for the life of
-// the process.
+// it; when none of those passes either, all of it again with one more probe, the hand coming
+// along -front pitched 20 degrees down. The answer is kept per scene file, robot, end
+// effector, arm and flange for the life of the process.
 #pragma once
 
 #include <string>
