@@ -1,9 +1,9 @@
 // Scenes: deterministic, standalone, collision-free at the start, physically stable clutter at
 // the requested density, and clear errors for broken scene files.
 #include <cmath>
-#include <iterator>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <utility>
 #include <vector>
 

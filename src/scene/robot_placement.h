@@ -11,13 +11,12 @@
 // centres: a collision-free IK solution (32 starts, the home pose first) for a grasp 8 cm
 // above the surface coming level along -front or from the shoulder, or 15 cm above it from
 // above, the hand first 12 cm back along the approach, then at the grasp, then lifted 10 cm
-// (5 cm when no probe has that). This for the base
-// turned so that the home pose's tool centre point points from the shoulder toward the
-// target, and turned by a quarter, a half and three quarters more; the nearest stand wins (the
-// first turn on a tie); when none on the line along front passes, those 6, 12 and 18 cm beside
-// it; when none of those passes either, all of it again with one more probe, the hand coming
-// along -front pitched 20 degrees down. The answer is kept per scene file, robot, end
-// effector, arm and flange for the life of the process.
+// (5 cm when no probe has that). This for the base turned so that the home pose's tool centre
+// point points from the shoulder toward the target, and turned by a quarter, a half and three
+// quarters more; the nearest stand wins (the first turn on a tie); when none on the line along
+// front passes, those 6, 12 and 18 cm beside it; when none of those passes either, all of it
+// again with one more probe, the hand coming along -front pitched 20 degrees down. The answer
+// is kept per scene file, robot, end effector, arm and flange for the life of the process.
 #pragma once
 
 #include <string>
