@@ -170,6 +170,20 @@ double FootprintGap(const SceneObject& a, const SceneObject& b) {
   return PolygonPolygon(fa.corners, fb.corners);
 }
 
+double ShapeSupport(const ObjectShape& shape, const Vec3& d) {
+  const Vec3& h = shape.half_size;
+  switch (shape.kind) {
+    case ShapeKind::kBox: return h.cwiseProduct(d.cwiseAbs()).sum();
+    case ShapeKind::kCylinder: return h.z() * std::abs(d.z()) + h.x() * d.head<2>().norm();
+    case ShapeKind::kMesh: {
+      double best = -std::numeric_limits<double>::infinity();
+      for (const Vec3& v : shape.mesh->hull.vertices) best = std::max(best, d.dot(v));
+      return best;
+    }
+  }
+  return 0;
+}
+
 double FootprintDistance(const SceneObject& o, const Eigen::Vector2d& p) {
   const Footprint f = FootprintOf(o);
   if (f.circle) return std::max(0.0, (p - f.centre).norm() - f.radius);

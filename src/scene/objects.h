@@ -56,6 +56,10 @@ struct ObjectPrototype {
 /// faces, as the rectangle around its hull seen from above (conservative footprints).
 double FootprintGap(const SceneObject& a, const SceneObject& b);
 
+/// The shape's support in direction `d` (its object frame): the largest d . p over its points
+/// (a mesh's hull vertices).
+double ShapeSupport(const ObjectShape& shape, const Vec3& d);
+
 /// Horizontal distance from a point to an object's footprint (0 inside).
 double FootprintDistance(const SceneObject& o, const Eigen::Vector2d& p);
 

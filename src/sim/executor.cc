@@ -112,7 +112,6 @@ class Run {
     const int free_joint = m_->body_jntadr[object_body_];
     JIST_DEMAND(free_joint >= 0 && m_->jnt_type[free_joint] == mjJNT_FREE,
                 "the target has no free joint");
-    object_qpos_ = m_->jnt_qposadr[free_joint];
     object_dof_ = m_->jnt_dofadr[free_joint];
     for (size_t i = 1; i < p_.scene.objects.size(); ++i) {
       const int b = mj_name2id(m_, mjOBJ_BODY, p_.scene.objects[i].name.c_str());
@@ -152,6 +151,7 @@ class Run {
     if (tracking_) Measure();
     controller_.Apply(d_, q_ref_, qd_ref_, qdd_ref_);
     ApplyGripper();
+    if (anchored_) Anchor();
     if (observer_ != nullptr) observer_->OnControl(m_, d_, d_->time, phase_);
     const bool was_sealed = seal_.sealed_body() >= 0;
     seal_.Apply(d_);
@@ -166,7 +166,6 @@ class Run {
     }
     mj_step2(m_, d_);
     seal_.AfterStep(d_);
-    if (pinned_) Pin();
     ++report_.steps;
     if (!unstable_) {
       for (int i = 0; i < m_->nq; ++i) {
@@ -271,20 +270,31 @@ class Run {
     // path, with the thumb where the planner models it, cleared by 7.6 mm.
     for (int dof : gripper_dofs_) d_->qfrc_applied[dof] = d_->qfrc_bias[dof];
   }
-  // Keeps the held object at its pose in the TCP frame, at rest relative to the world.
-  void Pin() {
-    mj_kinematics(m_, d_);
-    const Transform X_WO = TcpNow() * p_.X_TO;
-    const Quat q(X_WO.linear());
-    double* qpos = d_->qpos + object_qpos_;
-    qpos[0] = X_WO.translation().x();
-    qpos[1] = X_WO.translation().y();
-    qpos[2] = X_WO.translation().z();
-    qpos[3] = q.w();
-    qpos[4] = q.x();
-    qpos[5] = q.y();
-    qpos[6] = q.z();
-    for (int i = 0; i < 6; ++i) d_->qvel[object_dof_ + i] = 0;
+  // Holds the object near its anchored pose with a critically damped spring of natural
+  // frequency secure_spring_frequency, about its centre of mass, its weight carried
+  // (xfrc_applied; the kinematics are mj_step1's).
+  void Anchor() {
+    const double w = s_.secure_spring_frequency;
+    const double mass = m_->body_subtreemass[object_body_];
+    const Vec3 com(d_->xipos + 3 * object_body_);
+    const Mat3 R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+        d_->xmat + 9 * object_body_);
+    const Mat3 R_inertia = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+        d_->ximat + 9 * object_body_);
+    const Mat3 inertia = R_inertia * Vec3(m_->body_inertia + 3 * object_body_).asDiagonal() *
+                         R_inertia.transpose();
+    const double* v = d_->qvel + object_dof_;  // a free joint: linear (world), angular (local)
+    const Vec3 velocity(v[0], v[1], v[2]);
+    const Vec3 spin = R * Vec3(v[3], v[4], v[5]);
+    const Eigen::AngleAxisd turn(R * anchor_rotation_.transpose());
+    const Vec3 force = -mass * Vec3(m_->opt.gravity) -
+                       mass * (w * w * (com - anchor_com_) + 2 * w * velocity);
+    const Vec3 torque = -inertia * (w * w * turn.angle() * turn.axis() + 2 * w * spin);
+    double* xfrc = d_->xfrc_applied + 6 * object_body_;
+    for (int i = 0; i < 3; ++i) {
+      xfrc[i] = force[i];
+      xfrc[3 + i] = torque[i];
+    }
   }
 
   // --- observations ---
@@ -455,6 +465,26 @@ class Run {
     }
     return std::min(s_.lift_height, free_lift);
   }
+  // The place's retreat: retreat_distance, and on until the open gripper clears the object
+  // where it now is in the hand (ReleaseRetreat) as far as that is free, from the reference
+  // the retreat starts at, with the object left out (collision/follow_up.h).
+  double RetreatDistance() {
+    mj_kinematics(m_, d_);
+    const double wanted =
+        ReleaseRetreat(robot_, p_.scene.target().shape, TcpNow().inverse() * ObjectNow());
+    if (wanted <= s_.retreat_distance) return s_.retreat_distance;
+    Transform X_back = TcpPoseAt(robot_, kin_, q_ref_);
+    X_back.translation() -= X_back.linear().col(2) * wanted;
+    CollisionWorkspace cws(*p_.collision);
+    mju_copy(cws.kin.data->qpos, d_->qpos, m_->nq);
+    const FollowUp retreat{.poses = {X_back}, .last_at_least = s_.retreat_distance};
+    double free_length = s_.retreat_distance;
+    if (!FollowUpFree(*p_.collision, cws, q_ref_, retreat, p_.attached_body, kFollowUpLines,
+                      &free_length)) {
+      return s_.retreat_distance;
+    }
+    return std::clamp(free_length, s_.retreat_distance, wanted);
+  }
 
   const ManipulationProblem& p_;
   const RobotModel& robot_;
@@ -471,12 +501,14 @@ class Run {
   VecX q_ref_, qd_ref_, qdd_ref_, q_now_;
   const JointTrajectory* traj_ = nullptr;
   double traj_t0_ = 0;
-  bool tracking_ = false, pinned_ = false, closed_ = false, unstable_ = false;
+  bool tracking_ = false, anchored_ = false, closed_ = false, unstable_ = false;
+  Vec3 anchor_com_ = Vec3::Zero();
+  Mat3 anchor_rotation_ = Mat3::Identity();
   double preshape_ = 0;
   double arrival_tcp_error_ = 0, arrival_joint_error_ = 0;
   double next_frame_ = 0;
   Phase phase_ = Phase::kSettle;
-  int object_body_ = -1, object_qpos_ = -1, object_dof_ = -1;
+  int object_body_ = -1, object_dof_ = -1;
   std::vector<std::pair<int, int>> clutter_bodies_;  // body id, index into scene.objects
   std::vector<int> gripper_dofs_;
   std::vector<Transform> rest_;
@@ -569,13 +601,17 @@ ExecutionReport Run::Pick(const std::vector<VecX>& path, int goal_index) {
 }
 
 ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) {
-  // The gripper closes on the held object, pinned to the hand meanwhile.
+  // The gripper closes on the held object, which a spring holds where it is meanwhile.
   Begin(Phase::kSecure);
   preshape_ = p_.held_grasp.preshape;
   closed_ = true;
-  pinned_ = true;
+  mj_kinematics(m_, d_);
+  anchor_com_ = Vec3(d_->xipos + 3 * object_body_);
+  anchor_rotation_ = ObjectNow().linear();
+  anchored_ = true;
   Hold(s_.close_time);
-  pinned_ = false;
+  anchored_ = false;
+  for (int i = 0; i < 6; ++i) d_->xfrc_applied[6 * object_body_ + i] = 0;
   Hold(0.3);
   RecordRestPoses();
   mj_forward(m_, d_);
@@ -587,22 +623,30 @@ ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) 
   Begin(Phase::kTransit);
   bool ok = Transit(path, "pre-placement");
   KeyFrame("preplace");
-  // Lower straight down, to above where the plan has the object then (the TCP lowered with
-  // the object at p_.X_TO in its frame). The gripper holds it elsewhere (a suction cup draws it
-  // in on its bellows: 7 mm along the approach; fingers let it sag), so the line is shifted by
-  // where the object as held, measured now, would miss that pose: across, in full (lowered
-  // by lower_distance alone, every side-grasped shelf placement rested 7 mm short of its
-  // goal), and up, not down. A top-grasped cylinder lowered the 7 mm its cup had drawn it up
-  // stood on the table with the bellows compressed, and the cup's release knocked it over;
-  // 8 mm above the table it drops and stands.
+  // Lower straight down to where the plan sets the object down (the TCP lowered by
+  // lower_distance, the object at p_.X_TO in its frame). The gripper holds it elsewhere (a
+  // suction cup draws it in on its bellows; fingers pull it toward the palm, turn it, let it
+  // tilt), so the line is shifted by how far the object as held, measured now, would miss
+  // that placement; the hand keeps its orientation. Across: the point the object will stand
+  // on (below its origin on the face it is set down on) goes where the placement has it: an
+  // object tilted in the hand, let go, rights itself about its lowest edge, and its footprint
+  // stays about there. Down or up: its lowest point goes to the placement's, just above the
+  // support, so it is not dropped (fingers opening under a falling object push it aside).
   Begin(Phase::kLower);
   if (ok) {
     mj_kinematics(m_, d_);
     const Transform X_TO_held = TcpNow().inverse() * ObjectNow();
     Transform X_low = TcpPoseAt(robot_, kin_, q_ref_);
     X_low.translation().z() -= s_.lower_distance;
-    Vec3 shift = (X_low * p_.X_TO * X_TO_held.inverse()).translation() - X_low.translation();
-    shift.z() = std::max(0.0, shift.z());
+    const ObjectShape& shape = p_.scene.target().shape;
+    const Transform X_planned = X_low * p_.X_TO;
+    const Transform X_held = X_low * X_TO_held;
+    const Vec3 up_O = X_planned.linear().transpose() * Vec3::UnitZ();
+    const Vec3 stand_O = -ShapeSupport(shape, -up_O) * up_O;
+    Vec3 shift = X_planned * stand_O - X_held * stand_O;
+    const Vec3 down_held = X_held.linear().transpose() * -Vec3::UnitZ();
+    shift.z() = (X_planned.translation().z() - ShapeSupport(shape, -up_O)) -
+                (X_held.translation().z() - ShapeSupport(shape, down_held));
     X_low.translation() += shift;
     ok = StraightLine(X_low, "lower");
   }
@@ -620,7 +664,7 @@ ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) 
   Begin(Phase::kRetreat);
   if (ok) {
     Transform X_back = TcpPoseAt(robot_, kin_, q_ref_);
-    X_back.translation() -= X_back.linear().col(2) * s_.retreat_distance;
+    X_back.translation() -= X_back.linear().col(2) * RetreatDistance();
     ok = StraightLine(X_back, "retreat");
   }
   // The object's speed is its mean over the last quarter of the rest: an instantaneous qvel
@@ -680,6 +724,14 @@ ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) 
 }
 
 }  // namespace
+
+double ReleaseRetreat(const RobotModel& robot, const ObjectShape& shape, const Transform& X_TO) {
+  // The object's rearmost point along the approach (the TCP's z): its support along -z.
+  const Vec3 back_O = X_TO.linear().transpose() * -Vec3::UnitZ();
+  const double object_rear_z = X_TO.translation().z() - ShapeSupport(shape, back_O);
+  const double hull_front_z = robot.hull_points_tcp().row(2).maxCoeff();
+  return std::max(0.0, hull_front_z - object_rear_z + kReleaseClearance);
+}
 
 ExecutionReport Execute(const ManipulationProblem& problem, const std::vector<VecX>& path,
                         int goal_index, const ExecutionSettings& settings,

@@ -12,13 +12,15 @@
 // target rose at least `min_lift_fraction` of that and stays in the gripper (in contact, its grasp point
 // sliding less than `max_slip` from the TCP during the hold). How far each clutter object was pushed
 // is reported.
-// Place: the gripper closes on the object held in the start state (pinned to the hand while it
-// closes); the arm follows the plan to the pre-placement, lowers the object `lower_distance`
-// (the line shifted across, or up, by how far the object as the gripper really holds it would
-// miss the pose the plan gives it there: a suction cup draws it in on its bellows), releases
-// it, retreats `retreat_distance` back along the approach axis and waits. Verdict:
+// Place: the gripper closes on the object held in the start state (a stiff spring holds the
+// object where it is while the gripper closes); the arm follows the plan to the pre-placement,
+// lowers the object `lower_distance` (the line shifted by how far the object as the gripper
+// really holds it would miss the placement: a suction cup draws it in on its bellows, fingers
+// pull it toward the palm and let it tilt), releases it, retreats along the approach axis
+// until the open gripper clears it (`retreat_distance` at least) and waits. Verdict:
 // the object rests as placed (upright, or a mesh on the face it was set down on) within
-// `place_position_tolerance` and `place_rotation_tolerance` of the placement.
+// `place_position_tolerance` and `place_rotation_tolerance` of the placement, touching the
+// gripper no more.
 //
 // The simulator never plans and never renders: an ExecutionObserver sees the state at a frame
 // rate of its choice (and at key moments) and may disturb the run (fault injection).
@@ -87,10 +89,18 @@ struct ExecutionSettings {
   double lift_height = 0.10;
   double hold_time = 2.0;           ///< pick (s)
   double lower_distance = 0.05;     ///< place: from the pre-placement down (m)
-  double retreat_distance = 0.05;   ///< place: back along the approach axis (m)
+  /// Place: back along the approach axis (m), at least; on from there, where that is free,
+  /// until the open gripper clears the object (ReleaseRetreat).
+  double retreat_distance = 0.05;
   double settle_time = 0.3;         ///< pick: the scene settles first (s)
   double preshape_time = 0.6;       ///< pick: the ReFlex preshape turns (s)
   double close_time = 1.2;          ///< the gripper closes (s)
+  /// Place: while the gripper closes on the held object at the start, a critically damped
+  /// spring of this natural frequency (rad/s) holds the object at its start pose, its weight
+  /// carried. The fingers push an object that yields, as a real grasp's do; on one held fixed
+  /// in place they sink in, and the ReFlex's fingers, closing on a box's edges, wedged there
+  /// and stayed locked on it after release.
+  double secure_spring_frequency = 100;
   double release_time = 0.8;        ///< place: the gripper opens (s)
   double rest_time = 1.0;           ///< place: the object comes to rest (s), at least
   /// Place: the rest goes on, a quarter of rest_time at a time, while the object's mean speed
@@ -191,6 +201,15 @@ class ExecutionObserver {
   /// Once at the end with the verdict and the final state.
   virtual void OnFinish(const ExecutionReport& /*report*/, const mjModel* /*m*/, mjData* /*d*/) {}
 };
+
+/// The gap a place's retreat leaves between the open gripper and the object it let go (m).
+inline constexpr double kReleaseClearance = 0.01;
+
+/// How far the open gripper (its hull, RobotModel::hull_points_tcp) goes back along the
+/// approach axis (the TCP's z) until it has passed the object held at X_TO (the object in the
+/// TCP frame) by kReleaseClearance; 0 when it is that far behind it already. A hand holding a
+/// tall object from above still surrounds it after a short retreat.
+double ReleaseRetreat(const RobotModel& robot, const ObjectShape& shape, const Transform& X_TO);
 
 /// Executes a planned path of `problem` (its task decides pick or place) ending at goal
 /// `goal_index`. The path's first waypoint must be the problem's start (within 1e-3 rad).
