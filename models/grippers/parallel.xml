@@ -11,6 +11,10 @@
   force limit, 40 N, gives the published 20 N per finger. Closing to joint value 0 squeezes.
   Tool centre point: the middle of the finger pads, 142.7 mm from the flange (the published
   endpoint, 157.7 mm, is the fingertip end).
+
+  The collision geoms' contacts are stiff (solref 5 ms, as Menagerie's Robotiq 2F-85 pads
+  have): MuJoCo's friction is soft, and on the default 20 ms an object held by the jaws creeps
+  along them, out of the hand over a long transit.
 -->
 <mujoco model="parallel">
   <compiler angle="radian" eulerseq="XYZ" autolimits="true"/>
@@ -20,7 +24,7 @@
       <joint type="slide" axis="0 1 0" damping="20" armature="0.2"/>
       <geom friction="1.5 0.02 0.0005" condim="4"/>
       <default class="parallel_collision">
-        <geom group="3" contype="1" conaffinity="1" rgba="0.8 0.2 0.2 0.4"/>
+        <geom group="3" contype="1" conaffinity="1" rgba="0.8 0.2 0.2 0.4" solref="0.005 1"/>
       </default>
       <default class="parallel_visual">
         <geom group="2" contype="0" conaffinity="0" mass="0"/>
