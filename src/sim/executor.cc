@@ -276,13 +276,12 @@ class Run {
   void Anchor() {
     const double w = s_.secure_spring_frequency;
     const double mass = m_->body_subtreemass[object_body_];
-    const Vec3 com(d_->xipos + 3 * object_body_);
-    const Mat3 R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
-        d_->xmat + 9 * object_body_);
-    const Mat3 R_inertia = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
-        d_->ximat + 9 * object_body_);
-    const Mat3 inertia = R_inertia * Vec3(m_->body_inertia + 3 * object_body_).asDiagonal() *
-                         R_inertia.transpose();
+    const Transform X_WI =  // the body's inertial frame: its centre of mass, principal axes
+        TransformFromPosMat(d_->xipos + 3 * object_body_, d_->ximat + 9 * object_body_);
+    const Vec3 com = X_WI.translation();
+    const Mat3 R = ObjectNow().linear();
+    const Mat3 inertia = X_WI.linear() * Vec3(m_->body_inertia + 3 * object_body_).asDiagonal() *
+                         X_WI.linear().transpose();
     const double* v = d_->qvel + object_dof_;  // a free joint: linear (world), angular (local)
     const Vec3 velocity(v[0], v[1], v[2]);
     const Vec3 spin = R * Vec3(v[3], v[4], v[5]);
@@ -606,7 +605,8 @@ ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) 
   preshape_ = p_.held_grasp.preshape;
   closed_ = true;
   mj_kinematics(m_, d_);
-  anchor_com_ = Vec3(d_->xipos + 3 * object_body_);
+  anchor_com_ = TransformFromPosMat(d_->xipos + 3 * object_body_, d_->ximat + 9 * object_body_)
+                    .translation();
   anchor_rotation_ = ObjectNow().linear();
   anchored_ = true;
   Hold(s_.close_time);
