@@ -18,6 +18,7 @@
 #include "kinematics/disp.h"
 #include "kinematics/forward.h"
 #include "kinematics/steering.h"
+#include "model/catalog.h"
 #include "planning/kdtree.h"
 
 namespace jist {
@@ -371,6 +372,21 @@ std::shared_ptr<const EeRoadmap> EeRoadmap::Load(const std::filesystem::path& pa
   return roadmap;
 }
 
+// Cache files are named after the models' ids, which for a user's file is its stem. Files are
+// told apart by their paths too, so that two `robot.xml` of different folders (robosuite's
+// arms) keep a cache each instead of rebuilding over each other; the shipped models keep plain
+// names.
+std::string SourceTag(const CompositionRequest& r) {
+  auto is_file = [](const std::string& s) { return s.find_first_of("/:.") != std::string::npos; };
+  if (!is_file(r.robot) && !is_file(r.gripper)) return "";
+  const std::string key = StrCat(std::filesystem::absolute(ResolveRobot(r.robot, r.flange).mjcf).string(),
+                                 "\n", std::filesystem::absolute(ResolveGripper(r.gripper).mjcf).string(),
+                                 "\n", r.flange);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(Fnv1a(key)));
+  return StrCat("_", std::string(hex, 8));
+}
+
 EeRoadmapPtr LoadOrBuildRoadmap(const CompositionRequest& robot, const EeRoadmapSettings& settings,
                                 const std::filesystem::path& cache_dir, bool verbose) {
   CompositionRequest alone = robot;
@@ -383,7 +399,7 @@ EeRoadmapPtr LoadOrBuildRoadmap(const CompositionRequest& robot, const EeRoadmap
   const uint64_t hash = EeRoadmap::ModelHash(composed);
   const std::filesystem::path file =
       cache_dir / StrCat("roadmap_", composed.robot_id, "_", composed.gripper_id, "_",
-                         composed.arm, "_v", settings.vertices, ".bin");
+                         composed.arm, "_v", settings.vertices, SourceTag(robot), ".bin");
   std::string why;
   if (auto roadmap = EeRoadmap::Load(file, hash, settings, &why)) return roadmap;
   if (verbose) {
