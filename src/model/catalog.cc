@@ -50,6 +50,15 @@ const char* FileKinds(const char* field) {
   return std::string(field) == "robot" ? "an MJCF or URDF file" : "an MJCF file";
 }
 
+// A file's id is its stem; files named only for what they hold (robosuite's
+// robots/kinova3/robot.xml) are named after their folder.
+std::string FileId(const std::filesystem::path& path) {
+  const std::string stem = path.stem().string();
+  const std::string folder = std::filesystem::absolute(path).parent_path().filename().string();
+  const bool generic = stem == "robot" || stem == "model" || stem == "gripper";
+  return generic && !folder.empty() ? folder : stem;
+}
+
 bool LooksLikePath(const std::string& s) {
   return s.find('/') != std::string::npos || EndsWith(s, ".xml") || EndsWith(s, ".urdf");
 }
@@ -68,7 +77,7 @@ CatalogEntry Resolve(const std::string& id_or_path, const std::vector<CatalogEnt
     if (!std::filesystem::is_regular_file(path, ec)) {
       throw InputError(StrCat(field, " '", id_or_path, "' is not a readable file"));
     }
-    return {path.stem().string(), path, DescriptionOf(path)};
+    return {FileId(path), path, DescriptionOf(path)};
   }
   for (const auto& e : catalog) {
     if (e.id == id_or_path) return e;
@@ -133,6 +142,7 @@ CatalogEntry ResolveRobot(const std::string& id_or_path, const std::string& flan
         });
     entry.xml = converted.xml;
     entry.notes = converted.notes;
+    entry.imported = true;
     entry.description = StrCat("URDF ", entry.mjcf.string(), " (converted)");
     return entry;
   }
@@ -148,6 +158,7 @@ CatalogEntry ResolveRobot(const std::string& id_or_path, const std::string& flan
     ImportedRobot imported = ImportRobot(entry.mjcf, RobotImportOptions{flange});
     entry.xml = std::move(imported.xml);
     entry.notes = std::move(imported.notes);
+    entry.imported = true;
   }
   return entry;
 }

@@ -15,6 +15,9 @@ struct CatalogEntry {
   /// for a robot file written for plain MuJoCo, its import (model/robot_import.h).
   std::string xml;
   std::vector<std::string> notes;  ///< what the import assumed or changed
+  /// The xml is an import or a URDF conversion, so its home pose was derived (model/home_pose.h)
+  /// rather than designed with an end effector mounted.
+  bool imported = false;
 };
 
 /// Robots in <data>/models/robots, sorted by id.

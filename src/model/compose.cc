@@ -13,6 +13,7 @@
 #include "common/check.h"
 #include "common/rng.h"
 #include "model/catalog.h"
+#include "model/home_pose.h"
 #include "model/mujoco_load.h"
 #include "model/self_contact.h"
 
@@ -735,13 +736,56 @@ ComposedModel Compose(const CompositionRequest& request) {
     }
   }
 
-  // 5. Metadata, seal welds, then keyframes computed on the compiled model.
+  // 5. An imported robot's home pose was made free of self-collision without the end
+  // effector, which may fold into the arm there: the search runs again with it mounted.
+  NamedKeyframe home = robot_home;
+  if (robot_entry.imported) {
+    auto probe = build(out.always_touching, false);
+    probe->Finish();
+    const std::string origin = StrCat(out.robot_id, " + ", out.gripper_id);
+    const MjModelPtr m = LoadModelFromXml(PrintDocument(probe->doc()), "the composed model");
+    std::vector<double> q(m->qpos0, m->qpos0 + m->nq);
+    for (const NamedKeyframe* layer : {&robot_home, &gripper_open}) {
+      for (const auto& [joint, values] : layer->qpos) {
+        const int j = mj_name2id(m.get(), mjOBJ_JOINT, joint.c_str());
+        if (j >= 0) std::copy(values.begin(), values.end(), q.begin() + m->jnt_qposadr[j]);
+      }
+    }
+    const int site = mj_name2id(m.get(), mjOBJ_SITE, "flange");
+    std::vector<int> arm_joints;
+    for (int b = m->site_bodyid[site]; b > 0; b = m->body_parentid[b]) {
+      for (int j = m->body_jntadr[b]; j >= 0 && j < m->body_jntadr[b] + m->body_jntnum[b]; ++j) {
+        if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) arm_joints.push_back(j);
+      }
+    }
+    const HomePoseSearch search =
+        MakeHomeCollisionFree(m.get(), arm_joints, &q, origin, "home pose");
+    if (search.changed) {
+      std::vector<double> arm_q;
+      for (auto it = arm_joints.rbegin(); it != arm_joints.rend(); ++it) {
+        const double v = q[m->jnt_qposadr[*it]];
+        home.qpos[mj_id2name(m.get(), mjOBJ_JOINT, *it)] = {v};
+        arm_q.push_back(v);
+      }
+      out.notes.push_back(StrCat(origin, ": with the end effector mounted, the home pose puts ",
+                                 search.collision, "; starting from a collision-free pose within ",
+                                 search.radius, " rad of it instead: ", FormatJointValues(arm_q)));
+    }
+  }
+
+  // 6. Metadata, seal welds, then keyframes computed on the compiled model.
   auto composer = build(out.always_touching, true);
   AddSealWelds(*composer, gripper_alone.get(), parts);
   std::vector<std::string> gripper_actuators;
   std::vector<double> open_ctrl, closed_ctrl;
   for (int a = 0; a < gripper_alone->nu; ++a) {
-    const std::string name = mj_id2name(gripper_alone.get(), mjOBJ_ACTUATOR, a);
+    const char* raw = mj_id2name(gripper_alone.get(), mjOBJ_ACTUATOR, a);
+    const std::string name = raw == nullptr ? "" : raw;
+    if (name.empty() || name.find_first_of(" \t\n\r") != std::string::npos) {
+      throw InputError(StrCat(gripper.origin, ": actuator #", a, " ('", name, "') needs a name "
+                              "without spaces: the composed model lists the end effector's "
+                              "actuators by name, separated by spaces"));
+    }
     gripper_actuators.push_back(name);
     open_ctrl.push_back(gripper_open.ctrl.at(name));
     closed_ctrl.push_back(gripper_closed.ctrl.at(name));
@@ -774,7 +818,7 @@ ComposedModel Compose(const CompositionRequest& request) {
       }
     }
     for (const KeyframeSpec& k : keys) {
-      WriteKeyframe(*composer, m.get(), k, {&robot_home, &gripper_open}, gripper_open.ctrl);
+      WriteKeyframe(*composer, m.get(), k, {&home, &gripper_open}, gripper_open.ctrl);
     }
   }
   composer->Finish();

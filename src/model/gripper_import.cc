@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -22,17 +23,22 @@ constexpr double kSettleTime = 2.0;  // s
 // A geom is a jaw candidate when it moves along the closing axis at least this share of the
 // geom that moves most.
 constexpr double kJawShare = 0.5;
+// Up to this many actuators, every pairing of their control-range ends is tried for the stroke.
+constexpr int kMaxPairedActuators = 4;
 constexpr const char* kTcpSiteNames[] = {"tcp", "pinch", "grip_site", "grasp_site"};
 
 struct State {
   std::vector<double> qpos, ctrl;
 };
 
-// Sets every actuator to the low or the high end of its control range and lets the fingers
-// come to rest without gravity.
-State Settle(const mjModel* m_in, bool high, const std::string& origin) {
+// Sets every actuator to one end of its control range, the high end where `high_mask` has its
+// bit, and lets the fingers come to rest without gravity and without contacts: the states are
+// the actuators' ends, and fingers whose collision geoms overlap at qpos0 (robosuite's Panda
+// gripper) would otherwise stay stuck there.
+State Settle(const mjModel* m_in, unsigned high_mask, const std::string& origin) {
   MjModelPtr m(mj_copyModel(nullptr, m_in));
   mju_zero3(m->opt.gravity);
+  m->opt.disableflags |= mjDSBL_CONTACT;
   MjDataPtr d(mj_makeData(m.get()));
   State s;
   for (int a = 0; a < m->nu; ++a) {
@@ -40,7 +46,7 @@ State Settle(const mjModel* m_in, bool high, const std::string& origin) {
       throw InputError(StrCat(origin, ": actuator '", ModelName(m.get(), mjOBJ_ACTUATOR, a),
                               "' has no ctrlrange, so its open and closed ends are unknown"));
     }
-    d->ctrl[a] = m->actuator_ctrlrange[2 * a + (high ? 1 : 0)];
+    d->ctrl[a] = m->actuator_ctrlrange[2 * a + ((high_mask >> a) & 1u)];
     s.ctrl.push_back(d->ctrl[a]);
   }
   const int steps = static_cast<int>(std::ceil(kSettleTime / m->opt.timestep));
@@ -93,7 +99,110 @@ double JawGap(const mjModel* m, const Frames& f, int g0, int g1, const Vec3& axi
   return std::max(0.0, inner0 - inner1);
 }
 
+// How hard the closed command squeezes: the jaws held midway through the stroke, the force
+// along the gap is the actuator force's virtual work per metre of gap (the states' difference
+// gives the joints' motion per metre). Two jaws hold a load up to 2 mu F / g.
+struct Grip {
+  double gap = 0, force = 0, friction = 0, holds_kg = 0;
+};
+
+Grip SqueezeAtMidStroke(const mjModel* m, const State& open, const State& closed,
+                        double open_gap, double closed_gap, int jaw_geom) {
+  Grip grip;
+  grip.gap = 0.5 * (open_gap + closed_gap);
+  grip.friction = m->geom_friction[3 * jaw_geom];
+  if (m->nq != m->nv) return grip;  // ball or free joints: no linear interpolation of qpos
+  MjDataPtr d(mj_makeData(m));
+  for (int i = 0; i < m->nq; ++i) d->qpos[i] = 0.5 * (open.qpos[i] + closed.qpos[i]);
+  for (int a = 0; a < m->nu; ++a) d->ctrl[a] = closed.ctrl[a];
+  mj_forward(m, d.get());
+  double work = 0;
+  for (int i = 0; i < m->nv; ++i) {
+    work += d->qfrc_actuator[i] * (open.qpos[i] - closed.qpos[i]) / (open_gap - closed_gap);
+  }
+  grip.force = std::max(0.0, -work);
+  grip.holds_kg = 2 * grip.friction * grip.force / 9.81;
+  return grip;
+}
+
+// A state's control: "255", or "[0.04, -0.04]" for several actuators.
+std::string Ctrl(const State& s) {
+  if (s.ctrl.size() == 1) return StrCat(s.ctrl.front());
+  std::string out = "[";
+  for (size_t a = 0; a < s.ctrl.size(); ++a) out += StrCat(a ? ", " : "", s.ctrl[a]);
+  return out + "]";
+}
+
 std::string Mm(double metres) { return StrCat(std::round(metres * 10000) / 10, " mm"); }
+
+// The two states of a pairing of control-range ends, and the jaws found between them.
+struct Stroke {
+  State open, closed;
+  std::vector<int> moving;  // collision geoms that a joint moves
+  Vec3 axis = Vec3::Zero();  // the closing axis, across the approach
+  int jaw[2] = {-1, -1};     // one jaw per side of the axis
+  double open_gap = 0, closed_gap = 0;
+};
+
+// Settles state A (actuator a at its high end where `pattern` has bit a) and state B (every
+// actuator at the other end), finds the moving geoms, the closing axis and the jaws, and orders
+// the states by the gap between the jaws. Throws InputError when no two jaws close.
+Stroke FindStroke(const mjModel* m, int mount_id, unsigned pattern, const std::string& origin) {
+  const unsigned all = (1u << m->nu) - 1u;
+  const State low = Settle(m, pattern, origin), high = Settle(m, all & ~pattern, origin);
+  const Frames f_low = Pose(m, low), f_high = Pose(m, high);
+  Stroke out;
+  std::vector<int>& moving = out.moving;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
+    bool moves = false;
+    for (int b = m->geom_bodyid[g]; b != mount_id && b > 0; b = m->body_parentid[b]) {
+      moves |= m->body_jntnum[b] > 0;
+    }
+    if (moves) moving.push_back(g);
+  }
+  Mat3 scatter = Mat3::Zero();
+  for (int g : moving) {
+    const Vec3 d = f_high.p[g] - f_low.p[g];
+    scatter += d * d.transpose();
+  }
+  if (moving.size() < 2 || scatter.trace() < 1e-8) {
+    throw InputError(StrCat(origin, ": no fingers move between the ends of the actuators' control "
+                            "ranges; only end effectors with two jaws are imported"));
+  }
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(scatter);
+  Vec3 axis = eig.eigenvectors().col(2);
+  axis -= axis.z() * Vec3::UnitZ();  // across the approach (z of the mounting frame)
+  if (axis.norm() < 1e-6) {
+    throw InputError(StrCat(origin, ": the fingers move along the approach axis (z), not across "
+                            "it; only end effectors with two jaws are imported"));
+  }
+  axis.normalize();
+  double largest = 0;
+  for (int g : moving) largest = std::max(largest, std::abs((f_high.p[g] - f_low.p[g]).dot(axis)));
+  // A jaw per side: of the geoms that move along the axis, the one farthest along z.
+  int* jaw = out.jaw;
+  for (int g : moving) {
+    const double along = (f_high.p[g] - f_low.p[g]).dot(axis);
+    if (std::abs(along) < kJawShare * largest) continue;
+    // The side is where the geom is, not where it moves.
+    const int side = f_low.p[g].dot(axis) > 0 ? 0 : 1;
+    if (jaw[side] < 0 || f_low.p[g].z() > f_low.p[jaw[side]].z()) jaw[side] = g;
+  }
+  if (jaw[0] < 0 || jaw[1] < 0) {
+    throw InputError(StrCat(origin, ": the moving fingers are all on one side of the closing "
+                            "axis; only end effectors with two jaws are imported"));
+  }
+  const double gap_low = JawGap(m, f_low, jaw[0], jaw[1], axis);
+  const double gap_high = JawGap(m, f_high, jaw[0], jaw[1], axis);
+  const bool open_is_high = gap_high > gap_low;
+  out.open = open_is_high ? high : low;
+  out.closed = open_is_high ? low : high;
+  out.axis = axis;
+  out.open_gap = std::max(gap_low, gap_high);
+  out.closed_gap = std::min(gap_low, gap_high);
+  return out;
+}
 
 ImportedGripper Import(const fs::path& file) {
   const std::string origin = StrCat("end effector file '", file.string(), "'");
@@ -106,6 +215,10 @@ ImportedGripper Import(const fs::path& file) {
   if (out.model_name.empty() || out.model_name == "MuJoCo Model") {
     out.model_name = file.stem().string();
   }
+  // The name prefixes every element, and the composed model's metadata lists names separated
+  // by spaces (Menagerie's Franka hand is "panda hand").
+  std::replace_if(out.model_name.begin(), out.model_name.end(),
+                  [](unsigned char c) { return std::isspace(c) != 0; }, '_');
   std::vector<int> roots;
   for (int b = 1; b < m0->nbody; ++b) {
     if (m0->body_parentid[b] == 0) roots.push_back(b);
@@ -149,63 +262,32 @@ ImportedGripper Import(const fs::path& file) {
   const mjModel* m = m1.get();
   const int mount_id = mj_name2id(m, mjOBJ_BODY, (prefix + "mount").c_str());
 
-  // Open and closed: the two ends of the control range.
-  const State low = Settle(m, false, origin), high = Settle(m, true, origin);
-  const Frames f_low = Pose(m, low), f_high = Pose(m, high);
-
-  // Moving collision geoms and the closing axis.
-  std::vector<int> moving;
-  for (int g = 0; g < m->ngeom; ++g) {
-    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
-    bool moves = false;
-    for (int b = m->geom_bodyid[g]; b != mount_id && b > 0; b = m->body_parentid[b]) {
-      moves |= m->body_jntnum[b] > 0;
+  // Open and closed: every actuator at one end of its control range, then at the other. Which
+  // end opens may differ per actuator (one servo per finger, both fingers sliding along +y), so
+  // with a few actuators every pairing of ends is tried and the widest stroke wins.
+  const int patterns = m->nu <= kMaxPairedActuators ? 1 << (m->nu - 1) : 1;
+  Stroke stroke;
+  std::string first_error;
+  for (int pattern = 0; pattern < patterns; ++pattern) {
+    try {
+      Stroke s = FindStroke(m, mount_id, pattern, origin);
+      if (s.open_gap - s.closed_gap > stroke.open_gap - stroke.closed_gap + 1e-4) stroke = std::move(s);
+    } catch (const InputError& e) {
+      if (pattern == 0) first_error = e.what();
     }
-    if (moves) moving.push_back(g);
   }
-  Mat3 scatter = Mat3::Zero();
-  for (int g : moving) {
-    const Vec3 d = f_high.p[g] - f_low.p[g];
-    scatter += d * d.transpose();
-  }
-  if (moving.size() < 2 || scatter.trace() < 1e-8) {
-    throw InputError(StrCat(origin, ": no fingers move between the ends of the actuators' control "
-                            "ranges; only end effectors with two jaws are imported"));
-  }
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(scatter);
-  Vec3 axis = eig.eigenvectors().col(2);
-  axis -= axis.z() * Vec3::UnitZ();  // across the approach (z of the mounting frame)
-  if (axis.norm() < 1e-6) {
-    throw InputError(StrCat(origin, ": the fingers move along the approach axis (z), not across "
-                            "it; only end effectors with two jaws are imported"));
-  }
-  axis.normalize();
-  double largest = 0;
-  for (int g : moving) largest = std::max(largest, std::abs((f_high.p[g] - f_low.p[g]).dot(axis)));
-  // A jaw per side: of the geoms that move along the axis, the one farthest along z.
-  int jaw[2] = {-1, -1};
-  for (int g : moving) {
-    const double along = (f_high.p[g] - f_low.p[g]).dot(axis);
-    if (std::abs(along) < kJawShare * largest) continue;
-    // The side is where the geom is, not where it moves.
-    const int side = f_low.p[g].dot(axis) > 0 ? 0 : 1;
-    if (jaw[side] < 0 || f_low.p[g].z() > f_low.p[jaw[side]].z()) jaw[side] = g;
-  }
-  if (jaw[0] < 0 || jaw[1] < 0) {
-    throw InputError(StrCat(origin, ": the moving fingers are all on one side of the closing "
-                            "axis; only end effectors with two jaws are imported"));
-  }
-  const double gap_low = JawGap(m, f_low, jaw[0], jaw[1], axis);
-  const double gap_high = JawGap(m, f_high, jaw[0], jaw[1], axis);
-  const bool open_is_high = gap_high > gap_low;
-  const State& open = open_is_high ? high : low;
-  const State& closed = open_is_high ? low : high;
-  const Frames& f_open = open_is_high ? f_high : f_low;
-  const double open_gap = std::max(gap_low, gap_high), closed_gap = std::min(gap_low, gap_high);
-  if (open_gap - closed_gap < 0.005) {
-    throw InputError(StrCat(origin, ": the jaws open only ", Mm(open_gap - closed_gap),
+  if (stroke.jaw[0] < 0) throw InputError(first_error);
+  if (stroke.open_gap - stroke.closed_gap < 0.005) {
+    throw InputError(StrCat(origin, ": the jaws open only ", Mm(stroke.open_gap - stroke.closed_gap),
                             " between the ends of the control range"));
   }
+  const State& open = stroke.open;
+  const State& closed = stroke.closed;
+  const Frames f_open = Pose(m, open);
+  const int* jaw = stroke.jaw;
+  const Vec3 axis = stroke.axis;
+  const double open_gap = stroke.open_gap, closed_gap = stroke.closed_gap;
+  const std::vector<int>& moving = stroke.moving;
 
   // The tool centre point.
   Vec3 tcp = 0.5 * (f_open.p[jaw[0]] + f_open.p[jaw[1]]);
@@ -282,6 +364,8 @@ ImportedGripper Import(const fs::path& file) {
   mjs_setDouble(geometry->data, values, 4);
   geometry->size = 4;
 
+  const Grip grip = SqueezeAtMidStroke(m, open, closed, open_gap, closed_gap, jaw[0]);
+
   m1 = CompileSpec(parent.get(), origin);
   out.xml = SpecToXml(parent.get(), origin);
   CheckRoundTrip(m1.get(), out.xml, origin);
@@ -296,9 +380,11 @@ ImportedGripper Import(const fs::path& file) {
   out.notes.push_back(StrCat(
       origin, ": jaws ", geom_name(jaw[0]), " and ", geom_name(jaw[1]), " close along (",
       axis.x(), ", ", axis.y(), ", ", axis.z(), "); open ", Mm(open_gap), " apart at ctrl ",
-      open.ctrl.front(), ", closed ", Mm(closed_gap), " at ctrl ", closed.ctrl.front(),
+      Ctrl(open), ", closed ", Mm(closed_gap), " at ctrl ", Ctrl(closed),
       "; tcp ", tcp_from, ", ", Mm(tcp.z()), " from the flange; palm ", Mm(behind),
-      " behind it"));
+      " behind it; closing, the actuators squeeze the jaws with ", std::round(grip.force * 10) / 10,
+      " N at a ", Mm(grip.gap), " gap, which with the jaws' friction ", grip.friction,
+      " holds up to ", std::round(grip.holds_kg * 100) / 100, " kg"));
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <sstream>
 #include <tuple>
 #include <utility>
 
@@ -15,22 +16,20 @@
 namespace jist {
 namespace {
 
-// Penetration below which a contact at the home pose is not a collision (as the scene check).
-constexpr double kContactTolerance = 1e-4;  // m
 // The search: fixed seed (the same file gives the same pose), candidates per radius.
 constexpr uint64_t kHomeSearchSeed = 20180521;
 constexpr int kHomeSearchRadii = 40;
 constexpr int kHomeSearchSamples = 50;
 
-// The first penetrating contact at qpos that is not between always-touching bodies, or
-// (-1, -1, 0) when there is none.
+// The first touching contact (closer than kTouchDistance) at qpos that is not between
+// always-touching bodies, or (-1, -1, 0) when there is none. `m` is a WithTouchMargin copy.
 std::tuple<int, int, double> FirstCollision(const mjModel* m, mjData* d,
                                             const std::set<std::pair<int, int>>& ignored) {
   mj_kinematics(m, d);
   mj_collision(m, d);
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];
-    if (con.dist > -kContactTolerance) continue;
+    if (con.dist >= kTouchDistance) continue;
     int b1 = m->geom_bodyid[con.geom1], b2 = m->geom_bodyid[con.geom2];
     if (b1 > b2) std::swap(b1, b2);
     if (ignored.count({b1, b2})) continue;
@@ -41,9 +40,11 @@ std::tuple<int, int, double> FirstCollision(const mjModel* m, mjData* d,
 
 }  // namespace
 
-HomePoseSearch MakeHomeCollisionFree(const mjModel* m, const std::vector<int>& joints,
+HomePoseSearch MakeHomeCollisionFree(const mjModel* m_in, const std::vector<int>& joints,
                                      std::vector<double>* qpos, const std::string& origin,
                                      const std::string& pose) {
+  const MjModelPtr touch = WithTouchMargin(m_in);
+  const mjModel* m = touch.get();
   JIST_DEMAND(static_cast<int>(qpos->size()) == m->nq, "qpos has ", qpos->size(), " values");
   std::vector<double>& home = *qpos;
   Rng touching_rng(kHomeSearchSeed);
@@ -54,8 +55,11 @@ HomePoseSearch MakeHomeCollisionFree(const mjModel* m, const std::vector<int>& j
   const auto [b1, b2, depth] = FirstCollision(m, d.get(), ignored);
   HomePoseSearch out;
   if (b1 < 0) return out;
-  out.collision = StrCat("body '", ModelName(m, mjOBJ_BODY, b1), "' into body '",
-                         ModelName(m, mjOBJ_BODY, b2), "' (", depth * 1000, " mm)");
+  out.collision = depth > 0 ? StrCat("body '", ModelName(m, mjOBJ_BODY, b1), "' into body '",
+                                     ModelName(m, mjOBJ_BODY, b2), "' (", depth * 1000, " mm)")
+                            : StrCat("body '", ModelName(m, mjOBJ_BODY, b1), "' against body '",
+                                     ModelName(m, mjOBJ_BODY, b2), "' (", -depth * 1000,
+                                     " mm apart)");
   Rng rng(kHomeSearchSeed);
   for (int r = 1; r <= kHomeSearchRadii; ++r) {
     const double radius = M_PI * r / kHomeSearchRadii;
@@ -77,6 +81,15 @@ HomePoseSearch MakeHomeCollisionFree(const mjModel* m, const std::vector<int>& j
   throw InputError(StrCat(origin, ": its ", pose, " puts ", out.collision, ", and no "
                           "collision-free pose lies within pi of it; give the model a keyframe "
                           "'home' free of self-collision"));
+}
+
+std::string FormatJointValues(const std::vector<double>& q) {
+  std::ostringstream out;
+  out.precision(4);
+  out << "[";
+  for (size_t i = 0; i < q.size(); ++i) out << (i ? ", " : "") << q[i];
+  out << "]";
+  return out.str();
 }
 
 }  // namespace jist

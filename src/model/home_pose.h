@@ -25,4 +25,7 @@ HomePoseSearch MakeHomeCollisionFree(const mjModel* m, const std::vector<int>& j
                                      std::vector<double>* qpos, const std::string& origin,
                                      const std::string& pose);
 
+/// Joint values for a note: "[0.1052, -0.0698]" (4 significant digits).
+std::string FormatJointValues(const std::vector<double>& q);
+
 }  // namespace jist

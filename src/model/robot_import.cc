@@ -1,6 +1,7 @@
 #include "model/robot_import.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -60,9 +61,9 @@ std::vector<Flange> FindFlanges(const mjModel* m, const RobotImportOptions& opti
     f.from = StrCat("site '", ModelName(m, mjOBJ_SITE, s), "'");
     return f;
   };
-  auto at_body = [&](int b, const std::string& why) {
+  auto at_body = [&](int b, const std::string& why, const std::string& arm = "arm") {
     Flange f;
-    f.arm = "arm";
+    f.arm = arm;
     f.body = b;
     f.from = StrCat(why, "body '", ModelName(m, mjOBJ_BODY, b), "'");
     return f;
@@ -101,14 +102,57 @@ std::vector<Flange> FindFlanges(const mjModel* m, const RobotImportOptions& opti
     while (m->body_jntnum[a] == 0) a = m->body_parentid[a];
     links.insert(a);
   }
+  // Several chains as deep (a dual-arm robot): an arm per chain when their names tell left
+  // from right.
+  std::vector<std::string> arms;
   if (links.size() > 1) {
     std::vector<std::string> names;
-    for (int b : links) names.push_back(ModelName(m, mjOBJ_BODY, b));
-    throw InputError(StrCat(origin, " has no site named attachment_site and its chain ends in ",
-                            links.size(), " links (", JoinNames(names),
-                            "); name the flange's site or body with --flange"));
+    for (int b : links) {
+      names.push_back(ModelName(m, mjOBJ_BODY, b));
+      std::string lower = names.back();
+      std::transform(lower.begin(), lower.end(), lower.begin(),
+                     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      const bool left = lower.find("left") != std::string::npos;
+      const bool right = lower.find("right") != std::string::npos;
+      arms.push_back(left == right ? "" : left ? "left" : "right");
+    }
+    const bool sided = links.size() == 2 && !arms[0].empty() && !arms[1].empty() && arms[0] != arms[1];
+    if (!sided) {
+      throw InputError(StrCat(origin, " has no site named attachment_site and its chain ends in ",
+                              links.size(), " links (", JoinNames(names),
+                              "), which are not one left and one right arm; name the flange's "
+                              "site or body with --flange"));
+    }
+  } else {
+    arms.push_back("arm");
   }
-  return {at_body(*links.begin(), "the chain's last link, ")};
+  std::vector<Flange> out;
+  size_t i = 0;
+  for (const int last : links) {
+    const std::string& arm = arms[i++];
+    // A mounting frame on the last link: its one rigidly attached leaf body without collision
+    // geoms (robosuite's `right_hand`, a tool frame kept as a body). The last link's own frame
+    // may face back into the arm.
+    std::vector<int> mounts;
+    for (int b = last + 1; b < m->nbody; ++b) {
+      int a = b;
+      while (a != last && a > 0 && m->body_jntnum[a] == 0) a = m->body_parentid[a];
+      if (a != last) continue;
+      bool leaf = true, collides = false;
+      for (int c = b + 1; c < m->nbody; ++c) leaf &= m->body_parentid[c] != b;
+      for (int g = m->body_geomadr[b]; g >= 0 && g < m->body_geomadr[b] + m->body_geomnum[b]; ++g) {
+        collides |= m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0;
+      }
+      if (leaf && !collides) mounts.push_back(b);
+    }
+    if (mounts.size() == 1) {
+      out.push_back(at_body(mounts.front(), StrCat("the mounting frame on the chain's last link '",
+                                                   ModelName(m, mjOBJ_BODY, last), "', "), arm));
+    } else {
+      out.push_back(at_body(last, "the chain's last link, ", arm));
+    }
+  }
+  return out;
 }
 
 // Hinge and slide joints from the world to `body`, world first, without joints an equality makes
@@ -169,14 +213,6 @@ double ForceLimit(const mjModel* m, int j) {
   return limit;
 }
 
-std::string FormatVector(const std::vector<double>& v) {
-  std::ostringstream out;
-  out.precision(4);
-  out << "[";
-  for (size_t i = 0; i < v.size(); ++i) out << (i ? ", " : "") << v[i];
-  out << "]";
-  return out.str();
-}
 
 ImportedRobot Import(const fs::path& file, const RobotImportOptions& options) {
   const std::string origin = StrCat("robot file '", file.string(), "'");
@@ -346,7 +382,7 @@ ImportedRobot Import(const fs::path& file, const RobotImportOptions& options) {
       for (int j : arm_joints) q.push_back(home[m1->jnt_qposadr[j]]);
       out.notes.push_back(StrCat(origin, ": its ", home_from, " puts ", search.collision,
                                  "; starting from a collision-free pose within ", search.radius,
-                                 " rad of it instead: ", FormatVector(q)));
+                                 " rad of it instead: ", FormatJointValues(q)));
     } else {
       out.notes.push_back(StrCat(origin, ": home pose from its ", home_from));
     }

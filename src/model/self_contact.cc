@@ -8,8 +8,19 @@
 
 namespace jist {
 
-std::vector<std::pair<int, int>> AlwaysTouchingBodies(const mjModel* m, int samples,
+MjModelPtr WithTouchMargin(const mjModel* m) {
+  MjModelPtr copy(mj_copyModel(nullptr, m));
+  for (int g = 0; g < copy->ngeom; ++g) {
+    copy->geom_margin[g] = kTouchDistance;
+    copy->geom_gap[g] = 0;
+  }
+  return copy;
+}
+
+std::vector<std::pair<int, int>> AlwaysTouchingBodies(const mjModel* m_in, int samples,
                                                       double fraction, Rng& rng) {
+  const MjModelPtr touch = WithTouchMargin(m_in);
+  const mjModel* m = touch.get();
   MjDataPtr d(mj_makeData(m));
   std::map<std::pair<int, int>, int> counts;
   for (int s = 0; s < samples; ++s) {
@@ -29,7 +40,7 @@ std::vector<std::pair<int, int>> AlwaysTouchingBodies(const mjModel* m, int samp
       int b1 = m->geom_bodyid[d->contact[c].geom1];
       int b2 = m->geom_bodyid[d->contact[c].geom2];
       if (b1 > b2) std::swap(b1, b2);
-      if (d->contact[c].dist < 0 && seen.insert({b1, b2}).second) ++counts[{b1, b2}];
+      if (d->contact[c].dist < kTouchDistance && seen.insert({b1, b2}).second) ++counts[{b1, b2}];
     }
   }
   std::vector<std::pair<int, int>> out;

@@ -491,6 +491,12 @@ def _mjcf_cases():
         gripper("hull-three-sites", re.sub(r'<site name="hull_[3-7]"[^>]*/>', "", parallel),
                 ["has 3 sites named hull_<i>; DISP needs at least 4"]),
         gripper("missing-mesh", parallel.replace("<worldbody>", "<asset><mesh name=\"m\" file=\"none.stl\"/></asset><worldbody>", 1), ["none.stl"]),
+        gripper("actuator-name-with-space", parallel.replace('name="parallel_jaw"', 'name="parallel jaw"', 1),
+                ["('parallel jaw') needs a name without spaces"]),
+        robot("two-chains-unsided", """<mujoco><compiler angle="radian"/><worldbody><body name="t"><geom size="0.1"/>
+  <body name="a" pos="0 0.3 0.5"><joint name="ja" axis="0 0 1"/><geom type="capsule" fromto="0 0 0 0.3 0 0" size="0.03"/></body>
+  <body name="b" pos="0 -0.3 0.5"><joint name="jb" axis="0 0 1"/><geom type="capsule" fromto="0 0 0 0.3 0 0" size="0.03"/></body>
+  </body></worldbody></mujoco>""", ["its chain ends in 2 links (a, b), which are not one left and one right arm"]),
     ]
     return cases
 
