@@ -110,6 +110,40 @@ TEST_P(Verdict, APlanToAPoseBesideTheObjectGraspsNothing) {
 
 INSTANTIATE_TEST_SUITE_P(EachGripper, Verdict, ::testing::Values("reflex", "parallel", "vacuum"));
 
+// Opens the gripper half way through a place's transit: the object falls, and the verdict says
+// so (the lowering is not tried toward where it now lies).
+class OpenDuringTransit : public ExecutionObserver {
+ public:
+  explicit OpenDuringTransit(const RobotModel& robot) : robot_(robot) {}
+  void OnControl(const mjModel*, mjData* d, double time, Phase phase) override {
+    if (phase != Phase::kTransit) return;
+    if (start_ < 0) start_ = time;
+    if (time - start_ < 0.5) return;
+    opened_ = true;
+    const GripperCommands& g = robot_.gripper();
+    for (size_t i = 0; i < g.actuators.size(); ++i) d->ctrl[g.actuators[i]] = g.open_ctrl[i];
+  }
+  bool opened_ = false;
+
+ private:
+  const RobotModel& robot_;
+  double start_ = -1;
+};
+
+TEST(VerdictOfAPlace, AnObjectLetGoDuringTheTransitIsDroppedThere) {
+  TrialResult result = testing::PlannedTrial(
+      testing::EndToEndRequest("iiwa14", "parallel", "table", 1, Task::kPlace, "e2e_verdict"));
+  ASSERT_TRUE(result.plan.solved());
+  OpenDuringTransit fault(*result.problem.robot);
+  result.request.observer = &fault;
+  ExecuteTrial(result);
+  ASSERT_TRUE(result.executed);
+  ASSERT_TRUE(fault.opened_) << "the transit should last over 0.5 s";
+  EXPECT_FALSE(result.success);
+  EXPECT_EQ(result.execution.failure, Failure::kDropped) << result.execution.reason;
+  EXPECT_EQ(result.execution.failed_phase, Phase::kTransit) << result.execution.reason;
+}
+
 TEST(VerdictOfAnUnsolvedPlan, IsAFailureAndNothingIsExecuted) {
   TrialRequest request = Request("iiwa14", "parallel", 1);
   request.iterations = 1;

@@ -623,6 +623,14 @@ ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) 
   Begin(Phase::kTransit);
   bool ok = Transit(path, "pre-placement");
   KeyFrame("preplace");
+  if (ok) {
+    mj_forward(m_, d_);
+    // Lowering onto where an object that slid out now lies would aim the line anywhere.
+    if (!Touching().gripper_object) {
+      Fail(Failure::kDropped, "the object fell out of the gripper during the transit");
+      ok = false;
+    }
+  }
   // Lower straight down to where the plan sets the object down (the TCP lowered by
   // lower_distance, the object at p_.X_TO in its frame). The gripper holds it elsewhere (a
   // suction cup draws it in on its bellows; fingers pull it toward the palm, turn it, let it
@@ -634,7 +642,6 @@ ExecutionReport Run::Place(const std::vector<VecX>& path, const GoalPose& goal) 
   // support, so it is not dropped (fingers opening under a falling object push it aside).
   Begin(Phase::kLower);
   if (ok) {
-    mj_kinematics(m_, d_);
     const Transform X_TO_held = TcpNow().inverse() * ObjectNow();
     Transform X_low = TcpPoseAt(robot_, kin_, q_ref_);
     X_low.translation().z() -= s_.lower_distance;
