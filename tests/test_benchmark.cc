@@ -248,6 +248,12 @@ TEST(BenchSuite, PairsRemakeTheSetupsForEachTaskAndScene) {
   EXPECT_EQ(s.setups[2].scene, s.setups[3].scene);
   EXPECT_NE(s.setups[1].scene, s.setups[2].scene);
   EXPECT_NO_THROW(ValidateSuite(s));
+  // Files named robot.xml (robosuite's arms) are told apart by their folders.
+  BenchSuite two = BuiltinSuite("families");
+  UsePairs(two, {{"robots/kinova3/robot.xml", "parallel"}, {"robots/xarm7/robot.xml", "parallel"}});
+  EXPECT_EQ(two.setups[0].id, "pick_kinova3_parallel_family_bookshelf");
+  EXPECT_EQ(two.setups[1].id, "pick_xarm7_parallel_family_bookshelf");
+  EXPECT_NO_THROW(ValidateSuite(two));
   // The paper suite's picks and places, on both scenes: four (task, scene) pairs.
   BenchSuite paper = BuiltinSuite("paper");
   UsePairs(paper, {{"iiwa14", "vacuum"}});

@@ -8,6 +8,7 @@
 
 #include "common/check.h"
 #include "jist/ee_roadmap.h"
+#include "model/catalog.h"
 #include "model/menagerie.h"
 #include "planners/registry.h"
 #include "scene/families.h"
@@ -137,14 +138,12 @@ void SelectSetups(BenchSuite& suite, const std::vector<std::string>& ids) {
 namespace {
 
 // The short name of a robot or end effector in a setup id: an id as it is, a file or a
-// Menagerie model by its stem, with anything but letters, digits, '-' and '_' as '_'.
+// Menagerie model by its file's id (FileId: the stem, or the folder of a robot.xml), with
+// anything but letters, digits, '-' and '_' as '_'.
 std::string IdPart(const std::string& name) {
   std::string part = name;
   if (part.rfind(kMenageriePrefix, 0) == 0) part = part.substr(std::strlen(kMenageriePrefix));
-  const size_t slash = part.find_last_of('/');
-  if (slash != std::string::npos && slash + 1 < part.size()) part = part.substr(slash + 1);
-  const size_t dot = part.rfind('.');
-  if (dot != std::string::npos && dot > 0) part = part.substr(0, dot);
+  part = FileId(part);
   for (char& c : part) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
   }

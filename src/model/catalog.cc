@@ -50,15 +50,6 @@ const char* FileKinds(const char* field) {
   return std::string(field) == "robot" ? "an MJCF or URDF file" : "an MJCF file";
 }
 
-// A file's id is its stem; files named only for what they hold (robosuite's
-// robots/kinova3/robot.xml) are named after their folder.
-std::string FileId(const std::filesystem::path& path) {
-  const std::string stem = path.stem().string();
-  const std::string folder = std::filesystem::absolute(path).parent_path().filename().string();
-  const bool generic = stem == "robot" || stem == "model" || stem == "gripper";
-  return generic && !folder.empty() ? folder : stem;
-}
-
 bool LooksLikePath(const std::string& s) {
   return s.find('/') != std::string::npos || EndsWith(s, ".xml") || EndsWith(s, ".urdf");
 }
@@ -98,6 +89,15 @@ CatalogEntry MenagerieEntry(const std::string& name, const char* field) {
 }
 
 }  // namespace
+
+std::string FileId(const std::filesystem::path& path) {
+  const std::string stem = path.stem().string();
+  if (stem != "robot" && stem != "model" && stem != "gripper") return stem;
+  const std::filesystem::path folder = path.has_parent_path()
+                                           ? path.parent_path().filename()
+                                           : std::filesystem::absolute(path).parent_path().filename();
+  return folder.empty() ? stem : folder.string();
+}
 
 std::string ReadTextFile(const std::filesystem::path& path) {
   // Model files are kilobytes to a few megabytes; a huge one is a wrong path or a hostile one,

@@ -35,6 +35,11 @@ CatalogEntry ResolveRobot(const std::string& id_or_path, const std::string& flan
 /// "tcp" or no keyframes "open" and "closed") is imported (model/gripper_import.h).
 CatalogEntry ResolveGripper(const std::string& id_or_path);
 
+/// The id of a model file: its stem, or its folder's name for a file named only for what it
+/// holds (`robot.xml`, `model.xml`, `gripper.xml`: robosuite's robots/kinova3/robot.xml is
+/// "kinova3").
+std::string FileId(const std::filesystem::path& path);
+
 /// Reads a whole text file; throws InputError naming the file when it cannot be read.
 std::string ReadTextFile(const std::filesystem::path& path);
 

@@ -32,13 +32,24 @@ struct State {
 };
 
 // Sets every actuator to one end of its control range, the high end where `high_mask` has its
-// bit, and lets the fingers come to rest without gravity and without contacts: the states are
-// the actuators' ends, and fingers whose collision geoms overlap at qpos0 (robosuite's Panda
-// gripper) would otherwise stay stuck there.
+// bit, and lets the fingers come to rest without gravity. Geoms that already overlap at qpos0
+// (robosuite's Panda gripper: its fingers) collide with nothing meanwhile, as their contacts
+// would hold the fingers there; the others keep theirs, so that fingers closing onto each other
+// stop there instead of passing through.
 State Settle(const mjModel* m_in, unsigned high_mask, const std::string& origin) {
   MjModelPtr m(mj_copyModel(nullptr, m_in));
   mju_zero3(m->opt.gravity);
-  m->opt.disableflags |= mjDSBL_CONTACT;
+  {
+    MjDataPtr d0(mj_makeData(m.get()));
+    mj_forward(m.get(), d0.get());
+    for (int c = 0; c < d0->ncon; ++c) {
+      if (d0->contact[c].dist >= 0) continue;
+      for (const int g : {d0->contact[c].geom1, d0->contact[c].geom2}) {
+        m->geom_contype[g] = 0;
+        m->geom_conaffinity[g] = 0;
+      }
+    }
+  }
   MjDataPtr d(mj_makeData(m.get()));
   State s;
   for (int a = 0; a < m->nu; ++a) {
