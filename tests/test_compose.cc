@@ -7,6 +7,7 @@
 #include "common/check.h"
 #include "model/catalog.h"
 #include "model/compose.h"
+#include "model/mujoco_load.h"
 #include "support/test_support.h"
 
 namespace jist {
@@ -43,6 +44,19 @@ INSTANTIATE_TEST_SUITE_P(Models, ComposeAll, ::testing::ValuesIn(AllCombinations
                          [](const auto& info) {
                            return std::get<0>(info.param) + "_" + std::get<1>(info.param);
                          });
+
+// MuJoCo warns of an OBJ whose faces name texture coordinates it lacks, and reads the mesh
+// without them: the model is what the file means, so it loads; other warnings stay errors.
+TEST(Compose, AnObjWithoutItsTextureCoordinatesLoads) {
+  const std::string obj = testing::TempDir() + "/no_texcoords.obj";
+  std::ofstream(obj) << "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\nvt 0 0\n"
+                        "f 1/1 3/3 2/2\nf 1/1 2/2 4/4\nf 1/1 4/4 3/3\nf 2/2 3/3 4/4\n";
+  const MjModelPtr m = LoadModelFromXml(
+      "<mujoco><asset><mesh name=\"t\" file=\"" + obj +
+          "\"/></asset><worldbody><geom type=\"mesh\" mesh=\"t\"/></worldbody></mujoco>",
+      "a tetrahedron");
+  EXPECT_EQ(m->nmeshvert, 4);
+}
 
 TEST(Compose, UnknownIdsListTheValidOnes) {
   CompositionRequest request;

@@ -493,6 +493,31 @@ struct Malformed {
   std::string expected;  // part of the message
 };
 
+// As ROS's parser reads it: a material a link defines with its colour serves the links after it
+// (PyBullet's Panda description defines panda_white in link0 and names it in every link).
+TEST_F(UrdfImport, AMaterialDefinedInALinkServesTheLinksAfterIt) {
+  const std::string urdf = Replace(kArm, "<visual><geometry><sphere radius=\"0.06\"/></geometry></visual>",
+                                   "<visual><geometry><sphere radius=\"0.06\"/></geometry>"
+                                   "<material name=\"orange\"/></visual>");
+  const MjModelPtr m = LoadModelFromXml(Convert(urdf), "converted");
+  const int l2 = mj_name2id(m.get(), mjOBJ_BODY, "testarm_l2");
+  int visuals = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != l2 || m->geom_contype[g] != 0) continue;
+    ++visuals;
+    EXPECT_NEAR(m->geom_rgba[4 * g], 1.0, 1e-6);
+    EXPECT_NEAR(m->geom_rgba[4 * g + 1], 0.5, 1e-6);
+    EXPECT_NEAR(m->geom_rgba[4 * g + 2], 0.0, 1e-6);
+  }
+  EXPECT_EQ(visuals, 1);
+  // Named before the link that defines it: an error.
+  const std::string early = Replace(urdf, "<material name=\"blue\"/>", "<material name=\"orange\"/>");
+  EXPECT_NE(testing::InputErrorMessage([&] { Convert(early); })
+                .find("uses <material name=\"orange\">, which has no <color> here and is not "
+                      "defined under <robot> or in an earlier link"),
+            std::string::npos);
+}
+
 TEST_F(UrdfImport, MalformedUrdfGivesAnInputErrorNamingTheElement) {
   const std::vector<Malformed> cases = {
       {"missing parent",

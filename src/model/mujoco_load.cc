@@ -13,7 +13,15 @@ namespace {
 
 thread_local MujocoWarningCapture* active_capture = nullptr;
 
+// Warnings that leave the model as the file means it: an OBJ mesh whose faces name texture
+// coordinates it lacks (robot descriptions exported for other simulators) is read without them,
+// which only a textured material would show.
+bool Benign(const char* message) {
+  return std::strstr(message, "discarding texture coordinates") != nullptr;
+}
+
 void WarningHandler(const char* message) {
+  if (Benign(message)) return;
   if (active_capture != nullptr) {
     active_capture->Record(message);
   } else {
@@ -54,6 +62,7 @@ MjModelPtr LoadModelFromXml(const std::string& xml, const std::string& origin) {
   if (!model) {
     throw InputError(StrCat("MuJoCo cannot compile ", origin, ": ", error));
   }
+  if (Benign(error)) error[0] = '\0';  // mj_loadXML reports a warning there too
   if (error[0] != '\0' || !capture.warnings().empty()) {
     std::string text = error;
     for (const std::string& w : capture.warnings()) text += (text.empty() ? "" : "; ") + w;

@@ -265,7 +265,7 @@ class UrdfChecker {
     }
   }
 
-  void CheckLink(XMLElement* link, const std::string& name, CheckedUrdf* out) const {
+  void CheckLink(XMLElement* link, const std::string& name, CheckedUrdf* out) {
     const std::string tag = StrCat("<link name=\"", name, "\">");
     if (XMLElement* inertial = link->FirstChildElement("inertial")) {
       const std::string w = tag + " <inertial>";
@@ -291,11 +291,15 @@ class UrdfChecker {
       if (XMLElement* m = v->FirstChildElement("material")) {
         const char* material = m->Attribute("name");
         if (material == nullptr) Fail(w + " <material> has no name=\"...\"");
-        if (!CheckColor(m, w + " <material>") && m->FirstChildElement("texture") == nullptr &&
+        const bool colored = CheckColor(m, w + " <material>");
+        if (!colored && m->FirstChildElement("texture") == nullptr &&
             materials_.count(material) == 0) {
           Fail(StrCat(w, " uses <material name=\"", material,
-                      "\">, which has no <color> here and is not defined under <robot>"));
+                      "\">, which has no <color> here and is not defined under <robot> or in an "
+                      "earlier link"));
         }
+        // As ROS's parser: a material a link defines with its colour serves the links after it.
+        if (colored) materials_.insert(material);
       }
     }
     i = 0;
