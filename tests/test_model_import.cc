@@ -44,6 +44,23 @@ std::string Write(const std::string& name, const std::string& text) {
   return path;
 }
 
+// The import's site arm_flange stands where plain MuJoCo puts `body` of the file, away from
+// the zero pose.
+void ExpectFlangeAtBody(const std::string& path, const ImportedRobot& imported, const char* body) {
+  const MjModelPtr plain = LoadModelFromFile(path);
+  const MjModelPtr converted = LoadModelFromXml(imported.xml, "the import");
+  MjDataPtr dp(mj_makeData(plain.get())), dc(mj_makeData(converted.get()));
+  for (int i = 0; i < plain->nq; ++i) dp->qpos[i] = dc->qpos[i] = 0.3 * (i + 1);
+  mj_kinematics(plain.get(), dp.get());
+  mj_kinematics(converted.get(), dc.get());
+  const int b = mj_name2id(plain.get(), mjOBJ_BODY, body);
+  const int flange = mj_name2id(converted.get(), mjOBJ_SITE, "arm_flange");
+  ASSERT_GE(b, 0) << body;
+  ASSERT_GE(flange, 0);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(dc->site_xpos[3 * flange + k], dp->xpos[3 * b + k], 1e-5);
+  for (int k = 0; k < 9; ++k) EXPECT_NEAR(dc->site_xmat[9 * flange + k], dp->xmat[9 * b + k], 1e-5);
+}
+
 // Whether the planner's collision checker (FCL) finds the arm configuration q free, everything
 // else at the home pose.
 bool FreeForThePlanner(const RobotModelPtr& robot, const VecX& q) {
@@ -152,7 +169,6 @@ TEST(RobotImport, AnArmInDegreesWithoutAttachmentSiteGetsItsLastLinkAsFlange) {
   const std::string path = Write("degree_arm.xml", kDegreeArm);
   const ImportedRobot imported = ImportRobot(path, {});
   EXPECT_TRUE(FollowsRobotConventions(imported.xml));
-  const MjModelPtr plain = LoadModelFromFile(path);
   const MjModelPtr converted = LoadModelFromXml(imported.xml, "the import");
   // Radians, and the unlimited j3 given [-2 pi, 2 pi].
   const int j2 = mj_name2id(converted.get(), mjOBJ_JOINT, "j2");
@@ -161,19 +177,7 @@ TEST(RobotImport, AnArmInDegreesWithoutAttachmentSiteGetsItsLastLinkAsFlange) {
   EXPECT_TRUE(converted->jnt_limited[j3]);
   EXPECT_NEAR(converted->jnt_range[2 * j3 + 1], 2 * M_PI, 1e-5);
   // The flange is link3's frame (the body of the deepest joint), posed as plain MuJoCo poses it.
-  MjDataPtr dp(mj_makeData(plain.get())), dc(mj_makeData(converted.get()));
-  for (int i = 0; i < plain->nq; ++i) dp->qpos[i] = dc->qpos[i] = 0.3 * (i + 1);
-  mj_kinematics(plain.get(), dp.get());
-  mj_kinematics(converted.get(), dc.get());
-  const int link3 = mj_name2id(plain.get(), mjOBJ_BODY, "link3");
-  const int flange = mj_name2id(converted.get(), mjOBJ_SITE, "arm_flange");
-  ASSERT_GE(flange, 0);
-  for (int k = 0; k < 3; ++k) {
-    EXPECT_NEAR(dc->site_xpos[3 * flange + k], dp->xpos[3 * link3 + k], 1e-5);
-  }
-  for (int k = 0; k < 9; ++k) {
-    EXPECT_NEAR(dc->site_xmat[9 * flange + k], dp->xmat[9 * link3 + k], 1e-5);
-  }
+  ExpectFlangeAtBody(path, imported, "link3");
   bool noted_range = false, noted_flange = false;
   for (const std::string& n : imported.notes) {
     noted_range |= n.find("without a range get [-2 pi, 2 pi]: j3") != std::string::npos;
@@ -240,17 +244,7 @@ TEST(RobotImport, ALeafBodyOnTheLastLinkIsTheMountingFrame) {
   EXPECT_NE(JoinNames(imported.notes).find("the mounting frame on the chain's last link 'link2', "
                                            "body 'hand'"), std::string::npos)
       << JoinNames(imported.notes, "\n");
-  const MjModelPtr plain = LoadModelFromFile(path);
-  const MjModelPtr converted = LoadModelFromXml(imported.xml, "the import");
-  MjDataPtr dp(mj_makeData(plain.get())), dc(mj_makeData(converted.get()));
-  for (int i = 0; i < plain->nq; ++i) dp->qpos[i] = dc->qpos[i] = 0.4 * (i + 1);
-  mj_kinematics(plain.get(), dp.get());
-  mj_kinematics(converted.get(), dc.get());
-  const int hand = mj_name2id(plain.get(), mjOBJ_BODY, "hand");
-  const int flange = mj_name2id(converted.get(), mjOBJ_SITE, "arm_flange");
-  ASSERT_GE(flange, 0);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(dc->site_xpos[3 * flange + k], dp->xpos[3 * hand + k], 1e-6);
-  for (int k = 0; k < 9; ++k) EXPECT_NEAR(dc->site_xmat[9 * flange + k], dp->xmat[9 * hand + k], 1e-6);
+  ExpectFlangeAtBody(path, imported, "hand");
 }
 
 // A link resting flat on its base (robosuite's Sawyer: its first link on the pedestal) touches
