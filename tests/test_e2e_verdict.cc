@@ -33,10 +33,7 @@ class OpenDuringLift : public ExecutionObserver {
     if (time - lift_start_ < 0.3) return;
     if (!opened_) risen_when_opened_ = d->xpos[3 * target_ + 2] - rest_z_;
     opened_ = true;
-    const GripperCommands& g = robot_.gripper();
-    for (size_t i = 0; i < g.actuators.size(); ++i) {
-      if (g.actuators[i] != g.preshape_actuator) d->ctrl[g.actuators[i]] = g.open_ctrl[i];
-    }
+    testing::OpenGripper(robot_, d);
   }
   bool opened_ = false;
   double risen_when_opened_ = 0;
@@ -120,8 +117,7 @@ class OpenDuringTransit : public ExecutionObserver {
     if (start_ < 0) start_ = time;
     if (time - start_ < 0.5) return;
     opened_ = true;
-    const GripperCommands& g = robot_.gripper();
-    for (size_t i = 0; i < g.actuators.size(); ++i) d->ctrl[g.actuators[i]] = g.open_ctrl[i];
+    testing::OpenGripper(robot_, d);
   }
   bool opened_ = false;
 

@@ -30,10 +30,7 @@ class OpenDuringLift : public ExecutionObserver {
     if (phase != Phase::kLift) return;
     if (lift_start_ < 0) lift_start_ = time;
     if (time - lift_start_ < 0.3) return;
-    const GripperCommands& g = robot_.gripper();
-    for (size_t i = 0; i < g.actuators.size(); ++i) {
-      if (g.actuators[i] != g.preshape_actuator) d->ctrl[g.actuators[i]] = g.open_ctrl[i];
-    }
+    testing::OpenGripper(robot_, d);
   }
 
  private:

@@ -40,6 +40,13 @@ RobotModelPtr ComposeRobot(const std::string& robot, const std::string& gripper,
   return model;
 }
 
+void OpenGripper(const RobotModel& robot, mjData* d) {
+  const GripperCommands& g = robot.gripper();
+  for (size_t i = 0; i < g.actuators.size(); ++i) {
+    if (g.actuators[i] != g.preshape_actuator) d->ctrl[g.actuators[i]] = g.open_ctrl[i];
+  }
+}
+
 std::string TempDir() {
   const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
   std::filesystem::path dir = std::filesystem::temp_directory_path() /

@@ -31,4 +31,8 @@ std::string InputErrorMessage(const std::function<void()>& f);
 /// A fresh temporary directory for the running test, removed at exit.
 std::string TempDir();
 
+/// Commands the gripper open (suction off), its preshape left as it is: a fault an observer
+/// injects mid-run.
+void OpenGripper(const RobotModel& robot, mjData* d);
+
 }  // namespace jist::testing
